@@ -1,0 +1,1 @@
+"""Core: the numba configuration, vector math and transforms, colour encoding."""

@@ -1,0 +1,38 @@
+"""Colour encoding: linear values <-> 8-bit, sRGB transfer function."""
+import numpy as np
+
+
+def srgb_encode(linear):
+    """IEC 61966-2-1 transfer function; linear in [0, 1] -> encoded in [0, 1]."""
+    x = np.clip(linear, 0.0, 1.0)
+    return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1.0 / 2.4) - 0.055)
+
+
+def srgb_decode(encoded):
+    x = np.clip(encoded, 0.0, 1.0)
+    return np.where(x <= 0.04045, x / 12.92, np.power((x + 0.055) / 1.055, 2.4))
+
+
+def to_u8(x):
+    """[0, 1] float -> uint8 as OpenGL converts to an 8-bit buffer: floor(c * 255 + 0.5)."""
+    return np.floor(np.clip(x, 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
+
+
+def rgb(value, name="colour", n=3):
+    """Coerce a colour argument: a scalar (grey) or 3/4 components, finite floats.
+
+    Returns float64 array of length ``n`` (alpha 1 appended when n == 4 and 3 were given).
+    Integer arguments are *not* divided by 255 (design rule 8): 1 means full intensity.
+    """
+    a = np.asarray(value, dtype=np.float64).reshape(-1)
+    if a.size == 1:
+        a = np.repeat(a, 3)
+    if a.size == 3 and n == 4:
+        a = np.append(a, 1.0)
+    if a.size == 4 and n == 3:
+        a = a[:3]
+    if a.size != n:
+        raise ValueError(f"{name} must be a scalar or have 3 or 4 components, got {np.shape(value)}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be finite, got {a.tolist()}")
+    return a

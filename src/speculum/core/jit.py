@@ -1,0 +1,44 @@
+"""The one place that configures Numba for speculum.
+
+Every compiled kernel is declared with ``@kernel`` (serial) or ``@parallel_kernel``
+(``prange`` over independent screen rows or tiles, so the image is identical for any
+thread count).  ``error_model="numpy"`` removes Python's zero-division checks, which
+cost time and block vectorisation; ``cache=True`` keeps compiled code across runs.
+``fastmath`` stays off: results are compared with Mesa to 1/255 and must not depend on
+reassociation.
+"""
+import contextlib
+
+import numba
+
+_OPTIONS = dict(cache=True, error_model="numpy", nogil=True)
+
+
+def kernel(fn):
+    """A serial compiled kernel."""
+    return numba.njit(**_OPTIONS)(fn)
+
+
+def parallel_kernel(fn):
+    """A compiled kernel whose ``prange`` loops run on all of Numba's threads."""
+    return numba.njit(parallel=True, **_OPTIONS)(fn)
+
+
+prange = numba.prange
+
+
+@contextlib.contextmanager
+def threads(n):
+    """Run the enclosed renders on ``n`` threads (``None``: leave Numba's setting)."""
+    if n is None:
+        yield
+        return
+    n = int(n)
+    if not 1 <= n <= numba.config.NUMBA_NUM_THREADS:
+        raise ValueError(f"threads must be in 1..{numba.config.NUMBA_NUM_THREADS}, got {n}")
+    old = numba.get_num_threads()
+    numba.set_num_threads(n)
+    try:
+        yield
+    finally:
+        numba.set_num_threads(old)

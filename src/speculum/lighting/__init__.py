@@ -1,0 +1,1 @@
+"""Lighting: light sources, materials, the illumination models and the lighting equation."""

@@ -1,0 +1,1 @@
+"""Texture mapping: images, mipmaps, samplers (wrap, nearest, bilinear, trilinear), tex env."""
