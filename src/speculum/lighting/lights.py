@@ -1,0 +1,171 @@
+"""Light sources (lecture: "Fontes de luz"): directional, point and spot lights.
+
+Each light has ``ambient``, ``diffuse`` and ``specular`` RGB colours (OpenGL's three
+light colours; ``color=`` sets diffuse and specular together, ``intensity=`` scales
+them).  Positional lights (point, spot) are attenuated by 1/(kc + kl*d + kq*d^2);
+directional lights never are.  A spot light lights only inside its cone: the spot
+factor is max(-L.D, 0)^exponent where the angle to D is within ``cutoff`` degrees and 0
+outside, and it scales the light's ambient term too (OpenGL's rule).  A cutoff of 180
+means "not a spot".
+
+Lights live in world space unless ``space="camera"``: then position and direction are
+given in eye coordinates and the light moves with the camera (the classic headlight).
+
+The kernels never see these objects: :func:`pack_lights` turns a list of them into one
+(L, LIGHT_SIZE) float64 array in eye space, with the derived state (unit vectors, cos of
+the cutoff) precomputed once per render, as Mesa keeps its ``_CosCutoff``.
+"""
+import math
+
+import numpy as np
+
+from ..core.color import rgb
+
+# Packed layout of one light row (float64), in eye space.
+L_POSITION = 0      # 4: (x, y, z, w); w = 0: directional, xyz = unit vector *towards* the light
+L_AMBIENT = 4       # 3
+L_DIFFUSE = 7       # 3
+L_SPECULAR = 10     # 3
+L_SPOT_DIR = 13     # 3: unit spot direction (where the light points)
+L_COS_CUTOFF = 16   # 1: cos(cutoff); -2 when cutoff = 180 (no spot)
+L_EXPONENT = 17     # 1
+L_ATTEN = 18        # 3: kc, kl, kq
+LIGHT_SIZE = 21
+
+NO_SPOT = -2.0
+_SPACES = ("world", "camera")
+
+
+def _unit(v, name):
+    a = np.asarray(v, dtype=np.float64).reshape(-1)
+    if a.shape != (3,) or not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be 3 finite numbers, got {v!r}")
+    n = np.linalg.norm(a)
+    if n == 0:
+        raise ValueError(f"{name} must be non-zero")
+    return a / n
+
+
+class Light:
+    """Common colours of every light.  Not used directly: see the three kinds below."""
+
+    def __init__(self, color=None, intensity=1.0, ambient=(0.0, 0.0, 0.0), diffuse=None,
+                 specular=None, space="world"):
+        base = rgb(1.0 if color is None else color, "color")
+        k = rgb(intensity, "intensity")
+        self.ambient = rgb(ambient, "ambient")
+        self.diffuse = rgb(base if diffuse is None else diffuse, "diffuse") * k
+        self.specular = rgb(base if specular is None else specular, "specular") * k
+        if space not in _SPACES:
+            raise ValueError(f"space must be one of {_SPACES}, got {space!r}")
+        self.space = space
+
+    def _row(self):
+        row = np.zeros(LIGHT_SIZE)
+        row[L_AMBIENT:L_AMBIENT + 3] = self.ambient
+        row[L_DIFFUSE:L_DIFFUSE + 3] = self.diffuse
+        row[L_SPECULAR:L_SPECULAR + 3] = self.specular
+        row[L_SPOT_DIR:L_SPOT_DIR + 3] = (0.0, 0.0, -1.0)
+        row[L_COS_CUTOFF] = NO_SPOT
+        row[L_ATTEN:L_ATTEN + 3] = (1.0, 0.0, 0.0)
+        return row
+
+    def _colors_repr(self):
+        f = lambda a: "(" + ", ".join(f"{x:g}" for x in a) + ")"
+        return f"ambient={f(self.ambient)}, diffuse={f(self.diffuse)}, specular={f(self.specular)}"
+
+
+class DirectionalLight(Light):
+    """Light from infinitely far away travelling along ``direction``: L = -D everywhere."""
+
+    def __init__(self, direction=(0.0, 0.0, -1.0), **colors):
+        super().__init__(**colors)
+        self.direction = _unit(direction, "direction")
+
+    def packed(self, eye_from_world):
+        row = self._row()
+        d = self.direction if self.space == "camera" else eye_from_world[:3, :3] @ self.direction
+        row[L_POSITION:L_POSITION + 3] = -d / np.linalg.norm(d)
+        row[L_POSITION + 3] = 0.0
+        return row
+
+    def __repr__(self):
+        return f"DirectionalLight(direction={self.direction.tolist()}, {self._colors_repr()})"
+
+
+def _attenuation(att):
+    a = np.asarray(att, dtype=np.float64).reshape(-1)
+    if a.shape != (3,) or not np.all(np.isfinite(a)) or np.any(a < 0) or not a.any():
+        raise ValueError(f"attenuation must be (kc, kl, kq), finite, >= 0, not all zero; got {att!r}")
+    return a
+
+
+class PointLight(Light):
+    """Light radiating from ``position``; ``attenuation=(kc, kl, kq)``."""
+
+    def __init__(self, position=(0.0, 0.0, 1.0), attenuation=(1.0, 0.0, 0.0), **colors):
+        super().__init__(**colors)
+        p = np.asarray(position, dtype=np.float64).reshape(-1)
+        if p.shape != (3,) or not np.all(np.isfinite(p)):
+            raise ValueError(f"position must be 3 finite numbers, got {position!r}")
+        self.position = p
+        self.attenuation = _attenuation(attenuation)
+
+    def _position_row(self, eye_from_world):
+        row = self._row()
+        p = self.position if self.space == "camera" else eye_from_world[:3, :3] @ self.position + eye_from_world[:3, 3]
+        row[L_POSITION:L_POSITION + 3] = p
+        row[L_POSITION + 3] = 1.0
+        row[L_ATTEN:L_ATTEN + 3] = self.attenuation
+        return row
+
+    def packed(self, eye_from_world):
+        return self._position_row(eye_from_world)
+
+    def __repr__(self):
+        return (f"PointLight(position={self.position.tolist()}, "
+                f"attenuation={self.attenuation.tolist()}, {self._colors_repr()})")
+
+
+class SpotLight(PointLight):
+    """A point light restricted to a cone around ``direction``.
+
+    cutoff: half-angle of the cone in degrees, in [0, 90], or 180 (no cone: a point light).
+    exponent: the fall-off n of cos(alpha)^n, >= 0 (GL limits it to 128).
+    """
+
+    def __init__(self, position=(0.0, 0.0, 1.0), direction=(0.0, 0.0, -1.0), cutoff=30.0,
+                 exponent=0.0, attenuation=(1.0, 0.0, 0.0), **colors):
+        super().__init__(position, attenuation, **colors)
+        self.direction = _unit(direction, "direction")
+        cutoff = float(cutoff)
+        if not (0.0 <= cutoff <= 90.0 or cutoff == 180.0):
+            raise ValueError(f"cutoff must be in [0, 90] degrees or 180, got {cutoff}")
+        exponent = float(exponent)
+        if not (np.isfinite(exponent) and exponent >= 0):
+            raise ValueError(f"exponent must be >= 0, got {exponent}")
+        self.cutoff = cutoff
+        self.exponent = exponent
+
+    def packed(self, eye_from_world):
+        row = self._position_row(eye_from_world)
+        d = self.direction if self.space == "camera" else eye_from_world[:3, :3] @ self.direction
+        row[L_SPOT_DIR:L_SPOT_DIR + 3] = d / np.linalg.norm(d)
+        row[L_COS_CUTOFF] = NO_SPOT if self.cutoff == 180.0 else math.cos(math.radians(self.cutoff))
+        row[L_EXPONENT] = self.exponent
+        return row
+
+    def __repr__(self):
+        return (f"SpotLight(position={self.position.tolist()}, direction={self.direction.tolist()}, "
+                f"cutoff={self.cutoff:g}, exponent={self.exponent:g}, "
+                f"attenuation={self.attenuation.tolist()}, {self._colors_repr()})")
+
+
+def pack_lights(lights, eye_from_world):
+    """(L, LIGHT_SIZE) float64 rows in eye space; L >= 1 rows are always allocated so that
+    kernels compile with one type (the count of real lights is passed separately)."""
+    rows = [lt.packed(np.asarray(eye_from_world, dtype=np.float64)) for lt in lights]
+    out = np.zeros((max(1, len(rows)), LIGHT_SIZE))
+    if rows:
+        out[:len(rows)] = rows
+    return out

@@ -1,0 +1,110 @@
+"""The two fragment passes over rasterized geometry.
+
+* ``resolve_visibility``: the opaque fast path.  The visibility pass (``scan``) left the
+  nearest face per pixel; every covered pixel is shaded exactly once.
+* ``raster_forward``: the blended path (transparent surfaces, GL blending).  Fragments
+  are shaded as they are scan-converted, depth-tested against the depth buffer and
+  blended into the colour buffer in submission order, tile by tile.
+
+Both call the same ``shade_fragment``, so they give the same colour for the same pixel.
+"""
+import numpy as np
+
+from ..core.jit import parallel_kernel, prange
+from ..lighting.material import MATERIAL_SIZE
+from ..shading.fragment import shade_fragment
+from .clip import SUBPIXEL
+from .scan import _tri_setup
+
+
+@parallel_kernel
+def resolve_visibility(ids, vp, background, color, normal, z_eye, S):
+    """Shade every pixel whose ids >= 0; background elsewhere.
+
+    ids: (H, W) int32; vp: (4,) float64 viewport (x0, y0, w, h); background: (4,) RGBA.
+    color: (H, W, 4) float32 out; normal: (H, W, 3) float32 out (eye space, zero for
+    background); z_eye: (H, W) float32 out (-inf for background).
+    S: the shading-input tuple.
+    """
+    H, W = ids.shape
+    dxn = 2.0 / vp[2]
+    dyn = 2.0 / vp[3]
+    for j in prange(H):
+        out = np.empty(4)
+        aux = np.empty(4)
+        mat = np.empty(MATERIAL_SIZE)
+        lit = np.empty(6)
+        texel = np.empty(4)
+        frag = np.empty(4)
+        yn = (j + 0.5 - vp[1]) * dyn - 1.0
+        for i in range(W):
+            f = ids[j, i]
+            if f < 0:
+                for c in range(4):
+                    color[j, i, c] = background[c]
+                for c in range(3):
+                    normal[j, i, c] = 0.0
+                z_eye[j, i] = -np.inf
+                continue
+            xn = (i + 0.5 - vp[0]) * dxn - 1.0
+            shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, *S)
+            for c in range(4):
+                color[j, i, c] = out[c]
+            for c in range(3):
+                normal[j, i, c] = aux[c]
+            z_eye[j, i] = aux[3]
+
+
+@parallel_kernel
+def raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp,
+                   depth, depth_write, color, S):
+    """Scan-convert, shade, depth-test (LESS) and blend (source alpha, one minus source
+    alpha) every fragment, in submission order within each tile.
+
+    depth: (H, W) float32 (updated only if depth_write); color: (H, W, 4) float32.
+    Destination alpha becomes a_s + a_d (1 - a_s) (the "over" operator), so frame.alpha
+    is the coverage of the composited image.
+    """
+    dxn = 2.0 / vp[2]
+    dyn = 2.0 / vp[3]
+    for k in prange(ntx * nty):
+        out = np.empty(4)
+        aux = np.empty(4)
+        mat = np.empty(MATERIAL_SIZE)
+        lit = np.empty(6)
+        texel = np.empty(4)
+        frag = np.empty(4)
+        ty0 = (k // ntx) * tile
+        tx0 = (k % ntx) * tile
+        for q in range(tile_start[k], tile_start[k + 1]):
+            t = tile_tris[q]
+            i0 = max(bb[t, 0], tx0)
+            i1 = min(bb[t, 2], tx0 + tile - 1)
+            j0 = max(bb[t, 1], ty0)
+            j1 = min(bb[t, 3], ty0 + tile - 1)
+            if i0 > i1 or j0 > j1:
+                continue
+            A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, sz, t)
+            f = sface[t]
+            px0 = i0 * SUBPIXEL + SUBPIXEL // 2
+            for j in range(j0, j1 + 1):
+                py = j * SUBPIXEL + SUBPIXEL // 2
+                e0 = A0 * px0 + B0 * py + C0
+                e1 = A1 * px0 + B1 * py + C1
+                e2 = A2 * px0 + B2 * py + C2
+                yn = (j + 0.5 - vp[1]) * dyn - 1.0
+                for i in range(i0, i1 + 1):
+                    if (e0 | e1 | e2) >= 0:
+                        z = np.float32(zx * (px0 + (i - i0) * SUBPIXEL) + zy * py + zc)
+                        if z < depth[j, i]:
+                            if depth_write:
+                                depth[j, i] = z
+                            xn = (i + 0.5 - vp[0]) * dxn - 1.0
+                            shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, *S)
+                            a = out[3]
+                            for c in range(3):
+                                color[j, i, c] = a * out[c] + (1.0 - a) * color[j, i, c]
+                            color[j, i, 3] = a + (1.0 - a) * color[j, i, 3]
+                    e0 += A0 * SUBPIXEL
+                    e1 += A1 * SUBPIXEL
+                    e2 += A2 * SUBPIXEL

@@ -1,0 +1,227 @@
+"""The pipeline orchestrator: vertex data in eye and clip space in, framebuffers out.
+
+Both public faces lower to :func:`draw`: ``speculum.render`` (the scene API) and the GL
+state machine.  Stages, in the course's order:
+
+1. face setup (``face_setup``): facing from the sign of det M (M = the face's clip-space
+   (X, Y, W) columns; the lecture's N.V test, valid behind the eye too), back-face
+   culling, and M^-1 for perspective-correct interpolation;
+2. the shading model's lighting stage (``shading.vertex``): per vertex (Gouraud) or per
+   face (flat); per pixel (Phong) happens in the fragment pass;
+3. clipping and setup (``clip``), binning and scan conversion with a z-buffer
+   (``scan``) into a visibility buffer for opaque faces;
+4. ``passes.resolve_visibility`` shades each visible pixel once;
+5. transparent faces, sorted back to front, go through ``passes.raster_forward``
+   (blended over the opaque image, depth-tested, no depth writes).
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..core.jit import parallel_kernel, prange, threads
+from ..shading.fragment import FACE_FRONT, P_SHADE, P_SIZE, P_TWO_SIDED, SHADE_FLAT, SHADE_GOURAUD
+from ..shading.vertex import light_faces, light_vertices
+from ..texture import pack_textures
+from .clip import GUARD_BAND_PX, classify, setup_triangles
+from .passes import raster_forward, resolve_visibility
+from .scan import TILE, bin_triangles, raster_visibility
+
+MAX_SIZE = 16384                 # pixels per side
+MAX_PIXELS = 64 * 1024 * 1024    # 64 Mpixel per framebuffer (about 1.5 GB of buffers)
+
+
+def check_size(width, height):
+    """Refuse absurd framebuffer sizes before allocating anything."""
+    for name, v in (("width", width), ("height", height)):
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
+            raise ValueError(f"{name} must be an integer number of pixels, got {v!r}")
+        if not 1 <= v <= MAX_SIZE:
+            raise ValueError(f"{name} must be in 1..{MAX_SIZE} pixels, got {v}")
+    if width * height > MAX_PIXELS:
+        raise ValueError(f"{width}x{height} is {width * height / 1e6:.0f} Mpixel; "
+                         f"the limit is {MAX_PIXELS // (1024 * 1024)} Mpixel per frame")
+
+
+@dataclass
+class Geometry:
+    """Everything the pipeline needs about the triangles of one draw.
+
+    p_eye, n_eye: (V, 3) float64 (n unit or zero); clip: (V, 4) float64;
+    uv: (V, 2) float64; vcolor: (V, 4) float64; has_vcolor: (V,) bool; vmat: (V,) int32;
+    faces: (F, 3) int32; fmat: (F,) int32; mirrored: (F,) bool (the face's transform
+    flips handedness, so its window winding is reversed); transparent: (F,) bool.
+    """
+    p_eye: np.ndarray
+    n_eye: np.ndarray
+    clip: np.ndarray
+    uv: np.ndarray
+    vcolor: np.ndarray
+    has_vcolor: np.ndarray
+    vmat: np.ndarray
+    faces: np.ndarray
+    fmat: np.ndarray
+    mirrored: np.ndarray
+    transparent: np.ndarray
+
+
+@dataclass
+class Buffers:
+    """Framebuffers, rows bottom first (GL window y); see ``draw``."""
+    color: np.ndarray    # (H, W, 4) float32
+    depth: np.ndarray    # (H, W) float32 window depth in [0, 1], 1 = background
+    ids: np.ndarray      # (H, W) int32 face index, -1 = background
+    normal: np.ndarray   # (H, W, 3) float32 eye-space shading normal
+    z_eye: np.ndarray    # (H, W) float32 eye-space z, -inf = background
+
+
+@parallel_kernel
+def face_setup(clip, faces, mirrored, ndc, binv, front, ok):
+    """Per face: M^-1 (perspective-correct) or the screen-space inverse, facing, validity.
+
+    ndc: (V, 2) float64 projected vertices (used when binv is to be screen-linear and
+    all three w > 0; pass an empty (0, 2) array for perspective-correct).
+    binv: (F, 9) out; front: (F,) bool out; ok: (F,) bool out (False: degenerate).
+    """
+    F = faces.shape[0]
+    affine = ndc.shape[0] > 0
+    for f in prange(F):
+        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+        # columns = vertices: rows X, Y, W
+        a, b, c = clip[i0, 0], clip[i1, 0], clip[i2, 0]
+        d, e, g = clip[i0, 1], clip[i1, 1], clip[i2, 1]
+        h, k, m = clip[i0, 3], clip[i1, 3], clip[i2, 3]
+        det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
+        scale = (abs(a) + abs(b) + abs(c)) * (abs(d) + abs(e) + abs(g)) * (abs(h) + abs(k) + abs(m))
+        ok[f] = det != 0.0 and abs(det) > 1e-14 * scale
+        front[f] = (det > 0.0) != mirrored[f]
+        if affine and h > 0.0 and k > 0.0 and m > 0.0:
+            # screen-linear interpolation: rows x, y, 1 of the projected vertices
+            a, b, c = ndc[i0, 0], ndc[i1, 0], ndc[i2, 0]
+            d, e, g = ndc[i0, 1], ndc[i1, 1], ndc[i2, 1]
+            h, k, m = 1.0, 1.0, 1.0
+            det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
+            if det == 0.0:
+                ok[f] = False
+                continue
+        if not ok[f]:
+            continue
+        inv = 1.0 / det
+        binv[f, 0] = (e * m - g * k) * inv
+        binv[f, 1] = (c * k - b * m) * inv
+        binv[f, 2] = (b * g - c * e) * inv
+        binv[f, 3] = (g * h - d * m) * inv
+        binv[f, 4] = (a * m - c * h) * inv
+        binv[f, 5] = (c * d - a * g) * inv
+        binv[f, 6] = (d * k - e * h) * inv
+        binv[f, 7] = (b * h - a * k) * inv
+        binv[f, 8] = (a * e - b * d) * inv
+
+
+def _rasterize(geom, faces_sel, face_ids, vp, rect, width, height, gx, gy):
+    """Clip, set up and bin the selected faces; sface refers to the original face ids."""
+    codes = np.empty(len(faces_sel), np.int8)
+    keep = np.ones(len(faces_sel), np.bool_)
+    n_partial = classify(geom.clip, faces_sel, keep, gx, gy, codes)
+    sx, sy, sz, sface, T = setup_triangles(geom.clip, faces_sel, codes, n_partial, vp,
+                                           np.array([0.0, 1.0]), gx, gy)
+    sface = face_ids[sface[:T]].astype(np.int32)
+    ntx = (width + TILE - 1) // TILE
+    nty = (height + TILE - 1) // TILE
+    tile_start, tile_tris, bb = bin_triangles(sx, sy, T, rect, TILE, ntx, nty)
+    return sx, sy, sz, sface, tile_start, tile_tris, bb, ntx, nty
+
+
+def draw(geom, materials, textures, lights, n_lights, params, width, height,
+         background=(0.0, 0.0, 0.0, 0.0), cull_back=False, perspective_correct=True,
+         flat_provoking=False, n_threads=None):
+    """Render one set of triangles into new framebuffers.
+
+    materials: (M, 2, MATERIAL_SIZE) float64 front/back rows; textures: list of Texture
+    (material rows refer to them by index); lights: (L, LIGHT_SIZE) eye-space rows;
+    params: (P_SIZE,) float64 render state (``shading.fragment``).
+    Returns :class:`Buffers`.
+    """
+    check_size(width, height)
+    params = np.ascontiguousarray(params, dtype=np.float64)
+    assert params.shape == (P_SIZE,)
+    vp = np.array([0.0, 0.0, float(width), float(height)])
+    rect = np.array([0, 0, width, height], np.int64)
+    gx = 1.0 + 2.0 * GUARD_BAND_PX / width
+    gy = 1.0 + 2.0 * GUARD_BAND_PX / height
+    F = len(geom.faces)
+    V = len(geom.p_eye)
+    with threads(n_threads):
+        binv = np.zeros((F, 9))
+        front = np.empty(F, np.bool_)
+        ok = np.empty(F, np.bool_)
+        if perspective_correct:
+            ndc = np.zeros((0, 2))
+        else:
+            w = geom.clip[:, 3:4]
+            ndc = np.divide(geom.clip[:, :2], w, out=np.zeros((V, 2)), where=w > 0)
+        face_setup(geom.clip, geom.faces, geom.mirrored, ndc, binv, front, ok)
+        fflags = np.where(front, FACE_FRONT, 0).astype(np.int32)
+        fflags |= np.where(geom.has_vcolor[geom.faces[:, 0]], 2, 0).astype(np.int32)
+        keep = ok if not cull_back else ok & front
+
+        # face normals in eye space (flat shading, and the aux normal buffer for flat)
+        p = geom.p_eye
+        fn = np.cross(p[geom.faces[:, 1]] - p[geom.faces[:, 0]], p[geom.faces[:, 2]] - p[geom.faces[:, 0]])
+        fn[geom.mirrored] *= -1.0
+        nrm = np.linalg.norm(fn, axis=1, keepdims=True)
+        fnormal = np.divide(fn, nrm, out=np.zeros_like(fn), where=nrm > 0)
+
+        shade = int(params[P_SHADE])
+        sides = 2
+        vcol = np.zeros((1, sides, 4))
+        vsec = np.zeros((1, sides, 3))
+        fcol = np.zeros((1, sides, 4))
+        fsec = np.zeros((1, sides, 3))
+        if shade == SHADE_GOURAUD or (shade == SHADE_FLAT and flat_provoking):
+            vcol = np.zeros((V, sides, 4))
+            vsec = np.zeros((V, sides, 3))
+            light_vertices(geom.p_eye, geom.n_eye, geom.vcolor, geom.has_vcolor, geom.vmat,
+                           materials, lights, params, vcol, vsec)
+            if params[P_TWO_SIDED] == 0.0:
+                vcol[:, 1] = vcol[:, 0]
+                vsec[:, 1] = vsec[:, 0]
+        if shade == SHADE_FLAT:
+            if flat_provoking:
+                # OpenGL: a flat-shaded triangle takes the colour of its last vertex
+                fcol = np.ascontiguousarray(vcol[geom.faces[:, 2]])
+                fsec = np.ascontiguousarray(vsec[geom.faces[:, 2]])
+            else:
+                fcol = np.zeros((F, sides, 4))
+                fsec = np.zeros((F, sides, 3))
+                light_faces(geom.p_eye, geom.faces, fnormal, geom.vcolor, geom.has_vcolor,
+                            geom.fmat, materials, lights, params, fcol, fsec)
+        texels, levels, tinfo, tparams = pack_textures(list(textures))
+        S = (geom.faces, binv, fflags, geom.fmat, fnormal, geom.p_eye, geom.n_eye, geom.uv,
+             geom.vcolor, vcol, vsec, fcol, fsec, materials, lights, params,
+             texels, levels, tinfo, tparams)
+
+        depth = np.ones((height, width), np.float32)
+        ids = np.full((height, width), -1, np.int32)
+        opaque = np.nonzero(keep & ~geom.transparent)[0].astype(np.int64)
+        r = _rasterize(geom, np.ascontiguousarray(geom.faces[opaque]), opaque, vp, rect,
+                       width, height, gx, gy)
+        sx, sy, sz, sface, tile_start, tile_tris, bb, ntx, nty = r
+        raster_visibility(sx, sy, sz, sface, tile_start, tile_tris, bb, TILE, ntx, nty, depth, ids)
+
+        color = np.empty((height, width, 4), np.float32)
+        normal = np.empty((height, width, 3), np.float32)
+        z_eye = np.empty((height, width), np.float32)
+        resolve_visibility(ids, vp, np.asarray(background, dtype=np.float64), color, normal,
+                           z_eye, S)
+
+        glass = np.nonzero(keep & geom.transparent)[0]
+        if len(glass):
+            # back to front by the centroid's eye depth (most negative z_eye first)
+            zc = p[geom.faces[glass], 2].mean(axis=1)
+            glass = glass[np.argsort(zc, kind="stable")].astype(np.int64)
+            r = _rasterize(geom, np.ascontiguousarray(geom.faces[glass]), glass, vp, rect,
+                           width, height, gx, gy)
+            sx, sy, sz, sface, tile_start, tile_tris, bb, ntx, nty = r
+            raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, TILE, ntx, nty, vp,
+                           depth, False, color, S)
+    return Buffers(color, depth, ids, normal, z_eye)

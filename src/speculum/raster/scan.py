@@ -1,0 +1,140 @@
+"""Scan conversion: binning into screen tiles and edge-function rasterization.
+
+Coverage rule (OpenGL's point sampling, llvmpipe's tie-break): a pixel is covered when
+its centre (i + 0.5, j + 0.5) is inside the triangle; a centre exactly on an edge is
+covered when that edge is a *left* edge or a *bottom* edge (GL window y up) and not when
+it is a right or top edge.  Edge functions are evaluated exactly in integers on the
+1/256-pixel grid, so two triangles sharing an edge cover each pixel along it exactly
+once: no double hits (which would break blending) and no gaps.
+
+For a counter-clockwise triangle the edge a -> b has E(p) = (xb - xa)(py - ya) -
+(yb - ya)(px - xa) >= 0 inside.  The edge is left when it goes down (dy < 0) and bottom
+when it is horizontal going right (dy == 0, dx > 0): those include E == 0, the others
+need E >= 1.
+
+Work is split over TILE x TILE screen tiles; each tile is owned by one thread, which
+walks the tile's triangles in submission order: the result does not depend on the
+number of threads.
+"""
+import numpy as np
+
+from ..core.jit import kernel, parallel_kernel, prange
+from .clip import SUBPIXEL, SUBPIXEL_BITS
+
+TILE = 64
+
+
+@kernel
+def edge_bias(xa, ya, xb, yb):
+    """0 if the edge a -> b owns the pixel centres on it (left or bottom edge), else 1."""
+    dy = yb - ya
+    if dy < 0 or (dy == 0 and xb - xa > 0):
+        return 0
+    return 1
+
+
+@kernel
+def bin_triangles(sx, sy, T, rect, tile, ntx, nty):
+    """Lists of sub-triangles per tile, in submission order.
+
+    rect: (4,) int64 (x0, y0, x1, y1) pixel rectangle that may be written (viewport and
+    scissor), x1/y1 exclusive.  Returns (tile_start (ntx*nty + 1,) int64, tile_tris
+    (N,) int32).
+    """
+    n_tiles = ntx * nty
+    counts = np.zeros(n_tiles + 1, np.int64)
+    bb = np.empty((T, 4), np.int64)
+    half = SUBPIXEL // 2
+    for t in range(T):
+        # pixels whose centre can be inside: centre = i*256 + 128 within [min, max]
+        xmin = min(sx[t, 0], sx[t, 1], sx[t, 2])
+        xmax = max(sx[t, 0], sx[t, 1], sx[t, 2])
+        ymin = min(sy[t, 0], sy[t, 1], sy[t, 2])
+        ymax = max(sy[t, 0], sy[t, 1], sy[t, 2])
+        i0 = max((xmin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[0])
+        i1 = min((xmax - half) >> SUBPIXEL_BITS, rect[2] - 1)
+        j0 = max((ymin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[1])
+        j1 = min((ymax - half) >> SUBPIXEL_BITS, rect[3] - 1)
+        bb[t, 0], bb[t, 1], bb[t, 2], bb[t, 3] = i0, j0, i1, j1
+        if i0 > i1 or j0 > j1:
+            continue
+        for ty in range(j0 // tile, j1 // tile + 1):
+            for tx in range(i0 // tile, i1 // tile + 1):
+                counts[ty * ntx + tx + 1] += 1
+    for k in range(n_tiles):
+        counts[k + 1] += counts[k]
+    fill = counts[:-1].copy()
+    tris = np.empty(counts[n_tiles], np.int32)
+    for t in range(T):
+        i0, j0, i1, j1 = bb[t, 0], bb[t, 1], bb[t, 2], bb[t, 3]
+        if i0 > i1 or j0 > j1:
+            continue
+        for ty in range(j0 // tile, j1 // tile + 1):
+            for tx in range(i0 // tile, i1 // tile + 1):
+                k = ty * ntx + tx
+                tris[fill[k]] = t
+                fill[k] += 1
+    return counts, tris, bb
+
+
+@kernel
+def _tri_setup(sx, sy, sz, t):
+    """Edge coefficients E_k = A_k * x + B_k * y + C_k (k: edge opposite vertex k), biases
+    and the depth plane z = zx * x + zy * y + zc in the same fixed-point units."""
+    x0, x1, x2 = sx[t, 0], sx[t, 1], sx[t, 2]
+    y0, y1, y2 = sy[t, 0], sy[t, 1], sy[t, 2]
+    # edge 0: v1 -> v2, edge 1: v2 -> v0, edge 2: v0 -> v1
+    A0, B0 = -(y2 - y1), x2 - x1
+    A1, B1 = -(y0 - y2), x0 - x2
+    A2, B2 = -(y1 - y0), x1 - x0
+    C0 = -(A0 * x1 + B0 * y1) - edge_bias(x1, y1, x2, y2)
+    C1 = -(A1 * x2 + B1 * y2) - edge_bias(x2, y2, x0, y0)
+    C2 = -(A2 * x0 + B2 * y0) - edge_bias(x0, y0, x1, y1)
+    area = float((x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0))
+    z0, z1, z2 = sz[t, 0], sz[t, 1], sz[t, 2]
+    # z as a plane: barycentric l_k = E_k / area (without bias)
+    zx = (A0 * z0 + A1 * z1 + A2 * z2) / area
+    zy = (B0 * z0 + B1 * z1 + B2 * z2) / area
+    zc = z0 - zx * x0 - zy * y0
+    return A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc
+
+
+@parallel_kernel
+def raster_visibility(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty,
+                      depth, ids):
+    """The visibility pass: nearest sub-triangle per pixel (depth test LESS, depth written).
+
+    depth: (H, W) float32 window depth, cleared by the caller; ids: (H, W) int32 face
+    index (-1 = nothing), rows bottom first (GL window y).
+    """
+    for k in prange(ntx * nty):
+        ty0 = (k // ntx) * tile
+        tx0 = (k % ntx) * tile
+        for q in range(tile_start[k], tile_start[k + 1]):
+            t = tile_tris[q]
+            i0 = max(bb[t, 0], tx0)
+            i1 = min(bb[t, 2], tx0 + tile - 1)
+            j0 = max(bb[t, 1], ty0)
+            j1 = min(bb[t, 3], ty0 + tile - 1)
+            if i0 > i1 or j0 > j1:
+                continue
+            A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, sz, t)
+            f = sface[t]
+            px0 = i0 * SUBPIXEL + SUBPIXEL // 2
+            step0, step1, step2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL
+            for j in range(j0, j1 + 1):
+                py = j * SUBPIXEL + SUBPIXEL // 2
+                e0 = A0 * px0 + B0 * py + C0
+                e1 = A1 * px0 + B1 * py + C1
+                e2 = A2 * px0 + B2 * py + C2
+                zrow = zx * px0 + zy * py + zc
+                zstep = zx * SUBPIXEL
+                for i in range(i0, i1 + 1):
+                    if (e0 | e1 | e2) >= 0:
+                        z = np.float32(zrow + (i - i0) * zstep)
+                        if z < depth[j, i]:
+                            depth[j, i] = z
+                            ids[j, i] = f
+                    e0 += step0
+                    e1 += step1
+                    e2 += step2

@@ -1,0 +1,305 @@
+"""``render(scene, camera, width, height, ...) -> Frame``: the scene API's one entry point.
+
+It lowers the scene (meshes placed by their transforms, materials, lights in eye space,
+the light model and fog) to the pipeline's arrays and calls ``raster.pipeline.draw``,
+the same call the GL state machine makes.
+"""
+import io
+
+import numpy as np
+
+from .core import transforms as T
+from .core.color import srgb_encode, to_u8
+from .lighting.lights import pack_lights
+from .lighting.material import MATERIAL_SIZE, M_TEXTURE
+from .lighting.models import SPECULAR_MODELS
+from .raster.pipeline import Geometry, check_size, draw
+from .shading.fog import FOG_MODES
+from .shading.fragment import (P_AMBIENT, P_FOG_COLOR, P_FOG_DENSITY, P_FOG_END, P_FOG_MODE,
+                               P_FOG_START, P_LIGHTING, P_LOCAL_VIEWER, P_N_LIGHTS,
+                               P_SEPARATE_SPECULAR, P_SHADE, P_SIZE, P_SPECULAR, P_TWO_SIDED,
+                               SHADING_MODELS)
+
+OUTPUTS = ("linear", "srgb")
+
+
+class Frame:
+    """A rendered image and its auxiliary buffers (all top row first).
+
+    color:     (H, W, 3) uint8   the image, encoded as ``output`` says
+    rgba:      (H, W, 4) uint8   the image with ``alpha``
+    alpha:     (H, W) float32    coverage / opacity: 1 on opaque surfaces, the composited
+                                 alpha of transparent ones, the background's alpha elsewhere
+    linear:    (H, W, 4) float32 the colour before 8-bit encoding (linear, clamped to [0, 1])
+    depth:     (H, W) float32    eye-space depth -z_eye of the nearest opaque surface (the
+                                 distance along the viewing axis, in scene units); +inf where
+                                 there is background
+    normal:    (H, W, 3) float32 world-space unit shading normal of that surface (the
+                                 interpolated normal; the face normal when flat); 0 on background
+    face_id:   (H, W) int32      index of that face within its object's mesh, -1 on background
+    object_id: (H, W) int32      index of the object in ``scene.objects``, -1 on background
+
+    Transparent surfaces are blended into ``color`` but, as drawn with depth writes off,
+    do not change depth, normal, face_id or object_id.
+    """
+
+    def __init__(self, linear, depth, normal, face_id, object_id, output="linear", context=None):
+        self.linear = linear
+        self.depth = depth
+        self.normal = normal
+        self.face_id = face_id
+        self.object_id = object_id
+        self.output = output
+        self._context = context
+
+    @property
+    def width(self):
+        return self.linear.shape[1]
+
+    @property
+    def height(self):
+        return self.linear.shape[0]
+
+    @property
+    def alpha(self):
+        return self.linear[:, :, 3]
+
+    @property
+    def color(self):
+        rgb = self.linear[:, :, :3]
+        return to_u8(srgb_encode(rgb) if self.output == "srgb" else rgb)
+
+    @property
+    def rgba(self):
+        return np.concatenate([self.color, to_u8(self.alpha)[:, :, None]], axis=2)
+
+    def to_pil(self, alpha=False):
+        from PIL import Image
+        return Image.fromarray(self.rgba if alpha else self.color, "RGBA" if alpha else "RGB")
+
+    def save(self, path, alpha=False):
+        """Write the image (PNG, JPEG, ... by the file extension, through Pillow)."""
+        self.to_pil(alpha).save(path)
+
+    def _repr_png_(self):
+        buf = io.BytesIO()
+        self.to_pil().save(buf, format="PNG")
+        return buf.getvalue()
+
+    def explain(self, x, y):
+        """Every term of the lighting equation at pixel (x, y) (x right, y down from the
+        top-left), evaluated with the plain NumPy reference at the surface point seen
+        there.  Returns a dict; ``print(frame.explain(x, y)["text"])`` shows it."""
+        from .lighting.reference import lighting_terms
+        if self._context is None:
+            raise RuntimeError("explain() needs a frame rendered with samples=1")
+        ctx = self._context
+        H = self.height
+        row = H - 1 - int(y)
+        f_global = int(ctx["ids"][row, int(x)])
+        if f_global < 0:
+            return {"pixel": (x, y), "surface": None, "text": f"pixel ({x}, {y}): background"}
+        g = ctx["geom"]
+        binv = ctx["binv"]
+        W = self.width
+        xn = 2.0 * (int(x) + 0.5) / W - 1.0
+        yn = 2.0 * (row + 0.5) / H - 1.0
+        b = binv[f_global].reshape(3, 3) @ np.array([xn, yn, 1.0])
+        b /= b.sum()
+        vi = g.faces[f_global]
+        p = b @ g.p_eye[vi]
+        n = b @ g.n_eye[vi]
+        n = n / np.linalg.norm(n) if np.linalg.norm(n) > 0 else n
+        mat = ctx["materials"][g.fmat[f_global], 0].copy()
+        if g.has_vcolor[vi[0]]:
+            c = b @ g.vcolor[vi]
+            mat[3:6] = c[:3]
+            mat[6:9] = c[:3]
+        terms = lighting_terms(p, n, mat, ctx["lights"][:ctx["n_lights"]], ctx["ambient"],
+                               ctx["local_viewer"], ctx["specular"])
+        fmt = lambda a: "(" + ", ".join(f"{v:.4f}" for v in np.ravel(a)) + ")"
+        lines = [f"pixel ({x}, {y}): object {int(self.object_id[int(y), int(x)])}, "
+                 f"face {int(self.face_id[int(y), int(x)])}, p_eye {fmt(p)}, n_eye {fmt(n)}",
+                 f"  emission      {fmt(terms['emission'][0])}",
+                 f"  scene ambient {fmt(terms['scene_ambient'][0])}"]
+        for i, t in enumerate(terms["lights"]):
+            lines.append(f"  light {i}: N.L {t['N.L'][0]:.4f}  attenuation {t['attenuation'][0]:.4f}"
+                         f"  spot {t['spot'][0]:.4f}")
+            for k in ("ambient", "diffuse", "specular"):
+                lines.append(f"    {k:<9} {fmt(t[k][0])}")
+        lines.append(f"  primary   {fmt(terms['primary'][0])}  secondary {fmt(terms['secondary'][0])}")
+        lines.append(f"  pixel     {fmt(self.linear[int(y), int(x)])}  "
+                     f"(shading model {ctx['shading']}: only 'phong' evaluates the equation here)")
+        terms.update(pixel=(x, y), p_eye=p, n_eye=n, text="\n".join(lines))
+        return terms
+
+    def __repr__(self):
+        return f"Frame({self.width}x{self.height}, output={self.output!r})"
+
+
+def _check_choice(name, value, choices):
+    if value not in choices:
+        raise ValueError(f"{name} must be one of {tuple(choices)}, got {value!r}")
+
+
+def lower_scene(scene, camera, width, height):
+    """Scene -> (Geometry, materials, textures, lights, n_lights, eye_from_world, clip_from_eye,
+    face offsets per object)."""
+    eye_from_world = camera.eye_from_world
+    center, radius = scene.bounds()
+    near, far = camera.clip_range(center, radius)
+    clip_from_eye = camera.projection(width, height, near, far)
+
+    textures, tex_index = [], {}
+    mat_rows = []
+    parts = {k: [] for k in ("p", "n", "uv", "col", "hascol", "vmat", "faces", "fmat", "mirror", "glass")}
+    v_off = 0
+    face_offsets = [0]
+    for k, obj in enumerate(scene.objects):
+        mesh = obj.mesh
+        rows = []
+        for mat in (obj.material, obj.back_material):
+            ti = -1
+            if mat.texture is not None:
+                key = id(mat.texture)
+                if key not in tex_index:
+                    tex_index[key] = len(textures)
+                    textures.append(mat.texture)
+                ti = tex_index[key]
+            rows.append(mat.packed(ti))
+        mat_rows.append(rows)
+        eye_from_object = eye_from_world @ obj.transform
+        p_eye = T.transform_points(eye_from_object, mesh.positions)
+        n = mesh.normals @ T.normal_matrix(eye_from_object).T
+        nl = np.linalg.norm(n, axis=1, keepdims=True)
+        n = np.divide(n, nl, out=np.zeros_like(n), where=nl > 0)
+        V, F = mesh.n_vertices, mesh.n_faces
+        parts["p"].append(p_eye)
+        parts["n"].append(n)
+        parts["uv"].append(mesh.uvs if mesh.uvs is not None else np.zeros((V, 2)))
+        parts["col"].append(mesh.colors if mesh.colors is not None else np.zeros((V, 4)))
+        parts["hascol"].append(np.full(V, mesh.colors is not None))
+        parts["vmat"].append(np.full(V, k, np.int32))
+        parts["faces"].append(mesh.faces + v_off)
+        parts["fmat"].append(np.full(F, k, np.int32))
+        parts["mirror"].append(np.full(F, np.linalg.det(eye_from_object[:3, :3]) < 0))
+        transparent = obj.material.transparent or obj.back_material.transparent or (
+            mesh.colors is not None and bool((mesh.colors[:, 3] < 1).any()))
+        parts["glass"].append(np.full(F, transparent))
+        v_off += V
+        face_offsets.append(face_offsets[-1] + F)
+
+    cat = lambda key, shape, dtype: (np.ascontiguousarray(np.concatenate(parts[key]), dtype=dtype)
+                                     if parts[key] else np.zeros(shape, dtype))
+    p_eye = cat("p", (0, 3), np.float64)
+    clip = np.concatenate([p_eye, np.ones((len(p_eye), 1))], axis=1) @ clip_from_eye.T
+    geom = Geometry(p_eye=p_eye, n_eye=cat("n", (0, 3), np.float64), clip=np.ascontiguousarray(clip),
+                    uv=cat("uv", (0, 2), np.float64), vcolor=cat("col", (0, 4), np.float64),
+                    has_vcolor=cat("hascol", (0,), np.bool_), vmat=cat("vmat", (0,), np.int32),
+                    faces=cat("faces", (0, 3), np.int32), fmat=cat("fmat", (0,), np.int32),
+                    mirrored=cat("mirror", (0,), np.bool_), transparent=cat("glass", (0,), np.bool_))
+    materials = (np.array(mat_rows, dtype=np.float64) if mat_rows
+                 else np.zeros((1, 2, MATERIAL_SIZE)))
+    if not mat_rows:
+        materials[:, :, M_TEXTURE] = -1
+    lights = pack_lights(scene.lights, eye_from_world)
+    return geom, materials, textures, lights, len(scene.lights), np.array(face_offsets)
+
+
+def render(scene, camera, width=640, height=480, shading="phong", specular="blinn",
+           perspective_correct=True, backface_culling=False, flat="centroid", samples=1,
+           output="linear", lighting=True, threads=None, method="raster"):
+    """Render ``scene`` as seen by ``camera`` into a :class:`Frame`.
+
+    shading: "flat" (the illumination model once per polygon), "gouraud" (per vertex,
+        colours interpolated) or "phong" (normals interpolated, renormalised, per pixel).
+    specular: "blinn" (N.H)^n or "phong" (R.V)^n.
+    perspective_correct: False interpolates linearly in screen space (the lecture's
+        perspective-distortion artefact).
+    backface_culling: drop faces whose window-space winding is clockwise (N.V < 0).
+    flat: "centroid" (the face normal at the centroid) or "provoking" (OpenGL's
+        glShadeModel(GL_FLAT): the colour computed at the face's last vertex).
+    samples: 1 (exact masks: every pixel is one face or background) or a square number
+        (4, 9, 16): supersampling on a regular k x k grid per pixel, box-filtered (the
+        mean of the samples); depth, normal and ids then come from the nearest sample.
+    output: "linear" (default: the lighting values are written as they are, as OpenGL does
+        without GL_FRAMEBUFFER_SRGB, so pixels match Mesa and the formulas can be read off
+        the image: Lambert at 45 degrees gives round(255 / sqrt 2) = 180) or "srgb" (the
+        values treated as linear light and sRGB-encoded for display).
+    lighting: False draws the material's diffuse colour (or the vertex colours) unlit.
+    threads: number of threads (default: Numba's); the image is the same for any number.
+    """
+    if method == "raytrace":
+        raise NotImplementedError("the ray tracer is not part of this version yet")
+    _check_choice("method", method, ("raster",))
+    _check_choice("shading", shading, SHADING_MODELS)
+    _check_choice("specular", specular, SPECULAR_MODELS)
+    _check_choice("flat", flat, ("centroid", "provoking"))
+    _check_choice("output", output, OUTPUTS)
+    k = int(round(np.sqrt(samples))) if isinstance(samples, (int, np.integer)) and samples > 0 else 0
+    if k * k != samples:
+        raise ValueError(f"samples must be a square number (1, 4, 9, 16, ...), got {samples!r}")
+    check_size(width, height)
+    check_size(width * k, height * k)
+    W, H = width * k, height * k
+
+    geom, materials, textures, lights, n_lights, face_offsets = lower_scene(scene, camera, W, H)
+    params = np.zeros(P_SIZE)
+    params[P_AMBIENT:P_AMBIENT + 3] = scene.ambient
+    params[P_LOCAL_VIEWER] = scene.local_viewer
+    params[P_SPECULAR] = SPECULAR_MODELS[specular]
+    params[P_TWO_SIDED] = scene.two_sided
+    params[P_SHADE] = SHADING_MODELS[shading]
+    params[P_LIGHTING] = bool(lighting)
+    params[P_N_LIGHTS] = n_lights
+    params[P_SEPARATE_SPECULAR] = scene.separate_specular
+    if scene.fog is not None:
+        params[P_FOG_MODE] = FOG_MODES[scene.fog.mode]
+        params[P_FOG_START] = scene.fog.start
+        params[P_FOG_END] = scene.fog.end
+        params[P_FOG_DENSITY] = scene.fog.density
+        params[P_FOG_COLOR:P_FOG_COLOR + 3] = scene.fog.color
+    buf = draw(geom, materials, textures, lights, n_lights, params, W, H,
+               background=scene.background, cull_back=backface_culling,
+               perspective_correct=perspective_correct, flat_provoking=(flat == "provoking"),
+               n_threads=threads)
+
+    # framebuffers are bottom row first (GL window y): flip to top row first
+    color = buf.color[::-1]
+    ids = buf.ids[::-1]
+    z_eye = buf.z_eye[::-1]
+    normal = buf.normal[::-1]
+    if k > 1:
+        color = color.reshape(height, k, width, k, 4).mean(axis=(1, 3), dtype=np.float64)
+        # aux buffers: the nearest of the k*k samples
+        zz = z_eye.reshape(height, k, width, k).transpose(0, 2, 1, 3).reshape(height, width, k * k)
+        pick = np.argmax(zz, axis=2)          # z_eye is negative: nearest = largest
+        take = lambda a: np.take_along_axis(
+            a.reshape(height, k, width, k, -1).transpose(0, 2, 1, 3, 4).reshape(height, width, k * k, -1),
+            pick[:, :, None, None], axis=2)[:, :, 0]
+        ids = take(ids[..., None])[..., 0]
+        z_eye = take(z_eye[..., None])[..., 0]
+        normal = take(normal)
+    covered = ids >= 0
+    obj = np.where(covered, np.searchsorted(face_offsets, ids, side="right") - 1, -1).astype(np.int32)
+    face_id = np.where(covered, ids - face_offsets[np.maximum(obj, 0)], -1).astype(np.int32)
+    world_from_eye_rot = camera.eye_from_world[:3, :3].T
+    n_world = (normal.reshape(-1, 3) @ world_from_eye_rot.T).reshape(normal.shape)
+    depth = np.where(covered, -z_eye, np.inf).astype(np.float32)
+    context = None
+    if k == 1:
+        context = dict(ids=buf.ids, geom=geom, binv=_face_binv(geom), materials=materials,
+                       lights=lights, n_lights=n_lights, ambient=scene.ambient,
+                       local_viewer=scene.local_viewer, specular=specular, shading=shading)
+    return Frame(np.ascontiguousarray(color, dtype=np.float32), depth,
+                 np.ascontiguousarray(n_world, dtype=np.float32), face_id, obj, output, context)
+
+
+def _face_binv(geom):
+    """Lazy M^-1 per face for Frame.explain (computed on demand, not at render time)."""
+    class _Lazy:
+        def __getitem__(self, f):
+            vi = geom.faces[f]
+            M = geom.clip[vi][:, [0, 1, 3]].T
+            return np.linalg.inv(M).reshape(-1)
+    return _Lazy()

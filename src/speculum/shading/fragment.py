@@ -1,0 +1,164 @@
+"""Per-fragment work: interpolation of the varyings, the per-pixel (Phong) shading model,
+texturing, the colour sum and fog.  One function, ``shade_fragment``, serves the
+visibility-buffer resolve pass and the forward (blended) pass.
+
+Perspective-correct interpolation.  A face's clip-space vertices (X_k, Y_k, W_k) form the
+matrix M = [[X0 X1 X2], [Y0 Y1 Y2], [W0 W1 W2]].  A point of the face with barycentric
+coordinates b (in object space, sum 1) lands at (X, Y, W) = M b, so at the pixel whose NDC
+centre is (x, y):  b ~ M^-1 (x, y, 1), normalised to sum 1 (homogeneous rasterization,
+Olano & Greer 1997).  This holds for clipped faces and vertices behind the eye alike; the
+pipeline stores M^-1 per face.  With ``perspective_correct=False`` the pipeline stores the
+inverse of the *screen-space* matrix [[x0 x1 x2], [y0 y1 y2], [1 1 1]] instead: plain
+screen-linear (Gouraud's original) interpolation, which shows the lecture's perspective
+distortion.  Texture derivatives come from evaluating b one pixel to the right and up.
+"""
+import math
+
+import numpy as np
+
+from ..core.jit import kernel
+from ..lighting.equation import illuminate
+from ..lighting.material import M_ALPHA, M_AMBIENT, M_DIFFUSE, M_TEXTURE
+from ..texture.env import apply_env
+from ..texture.sampler import sample_texture
+from .fog import fog_factor
+
+# shading models
+SHADE_FLAT = 0
+SHADE_GOURAUD = 1
+SHADE_PHONG = 2
+SHADING_MODELS = {"flat": SHADE_FLAT, "gouraud": SHADE_GOURAUD, "phong": SHADE_PHONG}
+
+# face flags
+FACE_FRONT = 1          # front-facing (counter-clockwise in window space)
+FACE_VERTEX_COLOR = 2   # the mesh's vertex colours replace material ambient and diffuse
+
+# params: (P_SIZE,) float64 render state shared by all fragments
+P_AMBIENT = 0           # 3: scene (global) ambient
+P_LOCAL_VIEWER = 3
+P_SPECULAR = 4          # SPECULAR_PHONG / SPECULAR_BLINN
+P_TWO_SIDED = 5
+P_SHADE = 6             # SHADE_*
+P_LIGHTING = 7          # 0: unlit (colours are the vertex/material colours)
+P_FOG_MODE = 8
+P_FOG_START = 9
+P_FOG_END = 10
+P_FOG_DENSITY = 11
+P_FOG_COLOR = 12        # 3
+P_N_LIGHTS = 15
+P_SEPARATE_SPECULAR = 16
+P_SIZE = 17
+
+
+@kernel
+def barycentric(binv, f, x, y):
+    """b ~ M^-1 (x, y, 1), normalised to sum 1: (b0, b1, b2)."""
+    b0 = binv[f, 0] * x + binv[f, 1] * y + binv[f, 2]
+    b1 = binv[f, 3] * x + binv[f, 4] * y + binv[f, 5]
+    b2 = binv[f, 6] * x + binv[f, 7] * y + binv[f, 8]
+    s = b0 + b1 + b2
+    if s != 0.0:
+        b0 /= s
+        b1 /= s
+        b2 /= s
+    return b0, b1, b2
+
+
+@kernel
+def shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat_scratch, lit, texel, frag,
+                   faces, binv, fflags, fmat, fnormal,
+                   p_eye, n_eye, uv, vcolor, vcol, vsec, fcol, fsec,
+                   materials, lights, params,
+                   texels, levels, tinfo, tparams):
+    """Colour of face f at the pixel whose centre is (xn, yn) in NDC.
+
+    The arguments after the scratch arrays are the *shading inputs*, built once per draw
+    by ``raster.pipeline`` and passed through as one tuple (see ShadeInputs there).
+
+    dxn, dyn: NDC size of one pixel (for texture derivatives).
+    out: (4,) <- RGBA after texture, colour sum and fog, in [0, 1].
+    aux: (4,) <- eye-space shading normal (3), z_eye.
+    mat_scratch (MATERIAL_SIZE,), lit (6,), texel (4,), frag (4,): per-thread scratch.
+    """
+    i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+    b0, b1, b2 = barycentric(binv, f, xn, yn)
+    front = (fflags[f] & FACE_FRONT) != 0
+    side = 0 if (front or params[P_TWO_SIDED] == 0.0) else 1
+    shade = int(params[P_SHADE])
+    m = fmat[f]
+    z_eye = b0 * p_eye[i0, 2] + b1 * p_eye[i1, 2] + b2 * p_eye[i2, 2]
+
+    if shade == SHADE_FLAT:
+        nx, ny, nz = fnormal[f, 0], fnormal[f, 1], fnormal[f, 2]
+    else:
+        nx = b0 * n_eye[i0, 0] + b1 * n_eye[i1, 0] + b2 * n_eye[i2, 0]
+        ny = b0 * n_eye[i0, 1] + b1 * n_eye[i1, 1] + b2 * n_eye[i2, 1]
+        nz = b0 * n_eye[i0, 2] + b1 * n_eye[i1, 2] + b2 * n_eye[i2, 2]
+        nn = math.sqrt(nx * nx + ny * ny + nz * nz)
+        if nn > 0.0:           # renormalise: the interpolated normal is shorter (Phong)
+            nx /= nn
+            ny /= nn
+            nz /= nn
+    aux[0], aux[1], aux[2], aux[3] = nx, ny, nz, z_eye
+
+    if shade == SHADE_PHONG and params[P_LIGHTING] != 0.0:
+        for c in range(mat_scratch.shape[0]):
+            mat_scratch[c] = materials[m, side, c]
+        if (fflags[f] & FACE_VERTEX_COLOR) != 0:
+            for c in range(3):
+                v = b0 * vcolor[i0, c] + b1 * vcolor[i1, c] + b2 * vcolor[i2, c]
+                mat_scratch[M_AMBIENT + c] = v
+                mat_scratch[M_DIFFUSE + c] = v
+            mat_scratch[M_ALPHA] = b0 * vcolor[i0, 3] + b1 * vcolor[i1, 3] + b2 * vcolor[i2, 3]
+        px = b0 * p_eye[i0, 0] + b1 * p_eye[i1, 0] + b2 * p_eye[i2, 0]
+        py = b0 * p_eye[i0, 1] + b1 * p_eye[i1, 1] + b2 * p_eye[i2, 1]
+        sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
+        illuminate(px, py, z_eye, sgn * nx, sgn * ny, sgn * nz, mat_scratch, lights,
+                   int(params[P_N_LIGHTS]), params[P_AMBIENT:P_AMBIENT + 3],
+                   params[P_LOCAL_VIEWER] != 0.0, int(params[P_SPECULAR]), lit)
+        if params[P_SEPARATE_SPECULAR] != 0.0:
+            for c in range(3):
+                frag[c] = min(max(lit[c], 0.0), 1.0)
+                lit[3 + c] = min(max(lit[3 + c], 0.0), 1.0)
+        else:
+            for c in range(3):
+                frag[c] = min(max(lit[c] + lit[3 + c], 0.0), 1.0)
+                lit[3 + c] = 0.0
+        frag[3] = min(max(mat_scratch[M_ALPHA], 0.0), 1.0)
+    elif shade == SHADE_FLAT:
+        for c in range(4):
+            frag[c] = fcol[f, side, c]
+        for c in range(3):
+            lit[3 + c] = fsec[f, side, c]
+    else:
+        for c in range(4):
+            frag[c] = b0 * vcol[i0, side, c] + b1 * vcol[i1, side, c] + b2 * vcol[i2, side, c]
+        for c in range(3):
+            lit[3 + c] = b0 * vsec[i0, side, c] + b1 * vsec[i1, side, c] + b2 * vsec[i2, side, c]
+
+    tex = int(materials[m, side, M_TEXTURE])
+    if tex >= 0:
+        s = b0 * uv[i0, 0] + b1 * uv[i1, 0] + b2 * uv[i2, 0]
+        t = b0 * uv[i0, 1] + b1 * uv[i1, 1] + b2 * uv[i2, 1]
+        c0, c1, c2 = barycentric(binv, f, xn + dxn, yn)
+        sx = c0 * uv[i0, 0] + c1 * uv[i1, 0] + c2 * uv[i2, 0]
+        tx = c0 * uv[i0, 1] + c1 * uv[i1, 1] + c2 * uv[i2, 1]
+        c0, c1, c2 = barycentric(binv, f, xn, yn + dyn)
+        sy = c0 * uv[i0, 0] + c1 * uv[i1, 0] + c2 * uv[i2, 0]
+        ty = c0 * uv[i0, 1] + c1 * uv[i1, 1] + c2 * uv[i2, 1]
+        sample_texture(texels, levels, tinfo, tparams, tex, s, t, sx - s, tx - t, sy - s, ty - t,
+                       texel)
+        apply_env(tinfo[tex, 5], tinfo[tex, 6], frag, texel, tparams[tex, 4:8], out)
+    else:
+        for c in range(4):
+            out[c] = frag[c]
+    # colour sum: the secondary (separate specular) colour is added after texturing
+    for c in range(3):
+        out[c] = min(out[c] + lit[3 + c], 1.0)
+
+    fog_mode = int(params[P_FOG_MODE])
+    if fog_mode != 0:
+        g = fog_factor(fog_mode, abs(z_eye), params[P_FOG_START], params[P_FOG_END],
+                       params[P_FOG_DENSITY])
+        for c in range(3):
+            out[c] = g * out[c] + (1.0 - g) * params[P_FOG_COLOR + c]

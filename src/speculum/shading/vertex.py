@@ -1,0 +1,101 @@
+"""Where the illumination model is evaluated for the flat and Gouraud shading models:
+once per vertex (Gouraud) or once per polygon (flat), before rasterization.
+
+Results are clamped to [0, 1] per vertex, as OpenGL clamps vertex colours, and then
+interpolated (Gouraud) or copied (flat).  Without separate specular the specular term is
+folded into the primary colour here; with it, it travels as the secondary colour and is
+added after texturing.  Index 0 of the side axis holds the front colour, 1 the back
+colour (computed only for two-sided lighting: the back material and -N).
+"""
+import numpy as np
+
+from ..core.jit import kernel, parallel_kernel, prange
+from ..lighting.equation import illuminate
+from ..lighting.material import M_ALPHA, M_AMBIENT, M_DIFFUSE, MATERIAL_SIZE
+from .fragment import P_AMBIENT, P_LIGHTING, P_LOCAL_VIEWER, P_N_LIGHTS, P_SEPARATE_SPECULAR, \
+    P_SPECULAR, P_TWO_SIDED
+
+
+@kernel
+def _light_point(px, py, pz, nx, ny, nz, m, side, has_color, cr, cg, cb, ca,
+                 materials, lights, params, mat, lit, col, sec):
+    """Lit, clamped primary (col, 4) and secondary (sec, 3) colour at one point."""
+    for c in range(MATERIAL_SIZE):
+        mat[c] = materials[m, side, c]
+    if has_color:
+        mat[M_AMBIENT], mat[M_AMBIENT + 1], mat[M_AMBIENT + 2] = cr, cg, cb
+        mat[M_DIFFUSE], mat[M_DIFFUSE + 1], mat[M_DIFFUSE + 2] = cr, cg, cb
+        mat[M_ALPHA] = ca
+    if params[P_LIGHTING] == 0.0:
+        for c in range(3):
+            col[c] = min(max(mat[M_DIFFUSE + c], 0.0), 1.0)
+            sec[c] = 0.0
+        col[3] = min(max(mat[M_ALPHA], 0.0), 1.0)
+        return
+    sgn = 1.0 if side == 0 else -1.0
+    illuminate(px, py, pz, sgn * nx, sgn * ny, sgn * nz, mat, lights, int(params[P_N_LIGHTS]),
+               params[P_AMBIENT:P_AMBIENT + 3], params[P_LOCAL_VIEWER] != 0.0,
+               int(params[P_SPECULAR]), lit)
+    separate = params[P_SEPARATE_SPECULAR] != 0.0
+    for c in range(3):
+        if separate:
+            col[c] = min(max(lit[c], 0.0), 1.0)
+            sec[c] = min(max(lit[3 + c], 0.0), 1.0)
+        else:
+            col[c] = min(max(lit[c] + lit[3 + c], 0.0), 1.0)
+            sec[c] = 0.0
+    col[3] = min(max(mat[M_ALPHA], 0.0), 1.0)
+
+
+@parallel_kernel
+def light_vertices(p_eye, n_eye, vcolor, has_vcolor, vmat, materials, lights, params,
+                   vcol, vsec):
+    """Gouraud: the lighting equation at every vertex.
+
+    p_eye, n_eye: (V, 3) float64 (n unit); vcolor: (V, 4) vertex colours, used where
+    has_vcolor (V,) bool; vmat: (V,) int32 material index; materials: (M, 2, MATERIAL_SIZE).
+    vcol: (V, 2, 4) out, vsec: (V, 2, 3) out.
+    """
+    V = p_eye.shape[0]
+    sides = 2 if params[P_TWO_SIDED] != 0.0 else 1
+    n_chunks = (V + 1023) // 1024
+    for chunk in prange(n_chunks):
+        mat = np.empty(MATERIAL_SIZE)
+        lit = np.empty(6)
+        for v in range(chunk * 1024, min(V, chunk * 1024 + 1024)):
+            for side in range(sides):
+                _light_point(p_eye[v, 0], p_eye[v, 1], p_eye[v, 2],
+                             n_eye[v, 0], n_eye[v, 1], n_eye[v, 2], vmat[v], side, has_vcolor[v],
+                             vcolor[v, 0], vcolor[v, 1], vcolor[v, 2], vcolor[v, 3],
+                             materials, lights, params, mat, lit, vcol[v, side], vsec[v, side])
+
+
+@parallel_kernel
+def light_faces(p_eye, faces, fnormal, vcolor, has_vcolor, fmat, materials, lights, params,
+                fcol, fsec):
+    """Flat: the lighting equation once per face, at its centroid with its face normal.
+
+    fnormal: (F, 3) unit eye-space face normals; fmat: (F,) int32.
+    fcol: (F, 2, 4) out, fsec: (F, 2, 3) out.  Vertex colours are averaged.
+    """
+    F = faces.shape[0]
+    sides = 2 if params[P_TWO_SIDED] != 0.0 else 1
+    n_chunks = (F + 1023) // 1024
+    third = 1.0 / 3.0
+    for chunk in prange(n_chunks):
+        mat = np.empty(MATERIAL_SIZE)
+        lit = np.empty(6)
+        for f in range(chunk * 1024, min(F, chunk * 1024 + 1024)):
+            i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+            px = (p_eye[i0, 0] + p_eye[i1, 0] + p_eye[i2, 0]) * third
+            py = (p_eye[i0, 1] + p_eye[i1, 1] + p_eye[i2, 1]) * third
+            pz = (p_eye[i0, 2] + p_eye[i1, 2] + p_eye[i2, 2]) * third
+            hc = has_vcolor[i0]
+            cr = (vcolor[i0, 0] + vcolor[i1, 0] + vcolor[i2, 0]) * third
+            cg = (vcolor[i0, 1] + vcolor[i1, 1] + vcolor[i2, 1]) * third
+            cb = (vcolor[i0, 2] + vcolor[i1, 2] + vcolor[i2, 2]) * third
+            ca = (vcolor[i0, 3] + vcolor[i1, 3] + vcolor[i2, 3]) * third
+            for side in range(sides):
+                _light_point(px, py, pz, fnormal[f, 0], fnormal[f, 1], fnormal[f, 2], fmat[f],
+                             side, hc, cr, cg, cb, ca, materials, lights, params, mat, lit,
+                             fcol[f, side], fsec[f, side])
