@@ -105,7 +105,7 @@ def _ring(u):
     """Unit radial directions d(u) in the xz plane for the fractions ``u``: (N, 3).
 
     d(0) = -z, d(1/4) = -x, d(1/2) = +z, d(3/4) = +x (counter-clockwise about +y seen
-    from above).  Its u-derivative crossed with +y gives d itself, which is what makes
+    from above).  Its u-derivative crossed with +y is a positive multiple of d, which makes
     the round shapes' (u, v) grids face outward.
     """
     a = _TWO_PI * np.asarray(u, dtype=np.float64)

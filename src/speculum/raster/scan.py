@@ -78,9 +78,24 @@ def bin_triangles(sx, sy, T, rect, tile, ntx, nty):
 
 
 @kernel
+def _edges(sx, sy, t):
+    """Edge coefficients E_k = A_k * x + B_k * y + C_k (k: edge opposite vertex k), with
+    the fill-rule bias folded into C_k: a sample is covered when all three are >= 0."""
+    x0, x1, x2 = sx[t, 0], sx[t, 1], sx[t, 2]
+    y0, y1, y2 = sy[t, 0], sy[t, 1], sy[t, 2]
+    A0, B0 = -(y2 - y1), x2 - x1
+    A1, B1 = -(y0 - y2), x0 - x2
+    A2, B2 = -(y1 - y0), x1 - x0
+    C0 = -(A0 * x1 + B0 * y1) - edge_bias(x1, y1, x2, y2)
+    C1 = -(A1 * x2 + B1 * y2) - edge_bias(x2, y2, x0, y0)
+    C2 = -(A2 * x0 + B2 * y0) - edge_bias(x0, y0, x1, y1)
+    return A0, B0, C0, A1, B1, C1, A2, B2, C2
+
+
+@kernel
 def _tri_setup(sx, sy, sz, t):
-    """Edge coefficients E_k = A_k * x + B_k * y + C_k (k: edge opposite vertex k), biases
-    and the depth plane z = zx * x + zy * y + zc in the same fixed-point units."""
+    """Edge coefficients (``_edges``) and the depth plane z = zx * x + zy * y + zc in the
+    same fixed-point units."""
     x0, x1, x2 = sx[t, 0], sx[t, 1], sx[t, 2]
     y0, y1, y2 = sy[t, 0], sy[t, 1], sy[t, 2]
     # edge 0: v1 -> v2, edge 1: v2 -> v0, edge 2: v0 -> v1
@@ -138,3 +153,53 @@ def raster_visibility(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, n
                     e0 += step0
                     e1 += step1
                     e2 += step2
+
+
+@parallel_kernel
+def _count_coverage(sx, sy, tile_start, tile_tris, bb, tile, ntx, nty, counts):
+    for k in prange(ntx * nty):
+        ty0 = (k // ntx) * tile
+        tx0 = (k % ntx) * tile
+        for q in range(tile_start[k], tile_start[k + 1]):
+            t = tile_tris[q]
+            i0 = max(bb[t, 0], tx0)
+            i1 = min(bb[t, 2], tx0 + tile - 1)
+            j0 = max(bb[t, 1], ty0)
+            j1 = min(bb[t, 3], ty0 + tile - 1)
+            if i0 > i1 or j0 > j1:
+                continue
+            A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(sx, sy, t)
+            for j in range(j0, j1 + 1):
+                py = j * SUBPIXEL + SUBPIXEL // 2
+                for i in range(i0, i1 + 1):
+                    px = i * SUBPIXEL + SUBPIXEL // 2
+                    if (A0 * px + B0 * py + C0) >= 0 and (A1 * px + B1 * py + C1) >= 0 \
+                            and (A2 * px + B2 * py + C2) >= 0:
+                        counts[j, i] += 1
+
+
+def coverage(triangles, width, height):
+    """How many triangles cover each pixel centre (no depth test, no clipping).
+
+    triangles: (T, 3, 2) window coordinates in pixels (GL: y up, row 0 at the bottom);
+    snapped to 1/256 pixel like every rasterized vertex.  Returns (height, width) int32,
+    row 0 = window row 0.  For teaching and for testing the fill rule.
+    """
+    tri = np.asarray(triangles, dtype=np.float64).reshape(-1, 3, 2)
+    if not np.all(np.isfinite(tri)):
+        raise ValueError("triangle coordinates must be finite")
+    sx = np.floor(tri[:, :, 0] * SUBPIXEL + 0.5).astype(np.int64)
+    sy = np.floor(tri[:, :, 1] * SUBPIXEL + 0.5).astype(np.int64)
+    area = (sx[:, 1] - sx[:, 0]) * (sy[:, 2] - sy[:, 0]) - (sy[:, 1] - sy[:, 0]) * (sx[:, 2] - sx[:, 0])
+    cw = area < 0
+    sx[cw, 1], sx[cw, 2] = sx[cw, 2].copy(), sx[cw, 1].copy()
+    sy[cw, 1], sy[cw, 2] = sy[cw, 2].copy(), sy[cw, 1].copy()
+    keep = area != 0
+    sx, sy = np.ascontiguousarray(sx[keep]), np.ascontiguousarray(sy[keep])
+    ntx = (width + TILE - 1) // TILE
+    nty = (height + TILE - 1) // TILE
+    rect = np.array([0, 0, width, height], np.int64)
+    tile_start, tile_tris, bb = bin_triangles(sx, sy, len(sx), rect, TILE, ntx, nty)
+    counts = np.zeros((height, width), np.int32)
+    _count_coverage(sx, sy, tile_start, tile_tris, bb, TILE, ntx, nty, counts)
+    return counts
