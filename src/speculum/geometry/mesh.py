@@ -315,18 +315,22 @@ def _material_from_visual(vis):
             kw[ours] = v[:3]
             if ours == "diffuse" and v.size == 4:
                 kw["alpha"] = float(v[3])
-    extra = getattr(mat, "kwargs", None) or {}
-    ns = getattr(mat, "glossiness", None)
-    if ns is None and "Ns" in extra:
-        ns = float(np.asarray(extra["Ns"]).reshape(-1)[0])
+    # trimesh keeps the MTL's own numbers (lower-cased keys) besides its 8-bit colours:
+    # prefer them, so that Kd 0.1 stays 0.1 and not 26/255
+    extra = {str(k).lower(): v for k, v in (getattr(mat, "kwargs", None) or {}).items()}
+    num = lambda v: np.asarray(v, dtype=np.float64).reshape(-1)
+    for ours, key in (("ambient", "ka"), ("diffuse", "kd"), ("specular", "ks"), ("emission", "ke")):
+        if key in extra:
+            v = num(extra[key])
+            if v.size >= 3:
+                kw[ours] = v[:3]
+    ns = float(num(extra["ns"])[0]) if "ns" in extra else getattr(mat, "glossiness", None)
     if ns is not None:
         kw["shininess"] = float(np.clip(ns, 0.0, 1000.0))
-    for key in ("d", "Tr"):
-        if key in extra:
-            d = float(np.asarray(extra[key], dtype=np.float64).reshape(-1)[0])
-            kw["alpha"] = d if key == "d" else 1.0 - d
-    if "Ke" in extra:
-        kw["emission"] = np.asarray(extra["Ke"], dtype=np.float64).reshape(-1)[:3]
+    if "d" in extra:
+        kw["alpha"] = float(num(extra["d"])[0])
+    elif "tr" in extra:
+        kw["alpha"] = 1.0 - float(num(extra["tr"])[0])
     img = getattr(mat, "image", None)
     if img is not None:
         from ..texture import Texture

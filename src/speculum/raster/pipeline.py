@@ -19,7 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core.jit import parallel_kernel, prange, threads
-from ..shading.fragment import FACE_FRONT, P_SHADE, P_SIZE, P_TWO_SIDED, SHADE_FLAT, SHADE_GOURAUD
+from ..shading.fragment import (FACE_FRONT, P_LIGHTING, P_SHADE, P_SIZE, P_TWO_SIDED, SHADE_FLAT,
+                                SHADE_GOURAUD, SHADE_PHONG)
 from ..shading.vertex import light_faces, light_vertices
 from ..texture import pack_textures
 from .clip import GUARD_BAND_PX, classify, setup_triangles
@@ -177,7 +178,11 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         vsec = np.zeros((1, sides, 3))
         fcol = np.zeros((1, sides, 4))
         fsec = np.zeros((1, sides, 3))
-        if shade == SHADE_GOURAUD or (shade == SHADE_FLAT and flat_provoking):
+        unlit = params[P_LIGHTING] == 0.0
+        # per-vertex colours: Gouraud, GL's provoking-vertex flat shading, and unlit Phong
+        # (which then just interpolates the unlit colours)
+        if shade == SHADE_GOURAUD or (shade == SHADE_FLAT and flat_provoking) or \
+                (shade == SHADE_PHONG and unlit):
             vcol = np.zeros((V, sides, 4))
             vsec = np.zeros((V, sides, 3))
             light_vertices(geom.p_eye, geom.n_eye, geom.vcolor, geom.has_vcolor, geom.vmat,

@@ -1,0 +1,108 @@
+"""The CLI, the Frame's outputs (encoding, alpha, explain, notebook PNG), supersampling."""
+import io
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import speculum as sp
+from speculum.cli import main
+
+
+def test_demo_writes_an_image(tmp_path):
+    out = tmp_path / "demo.png"
+    assert main(["demo", "-o", str(out), "--size", "240x80"]) == 0
+    img = np.asarray(Image.open(out))
+    assert img.shape == (80, 240, 3)
+    assert img.std() > 10                     # a picture, not a flat colour
+
+
+def test_render_a_mesh_file(tmp_path, capsys):
+    obj = tmp_path / "tet.obj"
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n")
+    out = tmp_path / "tet.png"
+    assert main(["render", str(obj), "-o", str(out), "--size", "64x48", "--shading", "flat"]) == 0
+    img = np.asarray(Image.open(out))
+    assert img.shape == (48, 64, 3) and img.max() > 0
+    assert main(["render", str(tmp_path / "missing.obj"), "-o", str(out)]) == 2
+    assert "missing.obj" in capsys.readouterr().err
+    assert main(["render", str(obj), "-o", str(out), "--samples", "3"]) == 2
+
+
+def test_help_explains_the_models():
+    r = subprocess.run([sys.executable, "-m", "speculum", "--help"], capture_output=True, text=True)
+    assert r.returncode == 0
+    for word in ("demo", "render", "gouraud", "blinn", "(N.H)^n"):
+        assert word in r.stdout
+
+
+def _lambert_scene():
+    scene = sp.Scene(ambient=0.0, background=(0, 0, 0, 0))
+    scene.add(sp.shapes.plane(2, 2), sp.Material(ambient=0, diffuse=1.0), transform=sp.rotate(90, (1, 0, 0)))
+    scene.add(sp.DirectionalLight((-1, 0, -1)))     # 45 degrees from the plane's normal +z
+    cam = sp.Camera.ortho(-0.5, 0.5, -0.5, 0.5, 1, 10, eye_from_world=sp.look_at((0, 0, 5), (0, 0, 0), (0, 1, 0)))
+    return scene, cam
+
+
+def test_linear_and_srgb_encoding():
+    scene, cam = _lambert_scene()
+    lin = sp.render(scene, cam, 8, 8)
+    assert (lin.color == 180).all()                               # round(255 / sqrt 2)
+    srgb = sp.render(scene, cam, 8, 8, output="srgb")
+    c = 1 / math.sqrt(2)
+    expect = round(255 * (1.055 * c ** (1 / 2.4) - 0.055))
+    assert (srgb.color == expect).all()
+    assert (lin.alpha == 1).all() and lin.rgba.shape == (8, 8, 4)
+
+
+def test_repr_png_and_save(tmp_path):
+    scene, cam = _lambert_scene()
+    fr = sp.render(scene, cam, 8, 8)
+    png = fr._repr_png_()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    assert np.asarray(Image.open(io.BytesIO(png))).shape == (8, 8, 3)
+    fr.save(tmp_path / "a.png", alpha=True)
+    assert np.asarray(Image.open(tmp_path / "a.png")).shape == (8, 8, 4)
+
+
+def test_explain_prints_every_term():
+    scene = sp.Scene(ambient=0.2)
+    scene.add(sp.shapes.sphere(1, 32, 32), sp.Material(diffuse=(0.8, 0.2, 0.2), specular=1, shininess=30))
+    scene.add(sp.DirectionalLight((0, 0, -1)))
+    cam = sp.Camera.look_at((0, 0, 5), fovy=40)
+    fr = sp.render(scene, cam, 64, 64)
+    t = fr.explain(32, 32)
+    # the centre of the sphere faces the light head-on: N.L = 1, diffuse = kd
+    assert t["lights"][0]["N.L"][0] == pytest.approx(1.0, abs=2e-3)
+    np.testing.assert_allclose(t["lights"][0]["diffuse"][0], [0.8, 0.2, 0.2], atol=2e-3)
+    np.testing.assert_allclose(t["scene_ambient"][0], [0.04, 0.04, 0.04])
+    np.testing.assert_allclose(np.clip(t["primary"][0] + t["secondary"][0], 0, 1), fr.linear[32, 32, :3], atol=1e-5)
+    assert "diffuse" in t["text"] and "specular" in t["text"]
+    assert fr.explain(0, 0)["surface"] is None
+
+
+def test_supersampling_box_filters_the_edge():
+    scene = sp.Scene(ambient=1.0, background=(0, 0, 0, 0))
+    # a unit square covering exactly the left half of pixel column 2 (x in [0, 2.5] px)
+    scene.add(sp.Mesh([[0, 0, 0], [2.5, 0, 0], [2.5, 4, 0], [0, 4, 0]], [[0, 1, 2, 3]]),
+              sp.Material(ambient=1, diffuse=0), transform=sp.translate(0, 0, 0))
+    cam = sp.Camera.ortho(0, 4, 0, 4, 1, 10, eye_from_world=sp.look_at((0, 0, 5), (0, 0, 0), (0, 1, 0)))
+    one = sp.render(scene, cam, 4, 4, lighting=False)
+    four = sp.render(scene, cam, 4, 4, samples=4, lighting=False)
+    assert set(np.unique(one.alpha)) == {0.0, 1.0}                # exact masks at samples=1
+    np.testing.assert_allclose(four.alpha[:, 2], 0.5)             # half the 2x2 samples covered
+    np.testing.assert_allclose(four.alpha[:, :2], 1.0)
+    assert (four.face_id[:, 3] == -1).all() and (four.face_id[:, 2] >= 0).all()
+
+
+def test_same_image_for_any_thread_count():
+    scene = sp.Scene()
+    scene.add(sp.shapes.teapot(1, 6), sp.Material(specular=1, shininess=20))
+    scene.add(sp.PointLight((2, 2, 3)))
+    cam = sp.Camera.look_at((0, 1, 4))
+    a = sp.render(scene, cam, 96, 72, threads=1)
+    b = sp.render(scene, cam, 96, 72, threads=2)
+    assert np.array_equal(a.linear, b.linear) and np.array_equal(a.face_id, b.face_id)

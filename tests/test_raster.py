@@ -1,0 +1,541 @@
+"""Scan conversion: the fill rule (pixel centres, left/bottom-inclusive tie-break),
+watertight coverage of shared edges, the depth test, thread independence, culling.
+
+Window coordinates are GL's: y up, pixel (i, j) covers [i, i+1) x [j, j+1) with its
+centre at (i + 0.5, j + 0.5); ``coverage`` returns rows bottom first.  ``Frame`` arrays
+are top row first.
+"""
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+import speculum as sp
+from speculum.raster.scan import coverage
+
+SUB = 256          # the rasterizer's sub-pixel grid (1/256 pixel)
+HYP = dict(deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+
+
+# ---------------------------------------------------------------------- helpers
+def snap(a):
+    """Window coordinates snapped to the 1/256-pixel grid, as the rasterizer does."""
+    return np.floor(np.asarray(a, dtype=np.float64) * SUB + 0.5) / SUB
+
+
+def centres(width, height):
+    """Pixel-centre coordinates (px, py), each (height, width), row 0 = window row 0."""
+    px, py = np.meshgrid(np.arange(width) + 0.5, np.arange(height) + 0.5)
+    return px, py
+
+
+def segment_distance(px, py, a, b):
+    """Distance of the points (px, py) to the segment a-b."""
+    ax, ay = a
+    bx, by = b
+    dx, dy = bx - ax, by - ay
+    L2 = dx * dx + dy * dy
+    if L2 == 0:
+        return np.hypot(px - ax, py - ay)
+    t = np.clip(((px - ax) * dx + (py - ay) * dy) / L2, 0.0, 1.0)
+    return np.hypot(px - (ax + t * dx), py - (ay + t * dy))
+
+
+def polygon_inside(px, py, poly):
+    """Even-odd point-in-polygon test (float64) and the distance to the boundary."""
+    poly = np.asarray(poly, dtype=np.float64)
+    n = len(poly)
+    inside = np.zeros(px.shape, bool)
+    dist = np.full(px.shape, np.inf)
+    for k in range(n):
+        (ax, ay), (bx, by) = poly[k], poly[(k + 1) % n]
+        dist = np.minimum(dist, segment_distance(px, py, (ax, ay), (bx, by)))
+        crosses = (ay > py) != (by > py)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xint = ax + (py - ay) * (bx - ax) / (by - ay)
+        inside ^= crosses & (px < xint)
+    return inside, dist
+
+
+def reference_coverage(tri, width, height):
+    """Independent fill-rule reference for one triangle, exact in integers: a centre p is
+    covered when p + (e, e^2) is strictly inside the triangle for an infinitesimal e > 0
+    (equivalent to: centres on a left or bottom edge are in, on a right or top edge out)."""
+    s = np.floor(np.asarray(tri, dtype=np.float64) * SUB + 0.5).astype(np.int64)
+    x, y = s[:, 0], s[:, 1]
+    area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0])
+    out = np.zeros((height, width), np.int32)
+    if area == 0:
+        return out
+    order = [0, 1, 2] if area > 0 else [0, 2, 1]
+    X, Y = np.meshgrid(np.arange(width, dtype=np.int64) * SUB + SUB // 2,
+                       np.arange(height, dtype=np.int64) * SUB + SUB // 2)
+    ok = np.ones((height, width), bool)
+    for k in range(3):
+        a, b = order[k], order[(k + 1) % 3]
+        dx, dy = x[b] - x[a], y[b] - y[a]
+        E = dx * (Y - y[a]) - dy * (X - x[a])
+        # on the line: the sign of dE/de = -dy * 1 + dx * e  (first non-zero term)
+        on_ok = (-dy > 0) or (dy == 0 and dx > 0)
+        ok &= (E > 0) | ((E == 0) & on_ok)
+    out[ok] = 1
+    return out
+
+
+def unlit_scene(background=(0.0, 0.0, 0.0)):
+    return sp.Scene(background=background)
+
+
+def window(a):
+    """Frame array (top row first) -> window order (bottom row first)."""
+    return np.asarray(a)[::-1]
+
+
+# ---------------------------------------------------------------------- strategies
+def coord(lo, hi):
+    """A coordinate that is often a multiple of 0.5 (pixel centres and corners)."""
+    return st.one_of(st.integers(int(math.ceil(2 * lo)), int(math.floor(2 * hi))).map(lambda k: k / 2),
+                     st.floats(lo, hi, allow_nan=False, allow_infinity=False))
+
+
+@st.composite
+def fans(draw):
+    """(centre, ring, snapped?) : a ring of k points sorted by angle around the centre."""
+    k = draw(st.integers(3, 12))
+    cx, cy = draw(coord(16, 48)), draw(coord(16, 48))
+    phase = draw(st.floats(0, 2 * np.pi))
+    u = np.array(draw(st.lists(st.floats(0, 1), min_size=k, max_size=k)))
+    r = np.array(draw(st.lists(st.floats(0.6, 22), min_size=k, max_size=k)))
+    on_grid = np.array(draw(st.lists(st.booleans(), min_size=k, max_size=k)))
+    ang = phase + (np.arange(k) + u) * 2 * np.pi / k
+    ring = np.stack([cx + r * np.cos(ang), cy + r * np.sin(ang)], -1)
+    ring[on_grid] = np.round(ring[on_grid] * 2) / 2
+    ring = np.clip(ring, 0, 64)
+    return np.array([cx, cy]), ring, draw(st.booleans())
+
+
+def fan_is_valid(c, ring):
+    """Every fan triangle counter-clockwise or degenerate, winding once around c."""
+    s = np.floor(np.vstack([c, ring]) * SUB + 0.5).astype(np.int64)
+    c, ring = s[0], s[1:]
+    d = ring - c
+    if np.any(np.all(d == 0, axis=1)):
+        return False
+    dn = np.roll(d, -1, axis=0)
+    cross = d[:, 0] * dn[:, 1] - d[:, 1] * dn[:, 0]
+    dot = d[:, 0] * dn[:, 0] + d[:, 1] * dn[:, 1]
+    if np.any(cross < 0):
+        return False
+    total = np.arctan2(cross.astype(float), dot.astype(float)).sum()
+    return abs(total - 2 * np.pi) < 1e-6
+
+
+@st.composite
+def quad_grids(draw):
+    """A jittered lattice of nx x ny convex cells covering [x0, x1] x [y0, y1]."""
+    nx, ny = draw(st.integers(1, 6)), draw(st.integers(1, 6))
+    x0, y0 = draw(coord(-6, 24)), draw(coord(-6, 24))
+    x1 = x0 + draw(st.one_of(st.integers(8 * nx, 90).map(lambda k: k / 2), st.floats(4 * nx, 46)))
+    y1 = y0 + draw(st.one_of(st.integers(8 * ny, 90).map(lambda k: k / 2), st.floats(4 * ny, 46)))
+    cw, ch = (x1 - x0) / nx, (y1 - y0) / ny
+    X = x0 + np.arange(nx + 1)[None, :] * cw + np.zeros((ny + 1, 1))
+    Y = y0 + np.arange(ny + 1)[:, None] * ch + np.zeros((1, nx + 1))
+    jx = np.array(draw(st.lists(st.floats(-0.15, 0.15), min_size=X.size, max_size=X.size))).reshape(X.shape)
+    jy = np.array(draw(st.lists(st.floats(-0.15, 0.15), min_size=X.size, max_size=X.size))).reshape(X.shape)
+    grid = np.array(draw(st.lists(st.booleans(), min_size=X.size, max_size=X.size))).reshape(X.shape)
+    inner_x = np.zeros(X.shape, bool)
+    inner_x[:, 1:-1] = True          # x free except on the left and right sides
+    inner_y = np.zeros(X.shape, bool)
+    inner_y[1:-1, :] = True          # y free except on the bottom and top sides
+    X = np.where(inner_x, X + jx * cw, X)
+    Y = np.where(inner_y, Y + jy * ch, Y)
+    X = np.where(inner_x & grid, np.round(X * 2) / 2, X)
+    Y = np.where(inner_y & grid, np.round(Y * 2) / 2, Y)
+    diag = np.array(draw(st.lists(st.booleans(), min_size=nx * ny, max_size=nx * ny)))
+    tris = []
+    for j in range(ny):
+        for i in range(nx):
+            a = (X[j, i], Y[j, i])
+            b = (X[j, i + 1], Y[j, i + 1])
+            c = (X[j + 1, i + 1], Y[j + 1, i + 1])
+            d = (X[j + 1, i], Y[j + 1, i])
+            if diag[j * nx + i]:
+                tris += [(a, b, c), (a, c, d)]
+            else:
+                tris += [(a, b, d), (b, c, d)]
+    tris = np.array(tris, dtype=np.float64)
+    flip = np.array(draw(st.lists(st.booleans(), min_size=len(tris), max_size=len(tris))))
+    return (x0, y0, x1, y1), tris, flip
+
+
+def signed_areas(tris):
+    s = np.floor(np.asarray(tris) * SUB + 0.5).astype(np.int64)
+    x, y = s[..., 0], s[..., 1]
+    return (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (y[:, 1] - y[:, 0]) * (x[:, 2] - x[:, 0])
+
+
+# ---------------------------------------------------------------------- 1. fans
+@settings(max_examples=80, **HYP)
+@given(fans())
+def test_fan_covers_its_polygon_exactly_once(fan):
+    c, ring, snapped = fan
+    assume(fan_is_valid(c, ring))
+    W = H = 64
+    k = len(ring)
+    tris = np.array([[c, ring[i], ring[(i + 1) % k]] for i in range(k)])
+    cov = coverage(snap(tris) if snapped else tris, W, H)
+    assert cov.shape == (H, W)
+    assert cov.min() >= 0 and cov.max() <= 1, "a pixel centre was hit twice"
+    px, py = centres(W, H)
+    inside, dist = polygon_inside(px, py, snap(ring))
+    away = dist > 1e-6
+    bad = away & (cov != inside)
+    assert not bad.any(), (f"{bad.sum()} pixel centres differ from the polygon "
+                           f"(first at window {np.argwhere(bad)[0][::-1]})")
+
+
+# ---------------------------------------------------------------------- 2. quad grids
+@settings(max_examples=80, **HYP)
+@given(quad_grids())
+def test_quad_grid_covers_rectangle_exactly_once_any_orientation(grid):
+    (x0, y0, x1, y1), tris, flip = grid
+    assume(np.all(signed_areas(tris) > 0))        # jitter kept every cell convex
+    W = H = 64
+    flipped = tris.copy()
+    flipped[flip] = flipped[flip][:, ::-1]
+    px, py = centres(W, H)
+    sx0, sy0, sx1, sy1 = snap([x0, y0, x1, y1])
+    # the union is the rectangle; its left and bottom sides own their centres
+    expect = ((px >= sx0) & (px < sx1) & (py >= sy0) & (py < sy1)).astype(np.int32)
+    cov = coverage(tris, W, H)
+    np.testing.assert_array_equal(cov, expect)
+    np.testing.assert_array_equal(coverage(flipped, W, H), expect)
+
+
+# ---------------------------------------------------------------------- 3. the rule itself
+def cover_set(tri, W=10, H=10):
+    """Covered pixels as a set of (i, j) window indices, for both windings (which must agree)."""
+    tri = np.asarray(tri, dtype=np.float64)
+    a = coverage(tri[None], W, H)
+    b = coverage(tri[None, ::-1], W, H)
+    np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(a, reference_coverage(tri, W, H))
+    return {(int(i), int(j)) for j, i in np.argwhere(a)}
+
+
+def test_left_edge_through_centres_is_included():
+    # vertical edge x = 2.5 on the triangle's left, through the centres of column 2
+    s = cover_set([(2.5, 0.2), (7.3, 3.1), (2.5, 6.0)])
+    assert {(2, j) for j in range(6)} <= s
+    assert not any(i < 2 for i, _ in s)
+
+
+def test_right_edge_through_centres_is_excluded():
+    s = cover_set([(5.5, 0.2), (5.5, 6.0), (0.7, 3.1)])
+    assert not any(i >= 5 for i, _ in s)
+    assert {(4, j) for j in (2, 3)} <= s           # the column just left of it is in
+
+
+def test_bottom_edge_through_centres_is_included():
+    s = cover_set([(0.2, 2.5), (6.0, 2.5), (3.1, 7.3)])
+    assert {(i, 2) for i in range(6)} <= s
+    assert not any(j < 2 for _, j in s)
+
+
+def test_top_edge_through_centres_is_excluded():
+    s = cover_set([(0.2, 5.5), (3.1, 0.7), (6.0, 5.5)])
+    assert not any(j >= 5 for _, j in s)
+    assert {(i, 4) for i in (2, 3)} <= s
+
+
+@pytest.mark.parametrize("tri, covered", [
+    # leftmost vertex on (2.5, 2.5): both edges there are left edges -> in
+    ([(2.5, 2.5), (6.2, 0.3), (6.2, 5.1)], True),
+    # rightmost vertex: its lower edge goes up (a right edge) -> out
+    ([(2.5, 2.5), (0.1, 4.7), (0.1, 0.3)], False),
+    # apex at the top: out
+    ([(2.5, 2.5), (0.3, 0.1), (4.7, 0.1)], False),
+    # apex at the bottom (upward wedge does not contain the direction (1, 0+)) -> out
+    ([(2.5, 2.5), (4.7, 4.9), (0.3, 4.9)], False),
+    # bottom-left corner of a right triangle (bottom edge and left edge meet) -> in
+    ([(2.5, 2.5), (6.1, 2.5), (2.5, 6.1)], True),
+    # bottom-right corner (bottom edge and right edge) -> out
+    ([(2.5, 2.5), (2.5, 6.1), (-1.1, 2.5)], False),
+])
+def test_vertex_on_a_pixel_centre(tri, covered):
+    s = cover_set(tri)
+    assert ((2, 2) in s) == covered
+
+
+def test_vertex_shared_by_a_closed_fan_is_covered_once():
+    c = (2.5, 2.5)
+    ring = [(4.5, 2.5), (2.5, 4.5), (0.5, 2.5), (2.5, 0.5)]
+    tris = np.array([[c, ring[i], ring[(i + 1) % 4]] for i in range(4)])
+    cov = coverage(tris, 6, 6)
+    assert cov.max() == 1
+    assert cov[2, 2] == 1
+    # the diamond |x - 2.5| + |y - 2.5| < 2 plus its lower-left boundary
+    assert cov.sum() == reference_union_count(tris, 6, 6)
+
+
+def reference_union_count(tris, W, H):
+    return int(sum(reference_coverage(t, W, H) for t in tris).sum())
+
+
+def test_unit_square_covers_one_pixel():
+    sq = [[(3, 4), (4, 4), (4, 5)], [(3, 4), (4, 5), (3, 5)]]
+    cov = coverage(sq, 8, 8)
+    assert cov.sum() == 1 and cov[4, 3] == 1
+    cov = coverage([[(3, 4), (4, 4), (3, 5)], [(4, 4), (4, 5), (3, 5)]], 8, 8)   # other diagonal
+    assert cov.sum() == 1 and cov[4, 3] == 1
+
+
+@pytest.mark.parametrize("diagonal", [0, 1])
+def test_square_with_corners_on_pixel_centres(diagonal):
+    # [0.5, 2.5]^2: centres with x, y in {0.5, 1.5, 2.5}; x = 0.5 (left) and y = 0.5
+    # (bottom) are in, x = 2.5 (right) and y = 2.5 (top) are out -> the 2 x 2 pixels
+    # (0..1, 0..1)
+    a, b, c, d = (0.5, 0.5), (2.5, 0.5), (2.5, 2.5), (0.5, 2.5)
+    tris = [[a, b, c], [a, c, d]] if diagonal == 0 else [[a, b, d], [b, c, d]]
+    cov = coverage(tris, 4, 4)
+    expect = np.zeros((4, 4), np.int32)
+    expect[0:2, 0:2] = 1
+    np.testing.assert_array_equal(cov, expect)
+
+
+@settings(max_examples=60, **HYP)
+@given(st.lists(st.tuples(coord(-3, 100), coord(-3, 70)), min_size=3, max_size=3))
+def test_single_triangle_matches_exact_reference_across_tiles(pts):
+    # 100 x 70 spans several 64 x 64 tiles: bounding boxes, binning and tile edges
+    tri = np.array(pts)
+    np.testing.assert_array_equal(coverage(tri[None], 100, 70), reference_coverage(tri, 100, 70))
+
+
+# ---------------------------------------------------------------------- 4. full pipeline
+def screen_triangles(mesh, transform, cam, W, H):
+    """Window-space (pixels, y up) triangles of a mesh for an orthographic camera."""
+    P = cam.projection(W, H, 1.0, 10.0)
+    M = P @ cam.eye_from_world @ transform
+    p = np.c_[mesh.positions, np.ones(mesh.n_vertices)] @ M.T
+    xy = p[:, :2] / p[:, 3:4]
+    win = np.stack([(xy[:, 0] + 1) * W / 2, (xy[:, 1] + 1) * H / 2], -1)
+    return win[mesh.faces]
+
+
+@pytest.mark.parametrize("angle, subdiv", [(0.0, (9, 7)), (17.0, (11, 6)), (45.0, (8, 8))])
+def test_subdivided_plane_has_no_holes_and_ids_match_faces(angle, subdiv):
+    W, H = 80, 64
+    mesh = sp.shapes.plane(2.2, 1.7, subdivisions=subdiv)
+    xf = sp.rotate(angle, (0, 0, 1)) @ sp.rotate(90, (1, 0, 0))      # facing +z, turned
+    scene = unlit_scene()
+    scene.add(mesh, sp.Material(diffuse=(1, 1, 1)), transform=xf)
+    cam = sp.Camera.orthographic(3.0, eye=(0, 0, 5), near=1.0, far=10.0)
+    fr = sp.render(scene, cam, W, H, shading="flat", lighting=False, samples=1)
+    fid = window(fr.face_id)
+    px, py = centres(W, H)
+    # the silhouette, analytically: the rectangle's corners in window space
+    tris = screen_triangles(mesh, xf, cam, W, H)
+    corners = np.array([[-1.1, 0, 0.85], [1.1, 0, 0.85], [1.1, 0, -0.85], [-1.1, 0, -0.85]])
+    P = cam.projection(W, H, 1.0, 10.0) @ cam.eye_from_world @ xf
+    c = np.c_[corners, np.ones(4)] @ P.T
+    cw = np.stack([(c[:, 0] + 1) * W / 2, (c[:, 1] + 1) * H / 2], -1)
+    inside, dist = polygon_inside(px, py, cw)
+    away = dist > 1e-6
+    assert np.all(fid[away & inside] >= 0), "background pixel inside the silhouette"
+    assert np.all(fid[away & ~inside] == -1)
+    assert np.all(window(fr.object_id)[fid >= 0] == 0)
+    # each covered pixel's face contains that pixel centre
+    cov = fid >= 0
+    t = tris[fid[cov]]                                   # (N, 3, 2)
+    q = np.stack([px[cov], py[cov]], -1)
+    a, b, cc = t[:, 0], t[:, 1], t[:, 2]
+    cross = lambda u, v: u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+    area = cross(b - a, cc - a)
+    l0 = cross(cc - b, q - b) / area
+    l1 = cross(a - cc, q - cc) / area
+    l2 = cross(b - a, q - a) / area
+    assert np.all(np.stack([l0, l1, l2]) >= -1e-3), "a pixel got the id of a face that misses it"
+    # and every face's own pixels are exactly those of its sub-triangle coverage
+    for f in np.unique(fid[cov])[:: max(1, len(np.unique(fid[cov])) // 10)]:
+        own = coverage(tris[f][None], W, H).astype(bool)
+        np.testing.assert_array_equal(fid == f, own)
+
+
+def test_transparent_quad_has_uniform_colour_no_double_hits():
+    # pixel-aligned: world unit = pixel, the diagonal y = x runs through pixel centres
+    W = H = 32
+    cam = sp.Camera.ortho(0, W, 0, H, 1.0, 10.0)
+    pos = np.array([[4.5, 4.5, -5], [27.5, 4.5, -5], [27.5, 27.5, -5], [4.5, 27.5, -5]])
+    for faces in ([[0, 1, 2], [0, 2, 3]], [[0, 1, 3], [1, 2, 3]]):
+        scene = unlit_scene(background=(0, 0, 0, 0))
+        scene.add(sp.Mesh(pos, faces), sp.Material(diffuse=(1, 1, 1), alpha=0.5))
+        fr = sp.render(scene, cam, W, H, shading="gouraud", lighting=False, samples=1)
+        lin = window(fr.linear)
+        cov = lin[:, :, 3] > 0
+        # centres 4.5..26.5 in x and y (left/bottom in, right/top out): 23 x 23
+        assert cov.sum() == 23 * 23
+        assert cov[4:27, 4:27].all()
+        np.testing.assert_array_equal(lin[cov], np.full((cov.sum(), 4), 0.5, np.float32))
+
+
+def test_transparent_tilted_quad_in_perspective_uniform():
+    W, H = 96, 72
+    pos = np.array([[-1.3, -0.9, 0.2], [1.1, -1.2, -0.4], [1.4, 1.0, 0.3], [-0.8, 1.3, -0.2]])
+    scene = unlit_scene(background=(0, 0, 0, 0))
+    scene.add(sp.Mesh(pos, [[0, 1, 2], [0, 2, 3]]), sp.Material(diffuse=(1, 1, 1), alpha=0.5),
+              transform=sp.rotate(35, (1, 0.3, 0)))
+    cam = sp.Camera.look_at(eye=(0.3, 0.2, 4), target=(0, 0, 0), fovy=45)
+    fr = sp.render(scene, cam, W, H, shading="gouraud", lighting=False, samples=1)
+    lin = fr.linear
+    cov = lin[:, :, 3] > 0
+    assert cov.sum() > 500
+    vals = np.unique(lin[cov].reshape(-1, 4), axis=0)
+    np.testing.assert_array_equal(vals, np.full((1, 4), 0.5, np.float32))
+
+
+# ---------------------------------------------------------------------- 5. depth test
+def plane_at(z, size, center=(0.0, 0.0), sub=3):
+    """A plane facing +z at eye-space depth z (for an identity-view camera)."""
+    return sp.shapes.plane(size[0], size[1], subdivisions=sub), \
+        sp.translate(center[0], center[1], z) @ sp.rotate(90, (1, 0, 0))
+
+
+@pytest.mark.parametrize("near_first", [True, False])
+def test_nearer_plane_wins_regardless_of_order(near_first):
+    W, H = 64, 48
+    cam = sp.Camera.ortho(-2, 2, -1.5, 1.5, 0.5, 20.0)
+    near_mesh, near_xf = plane_at(-3.0, (2.0, 1.6), (-0.4, 0.1))
+    far_mesh, far_xf = plane_at(-6.0, (2.4, 2.0), (0.5, -0.2))
+    scene = unlit_scene()
+    order = [("near", near_mesh, near_xf), ("far", far_mesh, far_xf)]
+    if not near_first:
+        order = order[::-1]
+    idx = {}
+    for k, (name, m, xf) in enumerate(order):
+        scene.add(m, sp.Material(diffuse=(1, 0, 0) if name == "near" else (0, 0, 1)), transform=xf)
+        idx[name] = k
+    fr = sp.render(scene, cam, W, H, shading="flat", lighting=False)
+    # pixel centres in eye coordinates (x right, y up; top row first)
+    x = -2 + 4 * (np.arange(W) + 0.5) / W
+    y = 1.5 - 3 * (np.arange(H) + 0.5) / H
+    X, Y = np.meshgrid(x, y)
+    in_near = (np.abs(X + 0.4) < 1.0) & (np.abs(Y - 0.1) < 0.8)
+    in_far = (np.abs(X - 0.5) < 1.2) & (np.abs(Y + 0.2) < 1.0)
+    assert (in_near & in_far).sum() > 100
+    np.testing.assert_array_equal(fr.object_id[in_near], idx["near"])
+    np.testing.assert_array_equal(fr.object_id[in_far & ~in_near], idx["far"])
+    np.testing.assert_array_equal(fr.object_id[~in_near & ~in_far], -1)
+    np.testing.assert_array_equal(fr.depth[in_near], np.float32(3.0))
+    np.testing.assert_array_equal(fr.depth[in_far & ~in_near], np.float32(6.0))
+    assert np.all(np.isposinf(fr.depth[~in_near & ~in_far]))
+    np.testing.assert_array_equal(fr.linear[in_near][:, :3], np.tile([1, 0, 0], (in_near.sum(), 1)))
+
+
+def test_perspective_depth_equals_ray_plane_intersection():
+    W, H = 96, 64
+    fovy = 50.0
+    cam = sp.Camera.look_at(eye=(0.4, 1.1, 3.5), target=(0, 0, 0), up=(0, 1, 0), fovy=fovy)
+    xf = sp.rotate(-55, (1, 0.2, 0)) @ sp.rotate(90, (1, 0, 0))   # tilted, facing the eye
+    scene = unlit_scene()
+    scene.add(sp.shapes.plane(3.0, 3.0, subdivisions=5), sp.Material(), transform=xf)
+    fr = sp.render(scene, cam, W, H, shading="flat", lighting=False)
+    # the plane in eye space: n . p = d
+    M = cam.eye_from_world @ xf
+    n = np.linalg.inv(M[:3, :3]).T @ np.array([0, 1, 0.0])
+    n /= np.linalg.norm(n)
+    d = n @ M[:3, 3]
+    tan = math.tan(math.radians(fovy) / 2)
+    xn = 2 * (np.arange(W) + 0.5) / W - 1
+    yn = 1 - 2 * (np.arange(H) + 0.5) / H
+    XN, YN = np.meshgrid(xn, yn)
+    ray = np.stack([XN * tan * W / H, YN * tan, -np.ones_like(XN)], -1)
+    t = d / (ray @ n)                 # p = t * ray, depth = -p_z = t
+    cov = fr.face_id >= 0
+    assert cov.sum() > 0.3 * W * H
+    np.testing.assert_allclose(fr.depth[cov], t[cov], rtol=1e-4)
+
+
+# ---------------------------------------------------------------------- 6. threads
+def test_thread_count_does_not_change_the_image():
+    import numba
+    if numba.config.NUMBA_NUM_THREADS < 2:
+        pytest.skip("needs 2 Numba threads")
+    scene = sp.Scene()
+    scene.add(sp.shapes.sphere(0.8, 16, 24), sp.Material(diffuse=(0.8, 0.3, 0.2), specular=0.6,
+                                                        shininess=30), transform=sp.translate(0, 0.3, 0))
+    scene.add(sp.shapes.plane(4, 4, 6), sp.Material(diffuse=(0.5, 0.6, 0.7)),
+              transform=sp.translate(0, -0.6, 0))
+    scene.add(sp.shapes.cube(0.6), sp.Material(diffuse=(0.2, 0.9, 0.3), alpha=0.5),
+              transform=sp.translate(0.9, 0.0, 0.6))
+    scene.add(sp.PointLight(position=(2, 3, 4)))
+    cam = sp.Camera.look_at(eye=(0.5, 1.5, 4), target=(0, 0, 0), fovy=45)
+    frames = [sp.render(scene, cam, 130, 97, shading="phong", threads=n) for n in (1, 2)]
+    a, b = frames
+    for name in ("linear", "depth", "normal", "face_id", "object_id"):
+        x, y = getattr(a, name), getattr(b, name)
+        assert x.dtype == y.dtype
+        assert x.tobytes() == y.tobytes(), f"{name} differs between 1 and 2 threads"
+
+
+# ---------------------------------------------------------------------- 7. culling
+def assert_frames_equal(a, b):
+    for name in ("linear", "depth", "normal", "face_id", "object_id"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
+
+
+def test_culling_a_closed_sphere_changes_nothing():
+    scene = sp.Scene()
+    scene.add(sp.shapes.sphere(1.0, 12, 16), sp.Material(diffuse=(0.7, 0.7, 0.2)))
+    scene.add(sp.DirectionalLight(direction=(-1, -1, -1)))
+    cam = sp.Camera.look_at(eye=(0.5, 0.8, 4), fovy=40)
+    a = sp.render(scene, cam, 64, 64, shading="phong", backface_culling=False)
+    b = sp.render(scene, cam, 64, 64, shading="phong", backface_culling=True)
+    assert (a.face_id >= 0).sum() > 500
+    assert_frames_equal(a, b)
+
+
+def test_clockwise_triangle_is_culled():
+    pos = np.array([[-1.0, -1.0, -5], [1.0, -1.0, -5], [0.0, 1.0, -5]])
+    cam = sp.Camera.ortho(-2, 2, -2, 2, 1.0, 10.0)
+    for faces, visible_culled in (([[0, 1, 2]], True), ([[0, 2, 1]], False)):
+        scene = unlit_scene()
+        scene.add(sp.Mesh(pos, faces), sp.Material(diffuse=(1, 1, 1)))
+        on = sp.render(scene, cam, 32, 32, shading="flat", lighting=False, backface_culling=True)
+        off = sp.render(scene, cam, 32, 32, shading="flat", lighting=False, backface_culling=False)
+        assert (off.face_id == 0).sum() > 100
+        if visible_culled:
+            assert_frames_equal(on, off)
+        else:
+            assert np.all(on.face_id == -1)
+            assert np.all(np.isposinf(on.depth))
+
+
+def test_mirrored_mesh_still_shows_its_outside_with_culling():
+    mesh = sp.shapes.cone(0.7, 1.4, slices=20)
+    base = sp.translate(0.4, 0.1, 0) @ sp.rotate(35, (1, 0, 1))
+    scene = sp.Scene()
+    scene.add(mesh, sp.Material(diffuse=(0.6, 0.6, 0.9)), transform=sp.scale(-1, 1, 1) @ base)
+    scene.add(sp.DirectionalLight(direction=(-0.3, -0.5, -1)))
+    cam = sp.Camera.look_at(eye=(0.2, 0.6, 4), fovy=40)
+    on = sp.render(scene, cam, 64, 64, shading="phong", backface_culling=True)
+    off = sp.render(scene, cam, 64, 64, shading="phong", backface_culling=False)
+    cov = on.face_id >= 0
+    assert cov.sum() > 300
+    assert_frames_equal(on, off)
+    # the visible surface faces the eye: world normals point towards the camera
+    fid = on.face_id[cov]
+    fwd = np.array([0.2, 0.6, 4.0]) - 0           # roughly the view direction reversed
+    assert np.mean(on.normal[cov] @ (fwd / np.linalg.norm(fwd)) > 0) > 0.95
+    # and the same surface as the explicitly mirrored mesh (x -> -x, winding reversed)
+    mirrored = sp.Mesh(mesh.positions * [-1, 1, 1], mesh.faces[:, ::-1], mesh.normals * [-1, 1, 1])
+    s2 = sp.Scene()
+    s2.add(mirrored, sp.Material(diffuse=(0.6, 0.6, 0.9)),
+           transform=sp.scale(-1, 1, 1) @ base @ sp.scale(-1, 1, 1))
+    s2.add(sp.DirectionalLight(direction=(-0.3, -0.5, -1)))
+    ref = sp.render(s2, cam, 64, 64, shading="phong", backface_culling=True)
+    assert np.mean((ref.face_id >= 0) == cov) > 0.99
+    both = cov & (ref.face_id >= 0)
+    np.testing.assert_allclose(on.depth[both], ref.depth[both], rtol=1e-5)
+    np.testing.assert_allclose(on.linear[both], ref.linear[both], atol=2e-3)
