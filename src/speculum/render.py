@@ -43,14 +43,40 @@ class Frame:
     do not change depth, normal, face_id or object_id.
     """
 
-    def __init__(self, linear, depth, normal, face_id, object_id, output="linear", context=None):
+    def __init__(self, linear, ids, z_eye, normal_eye, face_offsets, world_from_eye_rot,
+                 output="linear", context=None):
         self.linear = linear
-        self.depth = depth
-        self.normal = normal
-        self.face_id = face_id
-        self.object_id = object_id
         self.output = output
         self._context = context
+        # auxiliary buffers are derived on first use: a render that only wants the colour
+        # does not pay for them
+        self._raw = dict(ids=ids, z_eye=z_eye, normal_eye=normal_eye, face_offsets=face_offsets,
+                         rot=world_from_eye_rot)
+        self._cache = {}
+
+    def _aux(self, name):
+        if name not in self._cache:
+            r = self._raw
+            ids = r["ids"]
+            covered = ids >= 0
+            if name == "depth":
+                v = np.where(covered, -r["z_eye"], np.inf).astype(np.float32)
+            elif name == "normal":
+                n = r["normal_eye"]
+                v = (n.reshape(-1, 3) @ r["rot"].T).reshape(n.shape).astype(np.float32)
+            elif name == "object_id":
+                v = np.where(covered, np.searchsorted(r["face_offsets"], ids, side="right") - 1,
+                             -1).astype(np.int32)
+            else:  # face_id
+                obj = self._aux("object_id")
+                v = np.where(covered, ids - r["face_offsets"][np.maximum(obj, 0)], -1).astype(np.int32)
+            self._cache[name] = v
+        return self._cache[name]
+
+    depth = property(lambda self: self._aux("depth"))
+    normal = property(lambda self: self._aux("normal"))
+    face_id = property(lambda self: self._aux("face_id"))
+    object_id = property(lambda self: self._aux("object_id"))
 
     @property
     def width(self):
@@ -280,19 +306,13 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
         ids = take(ids[..., None])[..., 0]
         z_eye = take(z_eye[..., None])[..., 0]
         normal = take(normal)
-    covered = ids >= 0
-    obj = np.where(covered, np.searchsorted(face_offsets, ids, side="right") - 1, -1).astype(np.int32)
-    face_id = np.where(covered, ids - face_offsets[np.maximum(obj, 0)], -1).astype(np.int32)
-    world_from_eye_rot = camera.eye_from_world[:3, :3].T
-    n_world = (normal.reshape(-1, 3) @ world_from_eye_rot.T).reshape(normal.shape)
-    depth = np.where(covered, -z_eye, np.inf).astype(np.float32)
     context = None
     if k == 1:
         context = dict(ids=buf.ids, geom=geom, binv=_face_binv(geom), materials=materials,
                        lights=lights, n_lights=n_lights, ambient=scene.ambient,
                        local_viewer=scene.local_viewer, specular=specular, shading=shading)
-    return Frame(np.ascontiguousarray(color, dtype=np.float32), depth,
-                 np.ascontiguousarray(n_world, dtype=np.float32), face_id, obj, output, context)
+    return Frame(np.ascontiguousarray(color, dtype=np.float32), ids, z_eye, normal, face_offsets,
+                 camera.eye_from_world[:3, :3].T, output, context)
 
 
 def _face_binv(geom):
