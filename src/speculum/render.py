@@ -11,7 +11,7 @@ import numpy as np
 from .core import transforms as T
 from .core.color import srgb_encode, to_u8
 from .lighting.lights import pack_lights
-from .lighting.material import MATERIAL_SIZE, M_TEXTURE
+from .lighting.material import CM_AMBIENT_AND_DIFFUSE, CM_BOTH, CM_NONE, MATERIAL_SIZE, M_TEXTURE
 from .lighting.models import SPECULAR_MODELS
 from .raster.pipeline import Geometry, check_size, draw
 from .shading.fog import FOG_MODES
@@ -137,7 +137,7 @@ class Frame:
         n = b @ g.n_eye[vi]
         n = n / np.linalg.norm(n) if np.linalg.norm(n) > 0 else n
         mat = ctx["materials"][g.fmat[f_global], 0].copy()
-        if g.has_vcolor[vi[0]]:
+        if g.vcm[vi[0]]:
             c = b @ g.vcolor[vi]
             mat[3:6] = c[:3]
             mat[6:9] = c[:3]
@@ -204,7 +204,8 @@ def lower_scene(scene, camera, width, height):
         parts["n"].append(n)
         parts["uv"].append(mesh.uvs if mesh.uvs is not None else np.zeros((V, 2)))
         parts["col"].append(mesh.colors if mesh.colors is not None else np.zeros((V, 4)))
-        parts["hascol"].append(np.full(V, mesh.colors is not None))
+        parts["hascol"].append(np.full(V, CM_AMBIENT_AND_DIFFUSE | CM_BOTH if mesh.colors is not None
+                                       else CM_NONE, np.int8))
         parts["vmat"].append(np.full(V, k, np.int32))
         parts["faces"].append(mesh.faces + v_off)
         parts["fmat"].append(np.full(F, k, np.int32))
@@ -221,7 +222,7 @@ def lower_scene(scene, camera, width, height):
     clip = np.concatenate([p_eye, np.ones((len(p_eye), 1))], axis=1) @ clip_from_eye.T
     geom = Geometry(p_eye=p_eye, n_eye=cat("n", (0, 3), np.float64), clip=np.ascontiguousarray(clip),
                     uv=cat("uv", (0, 2), np.float64), vcolor=cat("col", (0, 4), np.float64),
-                    has_vcolor=cat("hascol", (0,), np.bool_), vmat=cat("vmat", (0,), np.int32),
+                    vcm=cat("hascol", (0,), np.int8), vmat=cat("vmat", (0,), np.int32),
                     faces=cat("faces", (0, 3), np.int32), fmat=cat("fmat", (0,), np.int32),
                     mirrored=cat("mirror", (0,), np.bool_), transparent=cat("glass", (0,), np.bool_))
     materials = (np.array(mat_rows, dtype=np.float64) if mat_rows

@@ -7,6 +7,7 @@ the lighting equation clamps its result, as GL does).
 import numpy as np
 
 from ..core.color import rgb
+from ..core.jit import kernel
 
 # Packed layout of one material row (float64), shared by every kernel.
 M_EMISSION = 0      # 3
@@ -17,6 +18,18 @@ M_SPECULAR = 10     # 3
 M_SHININESS = 13    # 1
 M_TEXTURE = 14      # 1: texture index in the render's texture table, -1 for none
 MATERIAL_SIZE = 15
+
+# Colour material (glColorMaterial): a per-vertex code saying which material colours the
+# vertex colour replaces, and on which sides.  Bits 0-2: the mode; bit 3: front; bit 4: back.
+CM_NONE = 0
+CM_AMBIENT = 1
+CM_DIFFUSE = 2
+CM_AMBIENT_AND_DIFFUSE = 3
+CM_SPECULAR = 4
+CM_EMISSION = 5
+CM_FRONT = 8
+CM_BACK = 16
+CM_BOTH = CM_FRONT | CM_BACK
 
 
 class Material:
@@ -85,3 +98,22 @@ class Material:
                 f"specular={f(self.specular)}, emission={f(self.emission)}, "
                 f"shininess={self.shininess:g}, alpha={self.alpha:g}"
                 + (", texture=..." if self.texture is not None else "") + ")")
+
+
+@kernel
+def apply_color_material(mat, cm, side, r, g, b, a):
+    """Replace the material colours that colour-material code ``cm`` tracks by (r, g, b, a),
+    in the (MATERIAL_SIZE,) row ``mat`` of side 0 (front) or 1 (back).  The diffuse colour
+    carries the alpha (GL: a lit vertex's alpha is the diffuse alpha)."""
+    if cm == 0 or (side == 0 and (cm & CM_FRONT) == 0) or (side == 1 and (cm & CM_BACK) == 0):
+        return
+    mode = cm & 7
+    if mode == CM_AMBIENT or mode == CM_AMBIENT_AND_DIFFUSE:
+        mat[M_AMBIENT], mat[M_AMBIENT + 1], mat[M_AMBIENT + 2] = r, g, b
+    if mode == CM_DIFFUSE or mode == CM_AMBIENT_AND_DIFFUSE:
+        mat[M_DIFFUSE], mat[M_DIFFUSE + 1], mat[M_DIFFUSE + 2] = r, g, b
+        mat[M_ALPHA] = a
+    if mode == CM_SPECULAR:
+        mat[M_SPECULAR], mat[M_SPECULAR + 1], mat[M_SPECULAR + 2] = r, g, b
+    if mode == CM_EMISSION:
+        mat[M_EMISSION], mat[M_EMISSION + 1], mat[M_EMISSION + 2] = r, g, b

@@ -48,7 +48,8 @@ class Geometry:
     """Everything the pipeline needs about the triangles of one draw.
 
     p_eye, n_eye: (V, 3) float64 (n unit or zero); clip: (V, 4) float64;
-    uv: (V, 2) float64; vcolor: (V, 4) float64; has_vcolor: (V,) bool; vmat: (V,) int32;
+    uv: (V, 2) float64; vcolor: (V, 4) float64; vcm: (V,) int8 colour-material code
+    (``lighting.material.CM_*``: what the vertex colour replaces); vmat: (V,) int32;
     faces: (F, 3) int32; fmat: (F,) int32; mirrored: (F,) bool (the face's transform
     flips handedness, so its window winding is reversed); transparent: (F,) bool.
     """
@@ -57,7 +58,7 @@ class Geometry:
     clip: np.ndarray
     uv: np.ndarray
     vcolor: np.ndarray
-    has_vcolor: np.ndarray
+    vcm: np.ndarray
     vmat: np.ndarray
     faces: np.ndarray
     fmat: np.ndarray
@@ -162,7 +163,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             ndc = np.divide(geom.clip[:, :2], w, out=np.zeros((V, 2)), where=w > 0)
         face_setup(geom.clip, geom.faces, geom.mirrored, ndc, binv, front, ok)
         fflags = np.where(front, FACE_FRONT, 0).astype(np.int32)
-        fflags |= np.where(geom.has_vcolor[geom.faces[:, 0]], 2, 0).astype(np.int32)
+        fflags |= geom.vcm[geom.faces[:, 0]].astype(np.int32) << 8
         keep = ok if not cull_back else ok & front
 
         # face normals in eye space (flat shading, and the aux normal buffer for flat)
@@ -185,7 +186,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
                 (shade == SHADE_PHONG and unlit):
             vcol = np.zeros((V, sides, 4))
             vsec = np.zeros((V, sides, 3))
-            light_vertices(geom.p_eye, geom.n_eye, geom.vcolor, geom.has_vcolor, geom.vmat,
+            light_vertices(geom.p_eye, geom.n_eye, geom.vcolor, geom.vcm, geom.vmat,
                            materials, lights, params, vcol, vsec)
             if params[P_TWO_SIDED] == 0.0:
                 vcol[:, 1] = vcol[:, 0]
@@ -198,7 +199,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             else:
                 fcol = np.zeros((F, sides, 4))
                 fsec = np.zeros((F, sides, 3))
-                light_faces(geom.p_eye, geom.faces, fnormal, geom.vcolor, geom.has_vcolor,
+                light_faces(geom.p_eye, geom.faces, fnormal, geom.vcolor, geom.vcm,
                             geom.fmat, materials, lights, params, fcol, fsec)
         texels, levels, tinfo, tparams = pack_textures(list(textures))
         S = (geom.faces, binv, fflags, geom.fmat, fnormal, geom.p_eye, geom.n_eye, geom.uv,

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..core.jit import kernel
 from ..lighting.equation import illuminate
-from ..lighting.material import M_ALPHA, M_AMBIENT, M_DIFFUSE, M_TEXTURE
+from ..lighting.material import M_ALPHA, M_TEXTURE, apply_color_material
 from ..texture.env import apply_env
 from ..texture.sampler import sample_texture
 from .fog import fog_factor
@@ -31,7 +31,7 @@ SHADING_MODELS = {"flat": SHADE_FLAT, "gouraud": SHADE_GOURAUD, "phong": SHADE_P
 
 # face flags
 FACE_FRONT = 1          # front-facing (counter-clockwise in window space)
-FACE_VERTEX_COLOR = 2   # the mesh's vertex colours replace material ambient and diffuse
+# bits 8..15: the colour-material code (lighting.material.CM_*) of the face's vertices
 
 # params: (P_SIZE,) float64 render state shared by all fragments
 P_AMBIENT = 0           # 3: scene (global) ambient
@@ -104,12 +104,13 @@ def shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat_scratch, lit, texel, frag,
     if shade == SHADE_PHONG and params[P_LIGHTING] != 0.0:
         for c in range(mat_scratch.shape[0]):
             mat_scratch[c] = materials[m, side, c]
-        if (fflags[f] & FACE_VERTEX_COLOR) != 0:
-            for c in range(3):
-                v = b0 * vcolor[i0, c] + b1 * vcolor[i1, c] + b2 * vcolor[i2, c]
-                mat_scratch[M_AMBIENT + c] = v
-                mat_scratch[M_DIFFUSE + c] = v
-            mat_scratch[M_ALPHA] = b0 * vcolor[i0, 3] + b1 * vcolor[i1, 3] + b2 * vcolor[i2, 3]
+        cm = fflags[f] >> 8          # the face's colour-material code
+        if cm != 0:
+            apply_color_material(mat_scratch, cm, side,
+                                 b0 * vcolor[i0, 0] + b1 * vcolor[i1, 0] + b2 * vcolor[i2, 0],
+                                 b0 * vcolor[i0, 1] + b1 * vcolor[i1, 1] + b2 * vcolor[i2, 1],
+                                 b0 * vcolor[i0, 2] + b1 * vcolor[i1, 2] + b2 * vcolor[i2, 2],
+                                 b0 * vcolor[i0, 3] + b1 * vcolor[i1, 3] + b2 * vcolor[i2, 3])
         px = b0 * p_eye[i0, 0] + b1 * p_eye[i1, 0] + b2 * p_eye[i2, 0]
         py = b0 * p_eye[i0, 1] + b1 * p_eye[i1, 1] + b2 * p_eye[i2, 1]
         sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N

@@ -11,27 +11,34 @@ import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
 from ..lighting.equation import illuminate
-from ..lighting.material import M_ALPHA, M_AMBIENT, M_DIFFUSE, MATERIAL_SIZE
+from ..lighting.material import M_ALPHA, M_DIFFUSE, MATERIAL_SIZE, apply_color_material
 from .fragment import P_AMBIENT, P_LIGHTING, P_LOCAL_VIEWER, P_N_LIGHTS, P_SEPARATE_SPECULAR, \
     P_SPECULAR, P_TWO_SIDED
 
 
 @kernel
-def _light_point(px, py, pz, nx, ny, nz, m, side, has_color, cr, cg, cb, ca,
+def _light_point(px, py, pz, nx, ny, nz, m, side, cm, cr, cg, cb, ca,
                  materials, lights, params, mat, lit, col, sec):
-    """Lit, clamped primary (col, 4) and secondary (sec, 3) colour at one point."""
+    """Lit, clamped primary (col, 4) and secondary (sec, 3) colour at one point.
+
+    cm: colour-material code (``material.CM_*``) saying what (cr, cg, cb, ca) replaces.
+    Unlit: the vertex colour if there is one, else the material's diffuse colour.
+    """
+    if params[P_LIGHTING] == 0.0:
+        if cm != 0:
+            col[0], col[1], col[2], col[3] = cr, cg, cb, ca
+        else:
+            for c in range(3):
+                col[c] = materials[m, side, M_DIFFUSE + c]
+            col[3] = materials[m, side, M_ALPHA]
+        for c in range(4):
+            col[c] = min(max(col[c], 0.0), 1.0)
+        for c in range(3):
+            sec[c] = 0.0
+        return
     for c in range(MATERIAL_SIZE):
         mat[c] = materials[m, side, c]
-    if has_color:
-        mat[M_AMBIENT], mat[M_AMBIENT + 1], mat[M_AMBIENT + 2] = cr, cg, cb
-        mat[M_DIFFUSE], mat[M_DIFFUSE + 1], mat[M_DIFFUSE + 2] = cr, cg, cb
-        mat[M_ALPHA] = ca
-    if params[P_LIGHTING] == 0.0:
-        for c in range(3):
-            col[c] = min(max(mat[M_DIFFUSE + c], 0.0), 1.0)
-            sec[c] = 0.0
-        col[3] = min(max(mat[M_ALPHA], 0.0), 1.0)
-        return
+    apply_color_material(mat, cm, side, cr, cg, cb, ca)
     sgn = 1.0 if side == 0 else -1.0
     illuminate(px, py, pz, sgn * nx, sgn * ny, sgn * nz, mat, lights, int(params[P_N_LIGHTS]),
                params[P_AMBIENT:P_AMBIENT + 3], params[P_LOCAL_VIEWER] != 0.0,
@@ -48,12 +55,14 @@ def _light_point(px, py, pz, nx, ny, nz, m, side, has_color, cr, cg, cb, ca,
 
 
 @parallel_kernel
-def light_vertices(p_eye, n_eye, vcolor, has_vcolor, vmat, materials, lights, params,
+def light_vertices(p_eye, n_eye, vcolor, vcm, vmat, materials, lights, params,
                    vcol, vsec):
     """Gouraud: the lighting equation at every vertex.
 
-    p_eye, n_eye: (V, 3) float64 (n unit); vcolor: (V, 4) vertex colours, used where
-    has_vcolor (V,) bool; vmat: (V,) int32 material index; materials: (M, 2, MATERIAL_SIZE).
+    p_eye, n_eye: (V, 3) float64 (n as the caller wants it: unit for the scene API, as GL
+    leaves it without GL_NORMALIZE); vcolor: (V, 4) vertex colours, applied as the
+    colour-material code vcm (V,) int8 says; vmat: (V,) int32 material index;
+    materials: (M, 2, MATERIAL_SIZE).
     vcol: (V, 2, 4) out, vsec: (V, 2, 3) out.
     """
     V = p_eye.shape[0]
@@ -65,13 +74,13 @@ def light_vertices(p_eye, n_eye, vcolor, has_vcolor, vmat, materials, lights, pa
         for v in range(chunk * 1024, min(V, chunk * 1024 + 1024)):
             for side in range(sides):
                 _light_point(p_eye[v, 0], p_eye[v, 1], p_eye[v, 2],
-                             n_eye[v, 0], n_eye[v, 1], n_eye[v, 2], vmat[v], side, has_vcolor[v],
+                             n_eye[v, 0], n_eye[v, 1], n_eye[v, 2], vmat[v], side, vcm[v],
                              vcolor[v, 0], vcolor[v, 1], vcolor[v, 2], vcolor[v, 3],
                              materials, lights, params, mat, lit, vcol[v, side], vsec[v, side])
 
 
 @parallel_kernel
-def light_faces(p_eye, faces, fnormal, vcolor, has_vcolor, fmat, materials, lights, params,
+def light_faces(p_eye, faces, fnormal, vcolor, vcm, fmat, materials, lights, params,
                 fcol, fsec):
     """Flat: the lighting equation once per face, at its centroid with its face normal.
 
@@ -90,7 +99,7 @@ def light_faces(p_eye, faces, fnormal, vcolor, has_vcolor, fmat, materials, ligh
             px = (p_eye[i0, 0] + p_eye[i1, 0] + p_eye[i2, 0]) * third
             py = (p_eye[i0, 1] + p_eye[i1, 1] + p_eye[i2, 1]) * third
             pz = (p_eye[i0, 2] + p_eye[i1, 2] + p_eye[i2, 2]) * third
-            hc = has_vcolor[i0]
+            hc = vcm[i0]
             cr = (vcolor[i0, 0] + vcolor[i1, 0] + vcolor[i2, 0]) * third
             cg = (vcolor[i0, 1] + vcolor[i1, 1] + vcolor[i2, 1]) * third
             cb = (vcolor[i0, 2] + vcolor[i1, 2] + vcolor[i2, 2]) * third
