@@ -363,7 +363,8 @@ def test_subdivided_plane_has_no_holes_and_ids_match_faces(angle, subdiv):
         np.testing.assert_array_equal(fid == f, own)
 
 
-def test_transparent_quad_has_uniform_colour_no_double_hits():
+@pytest.mark.parametrize("shading", ["gouraud", "phong", "flat"])
+def test_transparent_quad_has_uniform_colour_no_double_hits(shading):
     # pixel-aligned: world unit = pixel, the diagonal y = x runs through pixel centres
     W = H = 32
     cam = sp.Camera.ortho(0, W, 0, H, 1.0, 10.0)
@@ -371,7 +372,7 @@ def test_transparent_quad_has_uniform_colour_no_double_hits():
     for faces in ([[0, 1, 2], [0, 2, 3]], [[0, 1, 3], [1, 2, 3]]):
         scene = unlit_scene(background=(0, 0, 0, 0))
         scene.add(sp.Mesh(pos, faces), sp.Material(diffuse=(1, 1, 1), alpha=0.5))
-        fr = sp.render(scene, cam, W, H, shading="gouraud", lighting=False, samples=1)
+        fr = sp.render(scene, cam, W, H, shading=shading, lighting=False, samples=1)
         lin = window(fr.linear)
         cov = lin[:, :, 3] > 0
         # centres 4.5..26.5 in x and y (left/bottom in, right/top out): 23 x 23
@@ -525,9 +526,14 @@ def test_mirrored_mesh_still_shows_its_outside_with_culling():
     assert cov.sum() > 300
     assert_frames_equal(on, off)
     # the visible surface faces the eye: world normals point towards the camera
-    fid = on.face_id[cov]
-    fwd = np.array([0.2, 0.6, 4.0]) - 0           # roughly the view direction reversed
-    assert np.mean(on.normal[cov] @ (fwd / np.linalg.norm(fwd)) > 0) > 0.95
+    # (eye-space point from the depth along the pixel-centre ray; view vector -p)
+    W = H = 64
+    tan = math.tan(math.radians(40) / 2)
+    X, Y = np.meshgrid(2 * (np.arange(W) + 0.5) / W - 1, 1 - 2 * (np.arange(H) + 0.5) / H)
+    p_eye = np.stack([X * tan, Y * tan, -np.ones_like(X)], -1) * on.depth[..., None]
+    n_eye = on.normal @ cam.eye_from_world[:3, :3].T
+    facing = np.einsum("ij,ij->i", n_eye[cov], -p_eye[cov]) > 0
+    assert facing.mean() > 0.97
     # and the same surface as the explicitly mirrored mesh (x -> -x, winding reversed)
     mirrored = sp.Mesh(mesh.positions * [-1, 1, 1], mesh.faces[:, ::-1], mesh.normals * [-1, 1, 1])
     s2 = sp.Scene()

@@ -175,6 +175,19 @@ def setup_triangles(clip, faces, codes, n_partial, vp, depth_range, gx, gy):
             for k in range(n):
                 wx[k], wy[k], wz[k] = _to_window(poly[k, 0], poly[k, 1], poly[k, 2], poly[k, 3],
                                                  vp, depth_range)
+        # after clipping every vertex has w > 0, except a vertex exactly at the clip-space
+        # origin (0, 0, 0, 0), which no plane excludes: such a polygon is degenerate
+        degenerate = False
+        if code == 0:
+            for k in range(3):
+                if clip[faces[f, k], 3] <= 0.0:
+                    degenerate = True
+        else:
+            for k in range(n):
+                if poly[k, 3] <= 0.0:
+                    degenerate = True
+        if degenerate:
+            continue
         for k in range(1, n - 1):    # the clipped polygon is convex: a fan
             t = _emit(wx[0], wy[0], wz[0], wx[k], wy[k], wz[k], wx[k + 1], wy[k + 1], wz[k + 1],
                       f, sx, sy, sz, sface, t)
