@@ -294,6 +294,24 @@ class Texture:
         self.border_color = border_color
         self.env_color = env_color
 
+    @classmethod
+    def from_levels(cls, levels, **kwargs):
+        """A texture whose mipmap chain is given (the GL API: the levels glTexImage2D
+        uploaded), each (h, w, components) float in [0, 1] with row 0 at t = 0.  A
+        single level means no chain was given: mipmaps are then built as usual."""
+        tex = cls(levels[0], origin="lower", **kwargs)
+        if len(levels) > 1:
+            c = tex.components
+            for lv in levels[1:]:
+                a = np.asarray(lv, dtype=np.float32)
+                if a.ndim == 2:
+                    a = a[:, :, None]
+                if a.shape[2] != c:
+                    raise ValueError("every mipmap level must have the components of level 0")
+                tex._levels.append(np.ascontiguousarray(a))
+            tex._full_chain = True
+        return tex
+
     # -- state ------------------------------------------------------------------------
     @property
     def min_filter(self):

@@ -1,0 +1,528 @@
+"""Lowering of GL draws onto the shared pipeline.
+
+A draw is a primitive type and per-vertex arrays (object-space positions, normals, colours,
+secondary colours, texture coordinates).  The vertex stage is GL's: modelview, normals by
+the inverse transpose (GL_NORMALIZE / GL_RESCALE_NORMAL), per-vertex lighting with the
+state's lights, materials and colour material (the same compiled ``light_vertices`` as
+the scene API's Gouraud shading), texture matrix, projection.  Primitive assembly turns
+the ten primitive types into triangles with their provoking vertex (for flat shading),
+lines and points; lines and points become screen-aligned quads (width / size in pixels)
+so that one triangle rasterizer with one fill rule serves everything.  Fragments then go
+through ``raster.fragment_ops`` on the context's framebuffer.
+"""
+import numpy as np
+
+from ..lighting.lights import (L_AMBIENT, L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT,
+                               L_POSITION, L_SPECULAR, L_SPOT_DIR, LIGHT_SIZE)
+from ..lighting.material import (CM_AMBIENT, CM_AMBIENT_AND_DIFFUSE, CM_BACK, CM_DIFFUSE,
+                                 CM_EMISSION, CM_FRONT, CM_SPECULAR, M_ALPHA, M_AMBIENT,
+                                 M_DIFFUSE, M_EMISSION, M_SHININESS, M_SPECULAR, M_TEXTURE,
+                                 MATERIAL_SIZE)
+from ..lighting.models import SPECULAR_BLINN
+from ..raster.clip import GUARD_BAND_PX, classify, setup_triangles
+from ..raster.fragment_ops import (F_ALPHA_REF, F_BLEND_COLOR, F_POLYGON_OFFSET, O_ALPHA_FUNC,
+                                   O_ALPHA_TEST, O_BLEND, O_DEPTH_FUNC, O_DEPTH_MASK,
+                                   O_DEPTH_TEST, O_DST_A, O_DST_RGB, O_MASK_R, O_SRC_A,
+                                   O_SRC_RGB, OPS_SIZE, OPSF_SIZE, raster_gl)
+from ..raster.pipeline import face_setup
+from ..raster.scan import TILE, bin_triangles
+from ..shading.fog import FOG_EXP, FOG_EXP2, FOG_LINEAR
+from ..shading.fragment import (FACE_FRONT, P_AMBIENT, P_FOG_COLOR, P_FOG_DENSITY, P_FOG_END,
+                                P_FOG_MODE, P_FOG_START, P_LIGHTING, P_LOCAL_VIEWER,
+                                P_N_LIGHTS, P_SEPARATE_SPECULAR, P_SHADE, P_SIZE, P_SPECULAR,
+                                P_TWO_SIDED, SHADE_FLAT, SHADE_GOURAUD, SHADE_PHONG)
+from ..shading.vertex import light_vertices
+from ..texture import Texture, pack_textures
+from . import constants as C
+from .state import cos_cutoff
+
+_BLEND_CODES = {C.GL_ZERO: 0, C.GL_ONE: 1, C.GL_SRC_COLOR: 2, C.GL_ONE_MINUS_SRC_COLOR: 3,
+                C.GL_DST_COLOR: 4, C.GL_ONE_MINUS_DST_COLOR: 5, C.GL_SRC_ALPHA: 6,
+                C.GL_ONE_MINUS_SRC_ALPHA: 7, C.GL_DST_ALPHA: 8, C.GL_ONE_MINUS_DST_ALPHA: 9,
+                C.GL_SRC_ALPHA_SATURATE: 10, C.GL_CONSTANT_COLOR: 11,
+                C.GL_ONE_MINUS_CONSTANT_COLOR: 12, C.GL_CONSTANT_ALPHA: 13,
+                C.GL_ONE_MINUS_CONSTANT_ALPHA: 14}
+BLEND_FACTORS = frozenset(_BLEND_CODES)
+_CM_MODES = {C.GL_AMBIENT: CM_AMBIENT, C.GL_DIFFUSE: CM_DIFFUSE,
+             C.GL_AMBIENT_AND_DIFFUSE: CM_AMBIENT_AND_DIFFUSE, C.GL_SPECULAR: CM_SPECULAR,
+             C.GL_EMISSION: CM_EMISSION}
+_CM_FACES = {C.GL_FRONT: CM_FRONT, C.GL_BACK: CM_BACK, C.GL_FRONT_AND_BACK: CM_FRONT | CM_BACK}
+_FOG = {C.GL_LINEAR: FOG_LINEAR, C.GL_EXP: FOG_EXP, C.GL_EXP2: FOG_EXP2}
+_WRAP = {C.GL_REPEAT: "repeat", C.GL_CLAMP_TO_EDGE: "clamp_to_edge", C.GL_CLAMP: "clamp_gl",
+         C.GL_MIRRORED_REPEAT: "mirrored_repeat", C.GL_CLAMP_TO_BORDER: "clamp_gl"}
+_MIN = {C.GL_NEAREST: "nearest", C.GL_LINEAR: "linear",
+        C.GL_NEAREST_MIPMAP_NEAREST: "nearest_mipmap_nearest",
+        C.GL_LINEAR_MIPMAP_NEAREST: "linear_mipmap_nearest",
+        C.GL_NEAREST_MIPMAP_LINEAR: "nearest_mipmap_linear",
+        C.GL_LINEAR_MIPMAP_LINEAR: "linear_mipmap_linear"}
+_ENV = {C.GL_MODULATE: "modulate", C.GL_REPLACE: "replace", C.GL_DECAL: "decal",
+        C.GL_BLEND: "blend", C.GL_ADD: "add"}
+
+TRIANGLE_MODES = (C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS,
+                  C.GL_QUAD_STRIP, C.GL_POLYGON)
+LINE_MODES = (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
+PRIMITIVES = (C.GL_POINTS,) + LINE_MODES + TRIANGLE_MODES
+
+
+# --------------------------------------------------------------------------- assembly
+def assemble_triangles(mode, n):
+    """Triangles (T, 3) and their provoking vertex (T,) for n vertices of a primitive.
+
+    Winding follows the spec (strips alternate so every triangle keeps the strip's
+    orientation).  Provoking vertex: the last vertex of each triangle, quad or strip
+    element; the first vertex for GL_POLYGON (GL 2.1 table 2.12).  Quads split along
+    their v1-v3 diagonal (v0 v1 v3, v1 v2 v3), as Mesa's draw module does.
+    """
+    i = np.arange(n)
+    if mode == C.GL_TRIANGLES:
+        m = n - n % 3
+        tri = i[:m].reshape(-1, 3)
+        return tri, tri[:, 2].copy()
+    if mode == C.GL_TRIANGLE_STRIP:
+        if n < 3:
+            return np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
+        k = np.arange(n - 2)
+        a = np.where(k % 2 == 0, k, k + 1)
+        b = np.where(k % 2 == 0, k + 1, k)
+        return np.stack([a, b, k + 2], axis=1), k + 2
+    if mode == C.GL_TRIANGLE_FAN:
+        if n < 3:
+            return np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
+        k = np.arange(1, n - 1)
+        return np.stack([np.zeros_like(k), k, k + 1], axis=1), k + 1
+    if mode == C.GL_QUADS:
+        q = i[:n - n % 4].reshape(-1, 4)
+        tri = np.concatenate([q[:, [0, 1, 3]], q[:, [1, 2, 3]]])
+        order = np.argsort(np.concatenate([np.arange(len(q)) * 2, np.arange(len(q)) * 2 + 1]), kind="stable")
+        tri = tri[order]
+        return tri, tri[:, 2].copy()
+    if mode == C.GL_QUAD_STRIP:
+        nq = (n - 2) // 2 if n >= 4 else 0
+        k = np.arange(nq) * 2
+        # Mesa's draw module takes quad k as (v2k+2, v2k, v2k+1, v2k+3), so that the last
+        # vertex is the provoking one, and splits it like GL_QUADS
+        a = np.stack([k + 2, k, k + 3], axis=1)
+        b = np.stack([k, k + 1, k + 3], axis=1)
+        tri = np.empty((2 * nq, 3), np.int64)
+        tri[0::2] = a
+        tri[1::2] = b
+        prov = np.repeat(k + 3, 2)
+        return tri, prov
+    # GL_POLYGON: a fan around v0, flat-shaded with v0's colour
+    if n < 3:
+        return np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
+    k = np.arange(1, n - 1)
+    return np.stack([np.zeros_like(k), k, k + 1], axis=1), np.zeros(len(k), np.int64)
+
+
+def assemble_lines(mode, n):
+    """Segments (S, 2); the provoking vertex is the second one of each segment."""
+    i = np.arange(n)
+    if mode == C.GL_LINES:
+        return i[:n - n % 2].reshape(-1, 2)
+    if n < 2:
+        return np.zeros((0, 2), np.int64)
+    seg = np.stack([i[:-1], i[1:]], axis=1)
+    if mode == C.GL_LINE_LOOP:
+        seg = np.concatenate([seg, [[n - 1, 0]]])
+    return seg
+
+
+# --------------------------------------------------------------------------- state packing
+def packed_lights(ctx):
+    rows = []
+    for i, L in enumerate(ctx.lights):
+        if not ctx.enabled[C.GL_LIGHT0 + i]:
+            continue
+        r = np.zeros(LIGHT_SIZE)
+        r[L_POSITION:L_POSITION + 4] = L.position
+        if L.position[3] == 0.0:
+            n = np.linalg.norm(L.position[:3])
+            r[L_POSITION:L_POSITION + 3] = L.position[:3] / n if n > 0 else L.position[:3]
+        r[L_AMBIENT:L_AMBIENT + 3] = L.ambient[:3]
+        r[L_DIFFUSE:L_DIFFUSE + 3] = L.diffuse[:3]
+        r[L_SPECULAR:L_SPECULAR + 3] = L.specular[:3]
+        d = L.spot_direction
+        n = np.linalg.norm(d)
+        r[L_SPOT_DIR:L_SPOT_DIR + 3] = d / n if n > 0 else d
+        r[L_COS_CUTOFF] = cos_cutoff(L.spot_cutoff)
+        r[L_EXPONENT] = L.spot_exponent
+        r[L_ATTEN:L_ATTEN + 3] = L.attenuation
+        rows.append(r)
+    out = np.zeros((max(1, len(rows)), LIGHT_SIZE))
+    if rows:
+        out[:len(rows)] = rows
+    return out, len(rows)
+
+
+def _material_row(m, texture_index):
+    r = np.zeros(MATERIAL_SIZE)
+    r[M_EMISSION:M_EMISSION + 3] = m.emission[:3]
+    r[M_AMBIENT:M_AMBIENT + 3] = m.ambient[:3]
+    r[M_DIFFUSE:M_DIFFUSE + 3] = m.diffuse[:3]
+    r[M_ALPHA] = m.diffuse[3]
+    r[M_SPECULAR:M_SPECULAR + 3] = m.specular[:3]
+    r[M_SHININESS] = m.shininess
+    r[M_TEXTURE] = texture_index
+    return r
+
+
+def bound_texture(ctx):
+    """The Texture for the enabled, complete GL_TEXTURE_2D binding, or None."""
+    if not ctx.enabled[C.GL_TEXTURE_2D]:
+        return None
+    obj = ctx.textures.get(ctx.texture_binding[C.GL_TEXTURE_2D])
+    if obj is None or 0 not in obj.levels:
+        return None
+    key = (obj.version, ctx.tex_env_mode, tuple(ctx.tex_env_color))
+    if obj._cache is not None and obj._cache[0] == key:
+        return obj._cache[1]
+    base = obj.levels[0]
+    mip = obj.min_filter not in (C.GL_NEAREST, C.GL_LINEAR)
+    levels = [base]
+    if mip:
+        # a mipmapped filter needs the complete chain (GL: otherwise the texture is
+        # incomplete and texturing is disabled for it)
+        h, w = base.shape[:2]
+        k = 1
+        while (h, w) != (1, 1):
+            h, w = max(1, h // 2), max(1, w // 2)
+            lv = obj.levels.get(k)
+            if lv is None or lv.shape[:2] != (h, w):
+                obj._cache = (key, None)
+                return None
+            levels.append(lv)
+            k += 1
+    tex = Texture.from_levels(levels, min_filter=_MIN[obj.min_filter],
+                              mag_filter="nearest" if obj.mag_filter == C.GL_NEAREST else "linear",
+                              wrap_s=_WRAP[obj.wrap_s], wrap_t=_WRAP[obj.wrap_t],
+                              env=_ENV.get(ctx.tex_env_mode, "modulate"),
+                              border_color=obj.border_color, env_color=ctx.tex_env_color)
+    obj._cache = (key, tex)
+    return tex
+
+
+def render_params(ctx, n_lights, shade):
+    p = np.zeros(P_SIZE)
+    p[P_AMBIENT:P_AMBIENT + 3] = ctx.light_model_ambient[:3]
+    p[P_LOCAL_VIEWER] = ctx.light_model_local_viewer
+    p[P_SPECULAR] = SPECULAR_BLINN
+    p[P_TWO_SIDED] = ctx.light_model_two_side and ctx.enabled[C.GL_LIGHTING]
+    p[P_SHADE] = shade
+    p[P_LIGHTING] = ctx.enabled[C.GL_LIGHTING]
+    p[P_N_LIGHTS] = n_lights
+    p[P_SEPARATE_SPECULAR] = ctx.light_model_color_control == C.GL_SEPARATE_SPECULAR_COLOR
+    if ctx.enabled[C.GL_FOG]:
+        p[P_FOG_MODE] = _FOG[ctx.fog_mode]
+        p[P_FOG_START] = ctx.fog_start
+        p[P_FOG_END] = ctx.fog_end
+        p[P_FOG_DENSITY] = ctx.fog_density
+        p[P_FOG_COLOR:P_FOG_COLOR + 3] = ctx.fog_color[:3]
+    return p
+
+
+def fragment_ops(ctx):
+    ops = np.zeros(OPS_SIZE, np.int64)
+    opsf = np.zeros(OPSF_SIZE)
+    ops[O_DEPTH_TEST] = ctx.enabled[C.GL_DEPTH_TEST]
+    ops[O_DEPTH_FUNC] = ctx.depth_func - C.GL_NEVER
+    ops[O_DEPTH_MASK] = ctx.depth_mask
+    ops[O_BLEND] = ctx.enabled[C.GL_BLEND]
+    ops[O_SRC_RGB] = _BLEND_CODES[ctx.blend_src_rgb]
+    ops[O_DST_RGB] = _BLEND_CODES[ctx.blend_dst_rgb]
+    ops[O_SRC_A] = _BLEND_CODES[ctx.blend_src_alpha]
+    ops[O_DST_A] = _BLEND_CODES[ctx.blend_dst_alpha]
+    for c in range(4):
+        ops[O_MASK_R + c] = ctx.color_mask[c]
+    ops[O_ALPHA_TEST] = ctx.enabled[C.GL_ALPHA_TEST]
+    ops[O_ALPHA_FUNC] = ctx.alpha_func - C.GL_NEVER
+    opsf[F_ALPHA_REF] = ctx.alpha_ref
+    opsf[F_BLEND_COLOR:F_BLEND_COLOR + 4] = ctx.blend_color
+    return ops, opsf
+
+
+def _raster_rect(ctx):
+    x, y, w, h = ctx.viewport
+    x0, y0, x1, y1 = max(x, 0), max(y, 0), min(x + w, ctx.width), min(y + h, ctx.height)
+    if ctx.enabled[C.GL_SCISSOR_TEST]:
+        sx, sy, sw, sh = ctx.scissor
+        x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw), min(y1, sy + sh)
+    return np.array([x0, y0, max(x0, x1), max(y0, y1)], np.int64)
+
+
+# --------------------------------------------------------------------------- the draw
+def draw(ctx, mode, pos, nrm, col, sec, tex):
+    """pos (N, 4), nrm (N, 3), col (N, 4), sec (N, 4), tex (N, 4) float64 object-space
+    vertex arrays of one primitive of ``mode``."""
+    n = len(pos)
+    if n == 0 or ctx.render_mode != C.GL_RENDER:
+        return
+    rect = _raster_rect(ctx)
+    if rect[2] <= rect[0] or rect[3] <= rect[1]:
+        return
+    MV = ctx.modelview
+    P = ctx.projection
+    p_eye4 = pos @ MV.T
+    w = p_eye4[:, 3:4]
+    p_eye = np.divide(p_eye4[:, :3], w, out=np.zeros((n, 3)), where=w != 0)
+    try:
+        Minv = np.linalg.inv(MV[:3, :3])
+    except np.linalg.LinAlgError:
+        Minv = np.linalg.pinv(MV[:3, :3])
+    n_eye = nrm @ Minv                       # row vectors: n^T M^-1 = (M^-T n)^T
+    if ctx.enabled[C.GL_NORMALIZE]:
+        ln = np.linalg.norm(n_eye, axis=1, keepdims=True)
+        n_eye = np.divide(n_eye, ln, out=np.zeros_like(n_eye), where=ln > 0)
+    elif ctx.enabled[C.GL_RESCALE_NORMAL]:
+        s = np.sqrt(Minv[2, 0] ** 2 + Minv[2, 1] ** 2 + Minv[2, 2] ** 2)
+        if s > 0:
+            n_eye = n_eye / s
+    clip = np.ascontiguousarray(p_eye4 @ P.T)
+
+    lighting = ctx.enabled[C.GL_LIGHTING]
+    lights, n_lights = packed_lights(ctx)
+    texture = bound_texture(ctx)
+    t_index = 0 if texture is not None else -1
+    materials = np.zeros((1, 2, MATERIAL_SIZE))
+    materials[0, 0] = _material_row(ctx.front, t_index)
+    materials[0, 1] = _material_row(ctx.back, t_index)
+    if lighting and ctx.enabled[C.GL_COLOR_MATERIAL]:
+        cm = _CM_MODES[ctx.color_material_mode] | _CM_FACES[ctx.color_material_face]
+    elif lighting:
+        cm = 0
+    else:
+        cm = CM_AMBIENT_AND_DIFFUSE | CM_FRONT | CM_BACK     # unlit: the vertex colour
+    shade = {C.GL_FLAT: SHADE_FLAT, C.GL_SMOOTH: SHADE_GOURAUD}.get(ctx.shade_model, SHADE_PHONG)
+    params = render_params(ctx, n_lights, shade)
+    vcm = np.full(n, cm, np.int8)
+    vmat = np.zeros(n, np.int32)
+    col = np.ascontiguousarray(col)
+    vcol = np.zeros((n, 2, 4))
+    vsec = np.zeros((n, 2, 3))
+    light_vertices(np.ascontiguousarray(p_eye), np.ascontiguousarray(n_eye), col, vcm, vmat,
+                   materials, lights, params, vcol, vsec)
+    if not params[P_TWO_SIDED]:
+        vcol[:, 1] = vcol[:, 0]
+        vsec[:, 1] = vsec[:, 0]
+    if (not lighting or not params[P_SEPARATE_SPECULAR]) and ctx.enabled[C.GL_COLOR_SUM]:
+        vsec[:] = np.clip(sec[:, None, :3], 0.0, 1.0)     # glSecondaryColor
+    tq = tex @ ctx.stacks[C.GL_TEXTURE][-1].T
+    q = tq[:, 3:4]
+    uv = np.ascontiguousarray(np.divide(tq[:, :2], q, out=tq[:, :2].copy(), where=q != 0))
+
+    if mode in TRIANGLE_MODES:
+        faces, prov = assemble_triangles(mode, n)
+        fill_front, fill_back = ctx.polygon_mode
+        if fill_front != C.GL_FILL or fill_back != C.GL_FILL:
+            _polygon_modes(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
+                           lights, params, texture, rect)
+            return
+        _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
+                   lights, params, texture, rect, cull=True, flat_colors=None)
+    elif mode in LINE_MODES:
+        _lines(ctx, assemble_lines(mode, n), clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
+               lights, params, texture, rect)
+    else:
+        _points(ctx, np.arange(n), clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
+                params, texture, rect)
+
+
+def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
+               params, texture, rect, cull=True, flat_colors=None, polygon_offset=None,
+               always_front=False):
+    F = len(faces)
+    if F == 0:
+        return
+    faces = np.ascontiguousarray(faces, dtype=np.int32)
+    binv = np.zeros((F, 9))
+    front = np.empty(F, np.bool_)
+    ok = np.empty(F, np.bool_)
+    mirrored = np.full(F, ctx.front_face == C.GL_CW)
+    face_setup(clip, faces, mirrored, np.zeros((0, 2)), binv, front, ok)
+    keep = ok.copy()
+    if cull and ctx.enabled[C.GL_CULL_FACE]:
+        if ctx.cull_face == C.GL_BACK:
+            keep &= front
+        elif ctx.cull_face == C.GL_FRONT:
+            keep &= ~front
+        else:
+            keep[:] = False
+    if not keep.any():
+        return
+    if always_front:
+        front[:] = True
+    fflags = np.where(front, FACE_FRONT, 0).astype(np.int32)
+    if params[P_SHADE] == SHADE_PHONG and params[P_LIGHTING]:
+        cm_code = 0
+        if ctx.enabled[C.GL_COLOR_MATERIAL]:
+            cm_code = _CM_MODES[ctx.color_material_mode] | _CM_FACES[ctx.color_material_face]
+        fflags |= np.int32(cm_code) << 8
+    p = p_eye
+    fn = np.cross(p[faces[:, 1]] - p[faces[:, 0]], p[faces[:, 2]] - p[faces[:, 0]])
+    nl = np.linalg.norm(fn, axis=1, keepdims=True)
+    fnormal = np.divide(fn, nl, out=np.zeros_like(fn), where=nl > 0)
+    if flat_colors is not None:
+        fcol, fsec = flat_colors
+    else:
+        fcol = np.ascontiguousarray(vcol[prov])
+        fsec = np.ascontiguousarray(vsec[prov])
+    textures = [texture] if texture is not None else []
+    texels, levels, tinfo, tparams = pack_textures(textures)
+    fmat = np.zeros(F, np.int32)
+    S = (faces, binv, fflags, fmat, fnormal, np.ascontiguousarray(p_eye), np.ascontiguousarray(n_eye),
+         uv, col, vcol, vsec, fcol, fsec, materials, lights, params, texels, levels, tinfo, tparams)
+    x, y, w, h = ctx.viewport
+    vp = np.array([float(x), float(y), float(w), float(h)])
+    gx = 1.0 + 2.0 * GUARD_BAND_PX / max(w, 1)
+    gy = 1.0 + 2.0 * GUARD_BAND_PX / max(h, 1)
+    codes = np.empty(F, np.int8)
+    n_partial = classify(clip, faces, keep, gx, gy, codes)
+    sx, sy, sz, sface, T = setup_triangles(clip, faces, codes, n_partial, vp,
+                                           np.array(ctx.depth_range, dtype=np.float64), gx, gy)
+    if T == 0:
+        return
+    ntx = (ctx.width + TILE - 1) // TILE
+    nty = (ctx.height + TILE - 1) // TILE
+    tile_start, tile_tris, bb = bin_triangles(sx, sy, T, rect, TILE, ntx, nty)
+    ops, opsf = fragment_ops(ctx)
+    if polygon_offset is not None:
+        opsf[F_POLYGON_OFFSET] = polygon_offset
+    elif ctx.enabled[C.GL_POLYGON_OFFSET_FILL]:
+        opsf[F_POLYGON_OFFSET] = _polygon_offset(ctx, sx, sy, sz, T)
+    raster_gl(sx, sy, sz, sface[:T].copy(), tile_start, tile_tris, bb, TILE, ntx, nty, vp, ops,
+              opsf, ctx.depth, ctx.color, S)
+
+
+def _polygon_offset(ctx, sx, sy, sz, T):
+    """factor * max depth slope + units * r, with r the smallest resolvable depth step of a
+    24-bit buffer.  One offset per draw (the largest slope of its triangles) keeps the
+    kernels simple; GL computes it per polygon, which matters only for the factor term."""
+    factor, units = ctx.polygon_offset
+    slope = 0.0
+    if factor != 0.0 and T > 0:
+        x = sx[:T].astype(np.float64) / 256.0
+        y = sy[:T].astype(np.float64) / 256.0
+        z = sz[:T]
+        area = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (y[:, 1] - y[:, 0]) * (x[:, 2] - x[:, 0])
+        good = area != 0
+        if good.any():
+            dzdx = ((z[:, 1] - z[:, 0]) * (y[:, 2] - y[:, 0]) - (z[:, 2] - z[:, 0]) * (y[:, 1] - y[:, 0]))[good] / area[good]
+            dzdy = ((z[:, 2] - z[:, 0]) * (x[:, 1] - x[:, 0]) - (z[:, 1] - z[:, 0]) * (x[:, 2] - x[:, 0]))[good] / area[good]
+            slope = float(np.max(np.maximum(np.abs(dzdx), np.abs(dzdy))))
+    return factor * slope + units / float(1 << 24)
+
+
+def _quads_from_offsets(clip_a, clip_b, oxa, oya, oxb, oyb):
+    """Four clip-space corners per element: a - o, a + o, b + o, b - o (o scaled by w)."""
+    wa = clip_a[:, 3:4]
+    wb = clip_b[:, 3:4]
+    offa = np.stack([oxa, oya], axis=1) * wa
+    offb = np.stack([oxb, oyb], axis=1) * wb
+    corners = np.empty((len(clip_a), 4, 4))
+    corners[:, 0] = clip_a
+    corners[:, 0, :2] -= offa
+    corners[:, 1] = clip_a
+    corners[:, 1, :2] += offa
+    corners[:, 2] = clip_b
+    corners[:, 2, :2] += offb
+    corners[:, 3] = clip_b
+    corners[:, 3, :2] -= offb
+    return corners
+
+
+def _draw_quads(ctx, corners, src_index, prov, p_eye, n_eye, uv, col, vcol, vsec, materials,
+                lights, params, texture, rect):
+    """Rasterize screen-aligned quads (E, 4 corners) whose corners copy the attributes of
+    vertices src_index (E, 4), flat-shaded from prov (E,) when the shade model is flat."""
+    E = len(corners)
+    if E == 0:
+        return
+    idx = src_index.reshape(-1)
+    clip = np.ascontiguousarray(corners.reshape(-1, 4))
+    base = np.arange(E) * 4
+    faces = np.concatenate([np.stack([base, base + 1, base + 2], 1), np.stack([base, base + 2, base + 3], 1)])
+    order = np.argsort(np.concatenate([np.arange(E) * 2, np.arange(E) * 2 + 1]), kind="stable")
+    faces = faces[order]
+    prov2 = np.repeat(prov, 2)
+    fcol = np.ascontiguousarray(vcol[prov2])
+    fsec = np.ascontiguousarray(vsec[prov2])
+    # lines and points are never culled and always take the front colour (GL)
+    _triangles(ctx, faces, None, clip, np.ascontiguousarray(p_eye[idx]),
+               np.ascontiguousarray(n_eye[idx]), np.ascontiguousarray(uv[idx]),
+               np.ascontiguousarray(col[idx]), np.ascontiguousarray(vcol[idx]),
+               np.ascontiguousarray(vsec[idx]), materials, lights, params, texture, rect,
+               cull=False, flat_colors=(fcol, fsec), polygon_offset=0.0, always_front=True)
+
+
+def _lines(ctx, seg, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
+           texture, rect):
+    """Width-w lines as quads: an x-major line extends w/2 pixels up and down, a y-major one
+    left and right (GL's non-antialiased wide lines), from endpoint to endpoint."""
+    if len(seg) == 0:
+        return
+    a, b = clip[seg[:, 0]], clip[seg[:, 1]]
+    x, y, w, h = ctx.viewport
+    with np.errstate(divide="ignore", invalid="ignore"):
+        wa, wb = a[:, 3], b[:, 3]
+        dx = (b[:, 0] / wb - a[:, 0] / wa) * w / 2
+        dy = (b[:, 1] / wb - a[:, 1] / wa) * h / 2
+    xmajor = np.abs(np.nan_to_num(dx)) >= np.abs(np.nan_to_num(dy))
+    half = max(ctx.line_width, 1.0) / 2.0
+    ox = np.where(xmajor, 0.0, half * 2.0 / w)
+    oy = np.where(xmajor, half * 2.0 / h, 0.0)
+    corners = _quads_from_offsets(a, b, ox, oy, ox, oy)
+    src = np.stack([seg[:, 0], seg[:, 0], seg[:, 1], seg[:, 1]], axis=1)
+    _draw_quads(ctx, corners, src, seg[:, 1], p_eye, n_eye, uv, col, vcol, vsec, materials,
+                lights, params, texture, rect)
+
+
+def _points(ctx, idx, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
+            texture, rect):
+    """Size-s points as squares of s x s pixels centred on the vertex."""
+    if len(idx) == 0:
+        return
+    c = clip[idx]
+    x, y, w, h = ctx.viewport
+    half = max(ctx.point_size, 1.0) / 2.0
+    ox = np.full(len(idx), half * 2.0 / w)
+    oy = np.full(len(idx), half * 2.0 / h)
+    # corners (-,-), (+,-), (+,+), (-,+): a = b = the vertex with the y offset flipped
+    lo = c.copy()
+    corners = np.empty((len(idx), 4, 4))
+    for k, (sxn, syn) in enumerate(((-1, -1), (1, -1), (1, 1), (-1, 1))):
+        corners[:, k] = lo
+        corners[:, k, 0] += sxn * ox * c[:, 3]
+        corners[:, k, 1] += syn * oy * c[:, 3]
+    src = np.repeat(idx[:, None], 4, axis=1)
+    _draw_quads(ctx, corners, src, idx, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
+                params, texture, rect)
+
+
+def _polygon_modes(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
+                   params, texture, rect):
+    """glPolygonMode GL_LINE / GL_POINT: the polygon's edges or vertices, per facing."""
+    F = len(faces)
+    binv = np.zeros((F, 9))
+    front = np.empty(F, np.bool_)
+    ok = np.empty(F, np.bool_)
+    face_setup(clip, np.ascontiguousarray(faces, dtype=np.int32),
+               np.full(F, ctx.front_face == C.GL_CW), np.zeros((0, 2)), binv, front, ok)
+    keep = np.ones(F, bool)
+    if ctx.enabled[C.GL_CULL_FACE]:
+        keep = front if ctx.cull_face == C.GL_BACK else (~front if ctx.cull_face == C.GL_FRONT else ~keep)
+    mode_of = np.where(front, ctx.polygon_mode[0], ctx.polygon_mode[1])
+    fill = keep & (mode_of == C.GL_FILL)
+    if fill.any():
+        _triangles(ctx, faces[fill], prov[fill], clip, p_eye, n_eye, uv, col, vcol, vsec,
+                   materials, lights, params, texture, rect, cull=False)
+    line = keep & (mode_of == C.GL_LINE)
+    if line.any():
+        f = faces[line]
+        seg = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
+        seg = np.unique(np.sort(seg, axis=1), axis=0)     # shared edges once
+        _lines(ctx, seg, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
+               texture, rect)
+    point = keep & (mode_of == C.GL_POINT)
+    if point.any():
+        _points(ctx, np.unique(faces[point]), clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
+                lights, params, texture, rect)

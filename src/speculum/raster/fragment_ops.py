@@ -1,0 +1,174 @@
+"""OpenGL's per-fragment operations on a persistent RGBA8 framebuffer (the GL path).
+
+Scan conversion as in ``scan`` (same fill rule, same tiles); every covered sample is
+shaded with ``shading.fragment.shade_fragment`` and then goes through, in GL's order:
+scissor (the caller's rectangle), alpha test, depth test, blending, colour mask, and
+the 8-bit write floor(255 c + 0.5).  Tiles are owned by one thread each and walk their
+triangles in submission order, so blending order is GL's and the result does not depend
+on the thread count.
+"""
+import numpy as np
+
+from ..core.jit import kernel, parallel_kernel, prange
+from ..lighting.material import MATERIAL_SIZE
+from ..shading.fragment import shade_fragment
+from .clip import SUBPIXEL
+from .scan import _tri_setup
+
+# ops: (OPS_SIZE,) int64
+O_DEPTH_TEST = 0
+O_DEPTH_FUNC = 1      # 0..7 = GL_NEVER .. GL_ALWAYS (GL value - 0x200)
+O_DEPTH_MASK = 2
+O_BLEND = 3
+O_SRC_RGB = 4         # BLEND_* codes below
+O_DST_RGB = 5
+O_SRC_A = 6
+O_DST_A = 7
+O_MASK_R = 8          # 4 colour-mask flags
+O_ALPHA_TEST = 12
+O_ALPHA_FUNC = 13     # 0..7 like depth
+OPS_SIZE = 14
+# opsf: (OPSF_SIZE,) float64
+F_ALPHA_REF = 0
+F_BLEND_COLOR = 1     # 4
+F_POLYGON_OFFSET = 5  # constant depth offset added to every fragment's window z
+OPSF_SIZE = 6
+
+BLEND_ZERO, BLEND_ONE, BLEND_SRC_COLOR, BLEND_ONE_MINUS_SRC_COLOR, BLEND_DST_COLOR, \
+    BLEND_ONE_MINUS_DST_COLOR, BLEND_SRC_ALPHA, BLEND_ONE_MINUS_SRC_ALPHA, BLEND_DST_ALPHA, \
+    BLEND_ONE_MINUS_DST_ALPHA, BLEND_SRC_ALPHA_SATURATE, BLEND_CONSTANT_COLOR, \
+    BLEND_ONE_MINUS_CONSTANT_COLOR, BLEND_CONSTANT_ALPHA, BLEND_ONE_MINUS_CONSTANT_ALPHA = range(15)
+
+
+@kernel
+def compare(func, a, b):
+    """GL comparison functions NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS."""
+    if func == 0:
+        return False
+    if func == 1:
+        return a < b
+    if func == 2:
+        return a == b
+    if func == 3:
+        return a <= b
+    if func == 4:
+        return a > b
+    if func == 5:
+        return a != b
+    if func == 6:
+        return a >= b
+    return True
+
+
+@kernel
+def _factor(code, c, src, dst, const):
+    """Blend factor for channel c (3 = alpha) of the source/destination RGBA."""
+    if code == BLEND_ZERO:
+        return 0.0
+    if code == BLEND_ONE:
+        return 1.0
+    if code == BLEND_SRC_COLOR:
+        return src[c]
+    if code == BLEND_ONE_MINUS_SRC_COLOR:
+        return 1.0 - src[c]
+    if code == BLEND_DST_COLOR:
+        return dst[c]
+    if code == BLEND_ONE_MINUS_DST_COLOR:
+        return 1.0 - dst[c]
+    if code == BLEND_SRC_ALPHA:
+        return src[3]
+    if code == BLEND_ONE_MINUS_SRC_ALPHA:
+        return 1.0 - src[3]
+    if code == BLEND_DST_ALPHA:
+        return dst[3]
+    if code == BLEND_ONE_MINUS_DST_ALPHA:
+        return 1.0 - dst[3]
+    if code == BLEND_SRC_ALPHA_SATURATE:
+        return 1.0 if c == 3 else min(src[3], 1.0 - dst[3])
+    if code == BLEND_CONSTANT_COLOR:
+        return const[c]
+    if code == BLEND_ONE_MINUS_CONSTANT_COLOR:
+        return 1.0 - const[c]
+    if code == BLEND_CONSTANT_ALPHA:
+        return const[3]
+    return 1.0 - const[3]
+
+
+@kernel
+def write_fragment(j, i, z, src, dst, ops, opsf, depth, color):
+    """Alpha test, depth test, blend, mask and store one shaded fragment (src RGBA)."""
+    if ops[O_ALPHA_TEST] != 0 and not compare(ops[O_ALPHA_FUNC], src[3], opsf[F_ALPHA_REF]):
+        return
+    if ops[O_DEPTH_TEST] != 0:
+        if not compare(ops[O_DEPTH_FUNC], z, depth[j, i]):
+            return
+        if ops[O_DEPTH_MASK] != 0:
+            depth[j, i] = z
+    for c in range(4):
+        dst[c] = color[j, i, c] / 255.0
+    if ops[O_BLEND] != 0:
+        const = opsf[F_BLEND_COLOR:F_BLEND_COLOR + 4]
+        for c in range(4):
+            fs = _factor(ops[O_SRC_RGB] if c < 3 else ops[O_SRC_A], c, src, dst, const)
+            fd = _factor(ops[O_DST_RGB] if c < 3 else ops[O_DST_A], c, src, dst, const)
+            src[c] = src[c] * fs + dst[c] * fd
+    for c in range(4):
+        if ops[O_MASK_R + c] != 0:
+            v = min(max(src[c], 0.0), 1.0)
+            color[j, i, c] = np.uint8(np.floor(v * 255.0 + 0.5))
+
+
+@parallel_kernel
+def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, ops, opsf,
+              depth, color, S):
+    """Scan-convert, shade and apply the per-fragment operations to every fragment.
+
+    vp: (4,) viewport; depth: (H, W) float32; color: (H, W, 4) uint8; rows bottom first.
+    """
+    dxn = 2.0 / vp[2]
+    dyn = 2.0 / vp[3]
+    offset = opsf[F_POLYGON_OFFSET]
+    for k in prange(ntx * nty):
+        out = np.empty(4)
+        aux = np.empty(4)
+        mat = np.empty(MATERIAL_SIZE)
+        lit = np.empty(6)
+        texel = np.empty(4)
+        frag = np.empty(4)
+        dst = np.empty(4)
+        ty0 = (k // ntx) * tile
+        tx0 = (k % ntx) * tile
+        for q in range(tile_start[k], tile_start[k + 1]):
+            t = tile_tris[q]
+            i0 = max(bb[t, 0], tx0)
+            i1 = min(bb[t, 2], tx0 + tile - 1)
+            j0 = max(bb[t, 1], ty0)
+            j1 = min(bb[t, 3], ty0 + tile - 1)
+            if i0 > i1 or j0 > j1:
+                continue
+            A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, sz, t)
+            f = sface[t]
+            px0 = i0 * SUBPIXEL + SUBPIXEL // 2
+            for j in range(j0, j1 + 1):
+                py = j * SUBPIXEL + SUBPIXEL // 2
+                e0 = A0 * px0 + B0 * py + C0
+                e1 = A1 * px0 + B1 * py + C1
+                e2 = A2 * px0 + B2 * py + C2
+                yn = (j + 0.5 - vp[1]) * dyn - 1.0
+                for i in range(i0, i1 + 1):
+                    if (e0 | e1 | e2) >= 0:
+                        zf = zx * (px0 + (i - i0) * SUBPIXEL) + zy * py + zc + offset
+                        z = np.float32(min(max(zf, 0.0), 1.0))
+                        # early depth rejection: the fragment cannot survive, do not shade it
+                        if ops[O_ALPHA_TEST] == 0 and ops[O_DEPTH_TEST] != 0 and \
+                                not compare(ops[O_DEPTH_FUNC], z, depth[j, i]):
+                            e0 += A0 * SUBPIXEL
+                            e1 += A1 * SUBPIXEL
+                            e2 += A2 * SUBPIXEL
+                            continue
+                        xn = (i + 0.5 - vp[0]) * dxn - 1.0
+                        shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, *S)
+                        write_fragment(j, i, z, out, dst, ops, opsf, depth, color)
+                    e0 += A0 * SUBPIXEL
+                    e1 += A1 * SUBPIXEL
+                    e2 += A2 * SUBPIXEL
