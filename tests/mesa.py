@@ -1,6 +1,6 @@
 """Real OpenGL (Mesa's llvmpipe through PyOpenGL + OSMesa) as the reference renderer.
 
-A GL *program* is Python source defining ``draw(gl, glu)`` that makes GL calls only
+A GL *program* is Python source defining ``draw(gl, glu[, glut])`` that makes GL calls only
 through the modules it is given.  It runs in a subprocess (PyOpenGL must be told to use
 OSMesa before it is first imported, and a crash in the driver must not take the test
 run down) on a fresh RGBA8 + 24-bit depth + 8-bit stencil context, with
@@ -40,7 +40,15 @@ _RUNNER = textwrap.dedent("""
     GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
     ns = {"__name__": "glprogram"}
     exec(compile(open(prog).read(), prog, "exec"), ns)
-    ns["draw"](GL, GLU)
+    import inspect
+    class _NoGlut:
+        def __getattr__(self, name):
+            raise RuntimeError("GLUT (%s) is not available in the Mesa reference harness" % name)
+    draw = ns["draw"]
+    if len(inspect.signature(draw).parameters) >= 3:
+        draw(GL, GLU, _NoGlut())
+    else:
+        draw(GL, GLU)
     GL.glFinish()
     err = GL.glGetError()
     if err:
