@@ -389,8 +389,11 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
         opsf[F_POLYGON_OFFSET] = polygon_offset
     elif ctx.enabled[C.GL_POLYGON_OFFSET_FILL]:
         opsf[F_POLYGON_OFFSET] = _polygon_offset(ctx, sx, sy, sz, T)
+    planes = [ctx.clip_planes[i] for i in range(len(ctx.clip_planes))
+              if ctx.enabled[C.GL_CLIP_PLANE0 + i]]
+    planes = np.array(planes, dtype=np.float64).reshape(-1, 4)
     raster_gl(sx, sy, sz, sface[:T].copy(), tile_start, tile_tris, bb, TILE, ntx, nty, vp, ops,
-              opsf, ctx.depth, ctx.color, S)
+              opsf, planes, ctx.depth, ctx.color, S)
 
 
 def _polygon_offset(ctx, sx, sy, sz, T):

@@ -11,7 +11,7 @@ import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
 from ..lighting.material import MATERIAL_SIZE
-from ..shading.fragment import shade_fragment
+from ..shading.fragment import barycentric, shade_fragment
 from .clip import SUBPIXEL
 from .scan import _tri_setup
 
@@ -118,12 +118,29 @@ def write_fragment(j, i, z, src, dst, ops, opsf, depth, color):
             color[j, i, c] = np.uint8(np.floor(v * 255.0 + 0.5))
 
 
+@kernel
+def _inside_planes(planes, f, xn, yn, faces, binv, p_eye):
+    b0, b1, b2 = barycentric(binv, f, xn, yn)
+    i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+    px = b0 * p_eye[i0, 0] + b1 * p_eye[i1, 0] + b2 * p_eye[i2, 0]
+    py = b0 * p_eye[i0, 1] + b1 * p_eye[i1, 1] + b2 * p_eye[i2, 1]
+    pz = b0 * p_eye[i0, 2] + b1 * p_eye[i1, 2] + b2 * p_eye[i2, 2]
+    for k in range(planes.shape[0]):
+        if planes[k, 0] * px + planes[k, 1] * py + planes[k, 2] * pz + planes[k, 3] < 0.0:
+            return False
+    return True
+
+
 @parallel_kernel
 def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, ops, opsf,
-              depth, color, S):
+              planes, depth, color, S):
     """Scan-convert, shade and apply the per-fragment operations to every fragment.
 
-    vp: (4,) viewport; depth: (H, W) float32; color: (H, W, 4) uint8; rows bottom first.
+    vp: (4,) viewport; planes: (K, 4) enabled user clip planes in eye space (K may be 0);
+    depth: (H, W) float32; color: (H, W, 4) uint8; rows bottom first.
+    User clip planes are applied per fragment to the interpolated eye-space position, which
+    keeps exactly the part of the (planar) primitive where plane . p_eye >= 0, as
+    clipping the geometry would.
     """
     dxn = 2.0 / vp[2]
     dyn = 2.0 / vp[3]
@@ -167,6 +184,11 @@ def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
                             e2 += A2 * SUBPIXEL
                             continue
                         xn = (i + 0.5 - vp[0]) * dxn - 1.0
+                        if planes.shape[0] > 0 and not _inside_planes(planes, f, xn, yn, S[0], S[1], S[5]):
+                            e0 += A0 * SUBPIXEL
+                            e1 += A1 * SUBPIXEL
+                            e2 += A2 * SUBPIXEL
+                            continue
                         shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, *S)
                         write_fragment(j, i, z, out, dst, ops, opsf, depth, color)
                     e0 += A0 * SUBPIXEL
