@@ -12,6 +12,7 @@ examples:
   speculum demo -o demo.png                  the three shading models side by side
   speculum render bunny.obj -o bunny.png     any mesh file (OBJ/MTL, PLY, STL, glTF, ...)
   speculum render cow.obj --shading flat --specular phong --size 800x600
+  speculum run lesson05.py -o frame.png      an unmodified PyOpenGL/GLUT program
 
 shading models (where the illumination model is evaluated):
   flat     once per polygon (face normal at its centroid)
@@ -132,6 +133,45 @@ def cmd_render(args):
     return 0
 
 
+def cmd_run(args):
+    """Run an unmodified PyOpenGL (GLUT) program with OpenGL.* resolved to speculum."""
+    import runpy
+
+    from . import glut
+    from ._redirect import install_opengl
+
+    prog = os.path.abspath(args.program)
+    if not os.path.isfile(prog):
+        print(f"speculum run: no such program: {args.program}", file=sys.stderr)
+        return 2
+    out = os.path.abspath(args.output)
+    install_opengl()
+    glut.reset()
+    glut.configure(output=out, size=args.size, frames=args.frames)
+    old_argv, old_cwd = sys.argv, os.getcwd()
+    sys.argv = [prog] + list(args.args)
+    os.chdir(os.path.dirname(prog))
+    sys.path.insert(0, os.path.dirname(prog))
+    t0 = time.perf_counter()
+    try:
+        runpy.run_path(prog, run_name="__main__")
+    except SystemExit as exc:          # programs often sys.exit() from a key handler or at the end
+        if exc.code not in (None, 0):
+            raise
+    finally:
+        sys.argv = old_argv
+        os.chdir(old_cwd)
+    written = glut._state["frames_written"]
+    if not written:
+        print(f"speculum run: {args.program} never reached glutMainLoop with a display callback: "
+              "nothing was drawn", file=sys.stderr)
+        return 1
+    print(f"{', '.join(written[:3])}{' ...' if len(written) > 3 else ''}: "
+          f"{glut._state['size'][0]}x{glut._state['size'][1]}, {len(written)} file(s), "
+          f"{time.perf_counter() - t0:.2f} s")
+    return 0
+
+
 def build_parser():
     ap = argparse.ArgumentParser(
         prog="speculum",
@@ -175,6 +215,24 @@ def build_parser():
     r.add_argument("--cull", action="store_true", help="back-face culling")
     common(r, (640, 480))
     r.set_defaults(func=cmd_render)
+
+    g = sub.add_parser("run", help="run an unmodified PyOpenGL/GLUT program headless",
+                       description="Run a PyOpenGL program (from OpenGL.GL import * ... "
+                                   "glutMainLoop()) with OpenGL.GL, OpenGL.GLU and OpenGL.GLUT "
+                                   "resolved to speculum: glutMainLoop calls the reshape and "
+                                   "display callbacks and writes the frame.  A function speculum "
+                                   "lacks stops the program with an error naming it.")
+    g.add_argument("program", help="the PyOpenGL program (.py)")
+    g.add_argument("args", nargs="*", help="arguments passed to the program")
+    g.add_argument("-o", "--output", default="out.png",
+                   help="output image (default out.png); with --frames > 1: a .gif, or "
+                        "numbered PNGs (out_0000.png ...)")
+    g.add_argument("--size", type=_size, default=None, metavar="WxH",
+                   help="force the window size (default: the program's glutInitWindowSize)")
+    g.add_argument("--frames", type=int, default=1,
+                   help="frames to run: idle and timer callbacks run between frames on a "
+                        "simulated 30 Hz clock (default 1)")
+    g.set_defaults(func=cmd_run)
     return ap
 
 
