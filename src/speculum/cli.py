@@ -139,6 +139,7 @@ def cmd_run(args):
 
     from . import glut
     from ._redirect import install_opengl
+    from .gl.errors import GLNotSupported
 
     prog = os.path.abspath(args.program)
     if not os.path.isfile(prog):
@@ -158,6 +159,17 @@ def cmd_run(args):
     except SystemExit as exc:          # programs often sys.exit() from a key handler or at the end
         if exc.code not in (None, 0):
             raise
+    except NameError as exc:
+        # "from OpenGL.GL import *" cannot import what speculum lacks: say so, naming it
+        name = getattr(exc, "name", None) or str(exc).split("'")[1] if "'" in str(exc) else None
+        if name and name.lower().startswith(("gl", "glu", "glut")):
+            print(f"speculum run: {args.program} calls {name}, which is not implemented by "
+                  f"speculum (stopped rather than drawing a wrong image)", file=sys.stderr)
+            return 3
+        raise
+    except GLNotSupported as exc:
+        print(f"speculum run: {args.program}: {exc}", file=sys.stderr)
+        return 3
     finally:
         sys.argv = old_argv
         os.chdir(old_cwd)

@@ -70,8 +70,10 @@ def assemble_triangles(mode, n):
 
     Winding follows the spec (strips alternate so every triangle keeps the strip's
     orientation).  Provoking vertex: the last vertex of each triangle, quad or strip
-    element; the first vertex for GL_POLYGON (GL 2.1 table 2.12).  Quads split along
-    their v1-v3 diagonal (v0 v1 v3, v1 v2 v3), as Mesa's draw module does.
+    element; the first vertex for GL_POLYGON (GL 2.1 table 2.12).  A quad v0 v1 v2 v3
+    splits along its v0-v2 diagonal (v0 v1 v2, v0 v2 v3), as llvmpipe does (measured: the
+    centre of a quad with four vertex colours is the mean of v0's and v2's), which matters
+    for smooth colours across a non-planar colour field.
     """
     i = np.arange(n)
     if mode == C.GL_TRIANGLES:
@@ -92,10 +94,10 @@ def assemble_triangles(mode, n):
         return np.stack([np.zeros_like(k), k, k + 1], axis=1), k + 1
     if mode == C.GL_QUADS:
         q = i[:n - n % 4].reshape(-1, 4)
-        tri = np.concatenate([q[:, [0, 1, 3]], q[:, [1, 2, 3]]])
-        order = np.argsort(np.concatenate([np.arange(len(q)) * 2, np.arange(len(q)) * 2 + 1]), kind="stable")
-        tri = tri[order]
-        return tri, tri[:, 2].copy()
+        tri = np.empty((2 * len(q), 3), np.int64)
+        tri[0::2] = q[:, [0, 1, 2]]
+        tri[1::2] = q[:, [0, 2, 3]]
+        return tri, np.repeat(q[:, 3], 2)
     if mode == C.GL_QUAD_STRIP:
         nq = (n - 2) // 2 if n >= 4 else 0
         k = np.arange(nq) * 2
