@@ -117,6 +117,26 @@ def assemble_triangles(mode, n):
     return np.stack([np.zeros_like(k), k, k + 1], axis=1), np.zeros(len(k), np.int64)
 
 
+def polygon_edges(mode, n):
+    """The edges glPolygonMode(GL_LINE) draws, per triangle of ``assemble_triangles``:
+    (T, 3) bools for the edges (v0 v1, v1 v2, v2 v0).  The diagonals that split quads and
+    polygons are not edges of the primitive (GL's edge flags)."""
+    tri, _ = assemble_triangles(mode, n)
+    mask = np.ones((len(tri), 3), bool)
+    if mode == C.GL_QUADS:
+        mask[0::2, 2] = False       # (v0 v1 v2): v2-v0 is the diagonal
+        mask[1::2, 0] = False       # (v0 v2 v3): v0-v2 is the diagonal
+    elif mode == C.GL_QUAD_STRIP:
+        mask[0::2, :] = [True, False, True]     # (v2k+2, v2k, v2k+3): v2k-v2k+3 is the diagonal
+        mask[1::2, :] = [True, True, False]
+    elif mode == C.GL_POLYGON and len(tri):
+        mask[:, 2] = False          # fan (v0, vk, vk+1): v0-vk+1 is internal ...
+        mask[:, 0] = False          # ... and v0-vk too,
+        mask[0, 0] = True           # except the first and last edges of the outline
+        mask[-1, 2] = True
+    return mask
+
+
 def assemble_lines(mode, n):
     """Segments (S, 2); the provoking vertex is the second one of each segment."""
     i = np.arange(n)
@@ -316,8 +336,8 @@ def draw(ctx, mode, pos, nrm, col, sec, tex):
         faces, prov = assemble_triangles(mode, n)
         fill_front, fill_back = ctx.polygon_mode
         if fill_front != C.GL_FILL or fill_back != C.GL_FILL:
-            _polygon_modes(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
-                           lights, params, texture, rect)
+            _polygon_modes(ctx, faces, prov, polygon_edges(mode, n), clip, p_eye, n_eye, uv, col,
+                           vcol, vsec, materials, lights, params, texture, rect)
             return
         _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
                    lights, params, texture, rect, cull=True, flat_colors=None)
@@ -503,7 +523,7 @@ def _points(ctx, idx, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights
                 params, texture, rect)
 
 
-def _polygon_modes(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
+def _polygon_modes(ctx, faces, prov, edge_mask, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
                    params, texture, rect):
     """glPolygonMode GL_LINE / GL_POINT: the polygon's edges or vertices, per facing."""
     F = len(faces)
@@ -522,9 +542,8 @@ def _polygon_modes(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, ma
                    materials, lights, params, texture, rect, cull=False)
     line = keep & (mode_of == C.GL_LINE)
     if line.any():
-        f = faces[line]
-        seg = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
-        seg = np.unique(np.sort(seg, axis=1), axis=0)     # shared edges once
+        f, m = faces[line], edge_mask[line]
+        seg = np.concatenate([f[m[:, 0]][:, [0, 1]], f[m[:, 1]][:, [1, 2]], f[m[:, 2]][:, [2, 0]]])
         _lines(ctx, seg, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
                texture, rect)
     point = keep & (mode_of == C.GL_POINT)
