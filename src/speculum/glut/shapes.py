@@ -27,8 +27,10 @@ quadrants; two handle and two spout patches mirrored in z -- 32 patches in all, 
 bottom; the lid's degenerate apex corner nudged 0.002 off the axis as freeglut does),
 rotated -90 degrees about x, scaled by size/2 and lowered by 1.575 in the data's z (so
 it sits centred on the origin, spout along +x, lid up +y), evaluated on a fixed 8 x 8
-(solid) or 10 x 10 (wire) grid per patch.  As in freeglut, the normals are computed on
-the first call (per solid / wire) and reused afterwards, whatever the size.
+(solid) or 10 x 10 (wire) grid per patch.  As in freeglut (and GLUT), its triangles are
+wound clockwise about their outward normals: cull it with glFrontFace(GL_CW).  As in
+freeglut, the normals are computed on the first call (per solid / wire) and reused
+afterwards, whatever the size.
 """
 import functools
 import math
@@ -114,7 +116,8 @@ _ICOSA_V = [(1.0, 0.0, 0.0),
             (-0.447213595500, 0.723606797748, -0.525731112119),
             (-0.447213595500, -0.276393202252, -0.850650808354),
             (-1.0, 0.0, 0.0)]
-# freeglut's face normals (computed to ~12 digits, not exactly unit length)
+# freeglut's face normals: all of length 0.9575, not 1 (kept as they are: they light the
+# icosahedron ~4 % darker unless GL_NORMALIZE is on, as with the real glutSolidIcosahedron)
 _ICOSA_N = [(0.760845213037948, 0.470228201835026, 0.341640786498800),
             (0.760845213036861, -0.179611190632978, 0.552786404500000),
             (0.760845213033849, -0.581234022404097, 0.0),
@@ -149,6 +152,7 @@ _R2 = 0.707106781187
 _RHOMBIC_V = [(0, 0, 1), (_R2, 0, .5), (0, _R2, .5), (-_R2, 0, .5), (0, -_R2, .5),
               (_R2, _R2, 0), (-_R2, _R2, 0), (-_R2, -_R2, 0), (_R2, -_R2, 0),
               (_R2, 0, -.5), (0, _R2, -.5), (-_R2, 0, -.5), (0, -_R2, -.5), (0, 0, -1)]
+# freeglut's normals; the eight slanted ones have length 0.7071, not 1 (kept as they are)
 _R4 = 0.353553390594
 _RHOMBIC_N = [(_R4, _R4, .5), (-_R4, _R4, .5), (-_R4, -_R4, .5), (_R4, -_R4, .5),
               (0, 1, 0), (-1, 0, 0), (0, -1, 0), (1, 0, 0),
