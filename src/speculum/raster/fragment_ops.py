@@ -189,7 +189,7 @@ def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
                             e1 += A1 * SUBPIXEL
                             e2 += A2 * SUBPIXEL
                             continue
-                        shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, *S)
+                        shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, S)
                         write_fragment(j, i, z, out, dst, ops, opsf, depth, color)
                     e0 += A0 * SUBPIXEL
                     e1 += A1 * SUBPIXEL

@@ -10,11 +10,43 @@ Both call the same ``shade_fragment``, so they give the same colour for the same
 """
 import numpy as np
 
-from ..core.jit import parallel_kernel, prange
+from ..core.jit import kernel, parallel_kernel, prange
 from ..lighting.material import MATERIAL_SIZE
 from ..shading.fragment import shade_fragment
 from .clip import SUBPIXEL
 from .scan import _tri_setup
+
+
+@kernel
+def _resolve_row(j, ids, vp, background, color, normal, z_eye, S):
+    """One row of ``resolve_visibility`` (serial, so that shade_fragment is inlined into the
+    pixel loop: a call per pixel with its twenty arrays would cost more than the shading)."""
+    W = ids.shape[1]
+    dxn = 2.0 / vp[2]
+    dyn = 2.0 / vp[3]
+    out = np.empty(4)
+    aux = np.empty(4)
+    mat = np.empty(MATERIAL_SIZE)
+    lit = np.empty(6)
+    texel = np.empty(4)
+    frag = np.empty(4)
+    yn = (j + 0.5 - vp[1]) * dyn - 1.0
+    for i in range(W):
+        f = ids[j, i]
+        if f < 0:
+            for c in range(4):
+                color[j, i, c] = background[c]
+            for c in range(3):
+                normal[j, i, c] = 0.0
+            z_eye[j, i] = -np.inf
+            continue
+        xn = (i + 0.5 - vp[0]) * dxn - 1.0
+        shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, S)
+        for c in range(4):
+            color[j, i, c] = out[c]
+        for c in range(3):
+            normal[j, i, c] = aux[c]
+        z_eye[j, i] = aux[3]
 
 
 @parallel_kernel
@@ -26,33 +58,8 @@ def resolve_visibility(ids, vp, background, color, normal, z_eye, S):
     background); z_eye: (H, W) float32 out (-inf for background).
     S: the shading-input tuple.
     """
-    H, W = ids.shape
-    dxn = 2.0 / vp[2]
-    dyn = 2.0 / vp[3]
-    for j in prange(H):
-        out = np.empty(4)
-        aux = np.empty(4)
-        mat = np.empty(MATERIAL_SIZE)
-        lit = np.empty(6)
-        texel = np.empty(4)
-        frag = np.empty(4)
-        yn = (j + 0.5 - vp[1]) * dyn - 1.0
-        for i in range(W):
-            f = ids[j, i]
-            if f < 0:
-                for c in range(4):
-                    color[j, i, c] = background[c]
-                for c in range(3):
-                    normal[j, i, c] = 0.0
-                z_eye[j, i] = -np.inf
-                continue
-            xn = (i + 0.5 - vp[0]) * dxn - 1.0
-            shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, *S)
-            for c in range(4):
-                color[j, i, c] = out[c]
-            for c in range(3):
-                normal[j, i, c] = aux[c]
-            z_eye[j, i] = aux[3]
+    for j in prange(ids.shape[0]):
+        _resolve_row(j, ids, vp, background, color, normal, z_eye, S)
 
 
 @parallel_kernel
@@ -100,7 +107,7 @@ def raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty,
                             if depth_write:
                                 depth[j, i] = z
                             xn = (i + 0.5 - vp[0]) * dxn - 1.0
-                            shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, *S)
+                            shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, S)
                             a = out[3]
                             for c in range(3):
                                 color[j, i, c] = a * out[c] + (1.0 - a) * color[j, i, c]

@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from ..core.jit import kernel
+from ..core.jit import inline_kernel, kernel
 from ..lighting.equation import illuminate
 from ..lighting.material import M_ALPHA, M_TEXTURE, apply_color_material
 from ..texture.env import apply_env
@@ -64,22 +64,24 @@ def barycentric(binv, f, x, y):
     return b0, b1, b2
 
 
-@kernel
-def shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat_scratch, lit, texel, frag,
-                   faces, binv, fflags, fmat, fnormal,
-                   p_eye, n_eye, uv, vcolor, vcol, vsec, fcol, fsec,
-                   materials, lights, params,
-                   texels, levels, tinfo, tparams):
+@inline_kernel
+def shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat_scratch, lit, texel, frag, S):
     """Colour of face f at the pixel whose centre is (xn, yn) in NDC.
 
-    The arguments after the scratch arrays are the *shading inputs*, built once per draw
-    by ``raster.pipeline`` and passed through as one tuple (see ShadeInputs there).
+    S: the *shading inputs*, one tuple built once per draw by ``raster.pipeline.draw``:
+    (faces, binv, fflags, fmat, fnormal, p_eye, n_eye, uv, vcolor, vcol, vsec, fcol, fsec,
+    materials, lights, params, texels, levels, tinfo, tparams).
+    Inlined into the callers' pixel loops (a call with these arrays costs more than the
+    shading; and CPython compiles a call with more than 30 arguments as f(*args), which
+    Numba cannot inline: hence the tuple).
 
     dxn, dyn: NDC size of one pixel (for texture derivatives).
     out: (4,) <- RGBA after texture, colour sum and fog, in [0, 1].
     aux: (4,) <- eye-space shading normal (3), z_eye.
     mat_scratch (MATERIAL_SIZE,), lit (6,), texel (4,), frag (4,): per-thread scratch.
     """
+    (faces, binv, fflags, fmat, fnormal, p_eye, n_eye, uv, vcolor, vcol, vsec, fcol, fsec,
+     materials, lights, params, texels, levels, tinfo, tparams) = S
     i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
     b0, b1, b2 = barycentric(binv, f, xn, yn)
     front = (fflags[f] & FACE_FRONT) != 0
