@@ -125,7 +125,8 @@ def eye_lights(mode, name):
 
 # --------------------------------------------------------------------------- speculum side
 def speculum_frame_fn(name, mode, w, h, threads=None):
-    """A zero-argument function rendering one frame (returns (H, W, 4) uint8 top first)."""
+    """A zero-argument function rendering one frame (returns the Frame; its 8-bit image is
+    made on access, outside the timed frame, as Mesa's readback is timed apart)."""
     import speculum as sp
     v, n, f = mesh_arrays(name)
     V = view_matrix(name)
@@ -146,9 +147,8 @@ def speculum_frame_fn(name, mode, w, h, threads=None):
     shading = {"unlit": "gouraud", "ff_flat_dir1": "flat"}.get(mode, "gouraud" if mode.startswith("ff") else "phong")
 
     def frame():
-        fr = sp.render(scene, cam, w, h, shading=shading, specular="blinn", flat="provoking",
-                       lighting=mode != "unlit", threads=threads)
-        return fr.rgba
+        return sp.render(scene, cam, w, h, shading=shading, specular="blinn", flat="provoking",
+                         lighting=mode != "unlit", threads=threads)
     return frame
 
 
@@ -327,7 +327,7 @@ def bench_rows(scenes, resolutions, modes, repeats, threads=None):
                         spec_times[m].append(statistics.median(ts))
                 for m in row_modes:
                     tracemalloc.start()
-                    img = fns[m]()
+                    img = fns[m]().rgba
                     peak[m] = tracemalloc.get_traced_memory()[1] / 2 ** 20
                     tracemalloc.stop()
                     s_ms = statistics.median(spec_times[m]) * 1e3

@@ -43,15 +43,14 @@ class Frame:
     do not change depth, normal, face_id or object_id.
     """
 
-    def __init__(self, linear, ids, z_eye, normal_eye, face_offsets, world_from_eye_rot,
-                 output="linear", context=None):
+    def __init__(self, linear, ids, aux, face_offsets, world_from_eye_rot, output="linear",
+                 context=None):
         self.linear = linear
         self.output = output
         self._context = context
         # auxiliary buffers are derived on first use: a render that only wants the colour
-        # does not pay for them
-        self._raw = dict(ids=ids, z_eye=z_eye, normal_eye=normal_eye, face_offsets=face_offsets,
-                         rot=world_from_eye_rot)
+        # does not pay for them.  aux() -> (eye-space normals, z_eye), top row first
+        self._raw = dict(ids=ids, aux=aux, face_offsets=face_offsets, rot=world_from_eye_rot)
         self._cache = {}
 
     def _aux(self, name):
@@ -59,6 +58,8 @@ class Frame:
             r = self._raw
             ids = r["ids"]
             covered = ids >= 0
+            if name in ("depth", "normal") and "normal_eye" not in r:
+                r["normal_eye"], r["z_eye"] = r["aux"]()
             if name == "depth":
                 v = np.where(covered, -r["z_eye"], np.inf).astype(np.float32)
             elif name == "normal":
@@ -294,25 +295,31 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
     # framebuffers are bottom row first (GL window y): flip to top row first
     color = buf.color[::-1]
     ids = buf.ids[::-1]
-    z_eye = buf.z_eye[::-1]
-    normal = buf.normal[::-1]
+    pick = None
     if k > 1:
         color = color.reshape(height, k, width, k, 4).mean(axis=(1, 3), dtype=np.float64)
-        # aux buffers: the nearest of the k*k samples
-        zz = z_eye.reshape(height, k, width, k).transpose(0, 2, 1, 3).reshape(height, width, k * k)
-        pick = np.argmax(zz, axis=2)          # z_eye is negative: nearest = largest
-        take = lambda a: np.take_along_axis(
-            a.reshape(height, k, width, k, -1).transpose(0, 2, 1, 3, 4).reshape(height, width, k * k, -1),
-            pick[:, :, None, None], axis=2)[:, :, 0]
-        ids = take(ids[..., None])[..., 0]
-        z_eye = take(z_eye[..., None])[..., 0]
-        normal = take(normal)
+        # aux buffers: the nearest of the k*k samples (smallest window depth)
+        zz = buf.depth[::-1].reshape(height, k, width, k).transpose(0, 2, 1, 3).reshape(height, width, k * k)
+        pick = np.argmin(zz, axis=2)
+
+    def take(a):
+        if pick is None:
+            return a
+        a = a.reshape(height, k, width, k, -1).transpose(0, 2, 1, 3, 4).reshape(height, width, k * k, -1)
+        return np.take_along_axis(a, pick[:, :, None, None], axis=2)[:, :, 0]
+
+    ids = take(ids[..., None])[..., 0] if k > 1 else ids
+
+    def aux():
+        normal, z_eye = buf.aux()
+        return take(normal[::-1]), (take(z_eye[::-1][..., None])[..., 0] if k > 1 else z_eye[::-1])
+
     context = None
     if k == 1:
         context = dict(ids=buf.ids, geom=geom, binv=_face_binv(geom), materials=materials,
                        lights=lights, n_lights=n_lights, ambient=scene.ambient,
                        local_viewer=scene.local_viewer, specular=specular, shading=shading)
-    return Frame(np.ascontiguousarray(color, dtype=np.float32), ids, z_eye, normal, face_offsets,
+    return Frame(np.ascontiguousarray(color, dtype=np.float32), ids, aux, face_offsets,
                  camera.eye_from_world[:3, :3].T, output, context)
 
 

@@ -147,7 +147,6 @@ def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
     offset = opsf[F_POLYGON_OFFSET]
     for k in prange(ntx * nty):
         out = np.empty(4)
-        aux = np.empty(4)
         mat = np.empty(MATERIAL_SIZE)
         lit = np.empty(6)
         texel = np.empty(4)
@@ -189,7 +188,7 @@ def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
                             e1 += A1 * SUBPIXEL
                             e2 += A2 * SUBPIXEL
                             continue
-                        shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, S)
+                        shade_fragment(f, xn, yn, dxn, dyn, out, mat, lit, texel, frag, S)
                         write_fragment(j, i, z, out, dst, ops, opsf, depth, color)
                     e0 += A0 * SUBPIXEL
                     e1 += A1 * SUBPIXEL

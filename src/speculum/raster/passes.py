@@ -12,20 +12,19 @@ import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
 from ..lighting.material import MATERIAL_SIZE
-from ..shading.fragment import shade_fragment
+from ..shading.fragment import shade_fragment, surface_aux
 from .clip import SUBPIXEL
 from .scan import _tri_setup
 
 
 @kernel
-def _resolve_row(j, ids, vp, background, color, normal, z_eye, S):
+def _resolve_row(j, ids, vp, background, color, S):
     """One row of ``resolve_visibility`` (serial, so that shade_fragment is inlined into the
     pixel loop: a call per pixel with its twenty arrays would cost more than the shading)."""
     W = ids.shape[1]
     dxn = 2.0 / vp[2]
     dyn = 2.0 / vp[3]
     out = np.empty(4)
-    aux = np.empty(4)
     mat = np.empty(MATERIAL_SIZE)
     lit = np.empty(6)
     texel = np.empty(4)
@@ -36,30 +35,44 @@ def _resolve_row(j, ids, vp, background, color, normal, z_eye, S):
         if f < 0:
             for c in range(4):
                 color[j, i, c] = background[c]
-            for c in range(3):
-                normal[j, i, c] = 0.0
-            z_eye[j, i] = -np.inf
             continue
         xn = (i + 0.5 - vp[0]) * dxn - 1.0
-        shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, S)
+        shade_fragment(f, xn, yn, dxn, dyn, out, mat, lit, texel, frag, S)
         for c in range(4):
             color[j, i, c] = out[c]
-        for c in range(3):
-            normal[j, i, c] = aux[c]
-        z_eye[j, i] = aux[3]
 
 
 @parallel_kernel
-def resolve_visibility(ids, vp, background, color, normal, z_eye, S):
+def resolve_visibility(ids, vp, background, color, S):
     """Shade every pixel whose ids >= 0; background elsewhere.
 
-    ids: (H, W) int32; vp: (4,) float64 viewport (x0, y0, w, h); background: (4,) RGBA.
-    color: (H, W, 4) float32 out; normal: (H, W, 3) float32 out (eye space, zero for
-    background); z_eye: (H, W) float32 out (-inf for background).
-    S: the shading-input tuple.
+    ids: (H, W) int32; vp: (4,) float64 viewport (x0, y0, w, h); background: (4,) RGBA;
+    color: (H, W, 4) float32 out.  S: the shading-input tuple.
     """
     for j in prange(ids.shape[0]):
-        _resolve_row(j, ids, vp, background, color, normal, z_eye, S)
+        _resolve_row(j, ids, vp, background, color, S)
+
+
+@parallel_kernel
+def resolve_aux(ids, vp, normal, z_eye, S):
+    """The auxiliary buffers of the visible surface, computed only when asked for:
+    normal (H, W, 3) float32 eye-space shading normal (0 on background), z_eye (H, W)
+    float32 (-inf on background)."""
+    H, W = ids.shape
+    dxn = 2.0 / vp[2]
+    dyn = 2.0 / vp[3]
+    for j in prange(H):
+        aux = np.empty(4)
+        yn = (j + 0.5 - vp[1]) * dyn - 1.0
+        for i in range(W):
+            f = ids[j, i]
+            if f < 0:
+                normal[j, i, 0] = normal[j, i, 1] = normal[j, i, 2] = 0.0
+                z_eye[j, i] = -np.inf
+                continue
+            surface_aux(f, (i + 0.5 - vp[0]) * dxn - 1.0, yn, S, aux)
+            normal[j, i, 0], normal[j, i, 1], normal[j, i, 2] = aux[0], aux[1], aux[2]
+            z_eye[j, i] = aux[3]
 
 
 @parallel_kernel
@@ -76,7 +89,6 @@ def raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty,
     dyn = 2.0 / vp[3]
     for k in prange(ntx * nty):
         out = np.empty(4)
-        aux = np.empty(4)
         mat = np.empty(MATERIAL_SIZE)
         lit = np.empty(6)
         texel = np.empty(4)
@@ -107,7 +119,7 @@ def raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty,
                             if depth_write:
                                 depth[j, i] = z
                             xn = (i + 0.5 - vp[0]) * dxn - 1.0
-                            shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat, lit, texel, frag, S)
+                            shade_fragment(f, xn, yn, dxn, dyn, out, mat, lit, texel, frag, S)
                             a = out[3]
                             for c in range(3):
                                 color[j, i, c] = a * out[c] + (1.0 - a) * color[j, i, c]

@@ -24,7 +24,7 @@ from ..shading.fragment import (FACE_FRONT, P_LIGHTING, P_SHADE, P_SIZE, P_TWO_S
 from ..shading.vertex import light_faces, light_vertices
 from ..texture import pack_textures
 from .clip import GUARD_BAND_PX, classify, setup_triangles
-from .passes import raster_forward, resolve_visibility
+from .passes import raster_forward, resolve_aux, resolve_visibility
 from .scan import TILE, bin_triangles, raster_visibility
 
 MAX_SIZE = 16384                 # pixels per side
@@ -66,14 +66,29 @@ class Geometry:
     transparent: np.ndarray
 
 
-@dataclass
 class Buffers:
-    """Framebuffers, rows bottom first (GL window y); see ``draw``."""
-    color: np.ndarray    # (H, W, 4) float32
-    depth: np.ndarray    # (H, W) float32 window depth in [0, 1], 1 = background
-    ids: np.ndarray      # (H, W) int32 face index, -1 = background
-    normal: np.ndarray   # (H, W, 3) float32 eye-space shading normal
-    z_eye: np.ndarray    # (H, W) float32 eye-space z, -inf = background
+    """Framebuffers, rows bottom first (GL window y); see ``draw``.
+
+    color: (H, W, 4) float32; depth: (H, W) float32 window depth in [0, 1] (1 =
+    background); ids: (H, W) int32 face index (-1 = background).  ``aux()`` computes, on
+    first call, normal (H, W, 3) float32 eye-space shading normals and z_eye (H, W)
+    float32 (-inf = background) of the visible surface: a render that only wants the
+    image does not pay for them.
+    """
+
+    def __init__(self, color, depth, ids, vp, S):
+        self.color, self.depth, self.ids = color, depth, ids
+        self._vp, self._S, self._aux = vp, S, None
+
+    def aux(self):
+        if self._aux is None:
+            H, W = self.ids.shape
+            normal = np.empty((H, W, 3), np.float32)
+            z_eye = np.empty((H, W), np.float32)
+            resolve_aux(self.ids, self._vp, normal, z_eye, self._S)
+            self._aux = (normal, z_eye)
+            self._S = None
+        return self._aux
 
 
 @parallel_kernel
@@ -215,10 +230,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         raster_visibility(sx, sy, sz, sface, tile_start, tile_tris, bb, TILE, ntx, nty, depth, ids)
 
         color = np.empty((height, width, 4), np.float32)
-        normal = np.empty((height, width, 3), np.float32)
-        z_eye = np.empty((height, width), np.float32)
-        resolve_visibility(ids, vp, np.asarray(background, dtype=np.float64), color, normal,
-                           z_eye, S)
+        resolve_visibility(ids, vp, np.asarray(background, dtype=np.float64), color, S)
 
         glass = np.nonzero(keep & geom.transparent)[0]
         if len(glass):
@@ -230,4 +242,4 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             sx, sy, sz, sface, tile_start, tile_tris, bb, ntx, nty = r
             raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, TILE, ntx, nty, vp,
                            depth, False, color, S)
-    return Buffers(color, depth, ids, normal, z_eye)
+    return Buffers(color, depth, ids, vp, S)

@@ -64,8 +64,34 @@ def barycentric(binv, f, x, y):
     return b0, b1, b2
 
 
+@kernel
+def _shading_normal(b0, b1, b2, i0, i1, i2, n_eye):
+    """The interpolated vertex normal, renormalised (it is shorter between vertices)."""
+    nx = b0 * n_eye[i0, 0] + b1 * n_eye[i1, 0] + b2 * n_eye[i2, 0]
+    ny = b0 * n_eye[i0, 1] + b1 * n_eye[i1, 1] + b2 * n_eye[i2, 1]
+    nz = b0 * n_eye[i0, 2] + b1 * n_eye[i1, 2] + b2 * n_eye[i2, 2]
+    nn = math.sqrt(nx * nx + ny * ny + nz * nz)
+    if nn > 0.0:
+        return nx / nn, ny / nn, nz / nn
+    return nx, ny, nz
+
+
+@kernel
+def surface_aux(f, xn, yn, S, aux):
+    """The auxiliary buffers' values at face f, pixel (xn, yn): aux (4,) <- eye-space
+    shading normal (the face normal for flat shading), z_eye."""
+    faces, binv, fnormal, p_eye, n_eye, params = S[0], S[1], S[4], S[5], S[6], S[15]
+    i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+    b0, b1, b2 = barycentric(binv, f, xn, yn)
+    if int(params[P_SHADE]) == SHADE_FLAT:
+        aux[0], aux[1], aux[2] = fnormal[f, 0], fnormal[f, 1], fnormal[f, 2]
+    else:
+        aux[0], aux[1], aux[2] = _shading_normal(b0, b1, b2, i0, i1, i2, n_eye)
+    aux[3] = b0 * p_eye[i0, 2] + b1 * p_eye[i1, 2] + b2 * p_eye[i2, 2]
+
+
 @inline_kernel
-def shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat_scratch, lit, texel, frag, S):
+def shade_fragment(f, xn, yn, dxn, dyn, out, mat_scratch, lit, texel, frag, S):
     """Colour of face f at the pixel whose centre is (xn, yn) in NDC.
 
     S: the *shading inputs*, one tuple built once per draw by ``raster.pipeline.draw``:
@@ -77,7 +103,6 @@ def shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat_scratch, lit, texel, frag,
 
     dxn, dyn: NDC size of one pixel (for texture derivatives).
     out: (4,) <- RGBA after texture, colour sum and fog, in [0, 1].
-    aux: (4,) <- eye-space shading normal (3), z_eye.
     mat_scratch (MATERIAL_SIZE,), lit (6,), texel (4,), frag (4,): per-thread scratch.
     """
     (faces, binv, fflags, fmat, fnormal, p_eye, n_eye, uv, vcolor, vcol, vsec, fcol, fsec,
@@ -90,20 +115,9 @@ def shade_fragment(f, xn, yn, dxn, dyn, out, aux, mat_scratch, lit, texel, frag,
     m = fmat[f]
     z_eye = b0 * p_eye[i0, 2] + b1 * p_eye[i1, 2] + b2 * p_eye[i2, 2]
 
-    if shade == SHADE_FLAT:
-        nx, ny, nz = fnormal[f, 0], fnormal[f, 1], fnormal[f, 2]
-    else:
-        nx = b0 * n_eye[i0, 0] + b1 * n_eye[i1, 0] + b2 * n_eye[i2, 0]
-        ny = b0 * n_eye[i0, 1] + b1 * n_eye[i1, 1] + b2 * n_eye[i2, 1]
-        nz = b0 * n_eye[i0, 2] + b1 * n_eye[i1, 2] + b2 * n_eye[i2, 2]
-        nn = math.sqrt(nx * nx + ny * ny + nz * nz)
-        if nn > 0.0:           # renormalise: the interpolated normal is shorter (Phong)
-            nx /= nn
-            ny /= nn
-            nz /= nn
-    aux[0], aux[1], aux[2], aux[3] = nx, ny, nz, z_eye
 
     if shade == SHADE_PHONG and params[P_LIGHTING] != 0.0:
+        nx, ny, nz = _shading_normal(b0, b1, b2, i0, i1, i2, n_eye)
         for c in range(mat_scratch.shape[0]):
             mat_scratch[c] = materials[m, side, c]
         cm = fflags[f] >> 8          # the face's colour-material code
