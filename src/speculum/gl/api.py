@@ -584,11 +584,13 @@ for _n, _f in (("glTranslated", glTranslatef), ("glScaled", glScalef), ("glRotat
 @entry
 def glBegin(ctx, mode):
     ctx.begin_mode = _enum(mode, PRIMITIVES)
-    ctx.vertices = ([], [], [], [], [])      # positions, normals, colours, secondary, texcoords
+    ctx.vertices = ([], [], [], [], [], [])  # positions, normals, colours, secondary, texcoords, material
+    ctx.begin_materials = [(ctx.front, ctx.back)]
 
 
 def _emit_vertex(ctx, x, y, z, w):
-    pos, nrm, col, sec, tex = ctx.vertices
+    pos, nrm, col, sec, tex, mat = ctx.vertices
+    mat.append(len(ctx.begin_materials) - 1)
     pos.append((x, y, z, w))
     nrm.append(ctx.current_normal)
     col.append(ctx.current_color)
@@ -601,17 +603,21 @@ def glEnd(ctx):
     mode = ctx.begin_mode
     if mode is None:
         _fail(C.GL_INVALID_OPERATION)
-    pos, nrm, col, sec, tex = ctx.vertices
+    pos, nrm, col, sec, tex, mat = ctx.vertices
+    states = ctx.begin_materials
     ctx.begin_mode = None
     ctx.vertices = None
+    ctx.begin_materials = None
     if ctx.error != C.GL_NO_ERROR and ctx.raise_errors:
         # an error recorded between glBegin and glEnd surfaces here, as with PyOpenGL
         _fail(ctx.error)
     if pos:
         _check_supported(ctx)
+        many = len(states) > 1         # glMaterial between glBegin and glEnd: per vertex
         draw(ctx, mode, np.array(pos, dtype=np.float64), np.array(nrm, dtype=np.float64),
              np.array(col, dtype=np.float64), np.array(sec, dtype=np.float64),
-             np.array(tex, dtype=np.float64))
+             np.array(tex, dtype=np.float64), np.array(mat, np.int32) if many else None,
+             states if many else None)
 
 
 def _check_supported(ctx):
@@ -1149,6 +1155,10 @@ def _set_material(ctx, face, pname, v, ints):
     pname = _enum(pname, _MATERIAL_PNAMES)
     if pname == C.GL_SHININESS and not 0.0 <= v[0] <= 128.0:
         _fail(C.GL_INVALID_VALUE)
+    if ctx.begin_mode is not None:
+        # inside glBegin/glEnd the following vertices get the new material: copy on write
+        ctx.front, ctx.back = ctx.front.copy(), ctx.back.copy()
+        ctx.begin_materials.append((ctx.front, ctx.back))
     targets = [m for f, m in ((C.GL_FRONT, ctx.front), (C.GL_BACK, ctx.back))
                if face in (f, C.GL_FRONT_AND_BACK)]
     for m in targets:

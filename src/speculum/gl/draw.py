@@ -273,9 +273,11 @@ def _raster_rect(ctx):
 
 
 # --------------------------------------------------------------------------- the draw
-def draw(ctx, mode, pos, nrm, col, sec, tex):
+def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None):
     """pos (N, 4), nrm (N, 3), col (N, 4), sec (N, 4), tex (N, 4) float64 object-space
-    vertex arrays of one primitive of ``mode``."""
+    vertex arrays of one primitive of ``mode``.  vmat (N,) int32 and material_states (a
+    list of (front, back) MaterialState) give per-vertex materials when glMaterial was
+    called between glBegin and glEnd; by default every vertex has the current material."""
     n = len(pos)
     if n == 0 or ctx.render_mode != C.GL_RENDER:
         return
@@ -305,9 +307,12 @@ def draw(ctx, mode, pos, nrm, col, sec, tex):
     lights, n_lights = packed_lights(ctx)
     texture = bound_texture(ctx)
     t_index = 0 if texture is not None else -1
-    materials = np.zeros((1, 2, MATERIAL_SIZE))
-    materials[0, 0] = _material_row(ctx.front, t_index)
-    materials[0, 1] = _material_row(ctx.back, t_index)
+    if material_states is None:
+        material_states = [(ctx.front, ctx.back)]
+    materials = np.zeros((len(material_states), 2, MATERIAL_SIZE))
+    for k, (front, back) in enumerate(material_states):
+        materials[k, 0] = _material_row(front, t_index)
+        materials[k, 1] = _material_row(back, t_index)
     if lighting and ctx.enabled[C.GL_COLOR_MATERIAL]:
         cm = _CM_MODES[ctx.color_material_mode] | _CM_FACES[ctx.color_material_face]
     elif lighting:
@@ -317,7 +322,7 @@ def draw(ctx, mode, pos, nrm, col, sec, tex):
     shade = {C.GL_FLAT: SHADE_FLAT, C.GL_SMOOTH: SHADE_GOURAUD}.get(ctx.shade_model, SHADE_PHONG)
     params = render_params(ctx, n_lights, shade)
     vcm = np.full(n, cm, np.int8)
-    vmat = np.zeros(n, np.int32)
+    vmat = np.zeros(n, np.int32) if vmat is None else np.ascontiguousarray(vmat, dtype=np.int32)
     col = np.ascontiguousarray(col)
     vcol = np.zeros((n, 2, 4))
     vsec = np.zeros((n, 2, 3))
@@ -340,7 +345,8 @@ def draw(ctx, mode, pos, nrm, col, sec, tex):
                            vcol, vsec, materials, lights, params, texture, rect)
             return
         _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
-                   lights, params, texture, rect, cull=True, flat_colors=None)
+                   lights, params, texture, rect, cull=True, flat_colors=None,
+                   fmat=vmat[prov] if len(material_states) > 1 else None)
     elif mode in LINE_MODES:
         _lines(ctx, assemble_lines(mode, n), clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
                lights, params, texture, rect)
@@ -351,7 +357,7 @@ def draw(ctx, mode, pos, nrm, col, sec, tex):
 
 def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
                params, texture, rect, cull=True, flat_colors=None, polygon_offset=None,
-               always_front=False):
+               always_front=False, fmat=None):
     F = len(faces)
     if F == 0:
         return
@@ -390,7 +396,7 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
         fsec = np.ascontiguousarray(vsec[prov])
     textures = [texture] if texture is not None else []
     texels, levels, tinfo, tparams = pack_textures(textures)
-    fmat = np.zeros(F, np.int32)
+    fmat = np.zeros(F, np.int32) if fmat is None else np.ascontiguousarray(fmat, dtype=np.int32)
     S = (faces, binv, fflags, fmat, fnormal, np.ascontiguousarray(p_eye), np.ascontiguousarray(n_eye),
          uv, col, vcol, vsec, fcol, fsec, materials, lights, params, texels, levels, tinfo, tparams)
     x, y, w, h = ctx.viewport

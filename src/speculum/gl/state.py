@@ -194,6 +194,7 @@ class Context:
         # glBegin/glEnd
         self.begin_mode = None
         self.vertices = None
+        self.begin_materials = None
         # attribute stacks
         self.attrib_stack = []
         self.client_attrib_stack = []
