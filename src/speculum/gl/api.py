@@ -710,11 +710,13 @@ _alias("glEdgeFlagv", glEdgeFlag)
 
 
 def _rect(ctx_unused, x1, y1, x2, y2):
+    """glRect: the polygon (x1, y1) (x2, y1) (x2, y2) (x1, y2) (GL 2.1 section 2.10)."""
+    vertex = _EXPORTS["glVertex2f"]
     glBegin(C.GL_POLYGON)
-    glVertex2f(x1, y1)
-    glVertex2f(x2, y1)
-    glVertex2f(x2, y2)
-    glVertex2f(x1, y2)
+    vertex(x1, y1)
+    vertex(x2, y1)
+    vertex(x2, y2)
+    vertex(x1, y2)
     glEnd()
 
 
