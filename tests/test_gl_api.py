@@ -182,7 +182,8 @@ def test_phong_win_lights_per_pixel():
         # in the middle, per-pixel Phong finds it where the interpolated normal faces +z
         gl.glBegin(gl.GL_TRIANGLES)
         for (x, y) in ((-1, -1), (1, -1), (0, 1)):
-            gl.glNormal3f(x * 0.6, y * 0.6, 1.0)
+            n = np.array([x * 0.6, y * 0.6, 1.0])
+            gl.glNormal3fv(n / np.linalg.norm(n))
             gl.glVertex2f(x, y)
         gl.glEnd()
         imgs[mode] = gl.read_image().astype(int)
