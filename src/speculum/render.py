@@ -236,7 +236,7 @@ def lower_scene(scene, camera, width, height):
 
 def render(scene, camera, width=640, height=480, shading="phong", specular="blinn",
            perspective_correct=True, backface_culling=False, flat="centroid", samples=1,
-           output="linear", lighting=True, threads=None, method="raster"):
+           output="linear", lighting=True, threads=None, method="raster", max_depth=8, seed=0):
     """Render ``scene`` as seen by ``camera`` into a :class:`Frame`.
 
     shading: "flat" (the illumination model once per polygon), "gouraud" (per vertex,
@@ -256,10 +256,19 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
         values treated as linear light and sRGB-encoded for display).
     lighting: False draws the material's diffuse colour (or the vertex colours) unlit.
     threads: number of threads (default: Numba's); the image is the same for any number.
+    method: "raster" (the pipeline) or "raytrace" (Whitted ray tracing of the same scene
+        with the same local lighting equation, plus reflection, refraction and shadows;
+        ``max_depth`` bounds the ray tree, ``samples`` are stratified per pixel with
+        ``seed``; see ``speculum.raytrace``).
     """
+    _check_choice("method", method, ("raster", "raytrace"))
     if method == "raytrace":
-        raise NotImplementedError("the ray tracer is not part of this version yet")
-    _check_choice("method", method, ("raster",))
+        from .raytrace import render_raytrace
+        _check_choice("specular", specular, SPECULAR_MODELS)
+        _check_choice("output", output, OUTPUTS)
+        check_size(width, height)
+        return render_raytrace(scene, camera, width, height, specular=specular, samples=samples,
+                               max_depth=max_depth, seed=seed, output=output, threads=threads)
     _check_choice("shading", shading, SHADING_MODELS)
     _check_choice("specular", specular, SPECULAR_MODELS)
     _check_choice("flat", flat, ("centroid", "provoking"))
