@@ -11,7 +11,7 @@ import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
 from ..lighting.material import MATERIAL_SIZE
-from ..shading.fragment import barycentric, shade_fragment
+from ..shading.fragment import barycentric, shade_span
 from .clip import SUBPIXEL
 from .scan import _tri_setup
 
@@ -140,17 +140,24 @@ def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
     depth: (H, W) float32; color: (H, W, 4) uint8; rows bottom first.
     User clip planes are applied per fragment to the interpolated eye-space position, which
     keeps exactly the part of the (planar) primitive where plane . p_eye >= 0, as
-    clipping the geometry would.
+    clipping the geometry would.  A triangle's fragments in one row are shaded as a span,
+    then tested and written one by one.
     """
     dxn = 2.0 / vp[2]
     dyn = 2.0 / vp[3]
     offset = opsf[F_POLYGON_OFFSET]
+    early_z = ops[O_ALPHA_TEST] == 0 and ops[O_DEPTH_TEST] != 0
+    faces, binv, p_eye = S[0], S[1], S[5]
     for k in prange(ntx * nty):
-        out = np.empty(4)
+        fids = np.empty(tile, np.int32)
+        xs = np.empty(tile, np.int64)
+        zs = np.empty(tile, np.float32)
+        out = np.empty((tile, 4))
         mat = np.empty(MATERIAL_SIZE)
         lit = np.empty(6)
         texel = np.empty(4)
         frag = np.empty(4)
+        src = np.empty(4)
         dst = np.empty(4)
         ty0 = (k // ntx) * tile
         tx0 = (k % ntx) * tile
@@ -171,25 +178,27 @@ def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
                 e1 = A1 * px0 + B1 * py + C1
                 e2 = A2 * px0 + B2 * py + C2
                 yn = (j + 0.5 - vp[1]) * dyn - 1.0
+                n = 0
                 for i in range(i0, i1 + 1):
                     if (e0 | e1 | e2) >= 0:
                         zf = zx * (px0 + (i - i0) * SUBPIXEL) + zy * py + zc + offset
                         z = np.float32(min(max(zf, 0.0), 1.0))
-                        # early depth rejection: the fragment cannot survive, do not shade it
-                        if ops[O_ALPHA_TEST] == 0 and ops[O_DEPTH_TEST] != 0 and \
-                                not compare(ops[O_DEPTH_FUNC], z, depth[j, i]):
-                            e0 += A0 * SUBPIXEL
-                            e1 += A1 * SUBPIXEL
-                            e2 += A2 * SUBPIXEL
-                            continue
-                        xn = (i + 0.5 - vp[0]) * dxn - 1.0
-                        if planes.shape[0] > 0 and not _inside_planes(planes, f, xn, yn, S[0], S[1], S[5]):
-                            e0 += A0 * SUBPIXEL
-                            e1 += A1 * SUBPIXEL
-                            e2 += A2 * SUBPIXEL
-                            continue
-                        shade_fragment(f, xn, yn, dxn, dyn, out, mat, lit, texel, frag, S)
-                        write_fragment(j, i, z, out, dst, ops, opsf, depth, color)
+                        # early depth rejection: a fragment that cannot survive is not shaded
+                        keep = not early_z or compare(ops[O_DEPTH_FUNC], z, depth[j, i])
+                        if keep and planes.shape[0] > 0:
+                            keep = _inside_planes(planes, f, (i + 0.5 - vp[0]) * dxn - 1.0, yn,
+                                                  faces, binv, p_eye)
+                        if keep:
+                            fids[n] = f
+                            xs[n] = i
+                            zs[n] = z
+                            n += 1
                     e0 += A0 * SUBPIXEL
                     e1 += A1 * SUBPIXEL
                     e2 += A2 * SUBPIXEL
+                if n:
+                    shade_span(n, fids, xs, j, vp, out, mat, lit, texel, frag, S)
+                    for q2 in range(n):
+                        for c in range(4):
+                            src[c] = out[q2, c]
+                        write_fragment(j, xs[q2], zs[q2], src, dst, ops, opsf, depth, color)

@@ -12,34 +12,37 @@ import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
 from ..lighting.material import MATERIAL_SIZE
-from ..shading.fragment import shade_fragment, surface_aux
+from ..shading.fragment import shade_span, surface_aux
 from .clip import SUBPIXEL
 from .scan import _tri_setup
 
 
 @kernel
 def _resolve_row(j, ids, vp, background, color, S):
-    """One row of ``resolve_visibility`` (serial, so that shade_fragment is inlined into the
-    pixel loop: a call per pixel with its twenty arrays would cost more than the shading)."""
+    """One row of ``resolve_visibility``: the covered pixels are shaded as one span."""
     W = ids.shape[1]
-    dxn = 2.0 / vp[2]
-    dyn = 2.0 / vp[3]
-    out = np.empty(4)
+    fids = np.empty(W, np.int32)
+    xs = np.empty(W, np.int64)
+    out = np.empty((W, 4))
     mat = np.empty(MATERIAL_SIZE)
     lit = np.empty(6)
     texel = np.empty(4)
     frag = np.empty(4)
-    yn = (j + 0.5 - vp[1]) * dyn - 1.0
+    n = 0
     for i in range(W):
         f = ids[j, i]
         if f < 0:
             for c in range(4):
                 color[j, i, c] = background[c]
-            continue
-        xn = (i + 0.5 - vp[0]) * dxn - 1.0
-        shade_fragment(f, xn, yn, dxn, dyn, out, mat, lit, texel, frag, S)
-        for c in range(4):
-            color[j, i, c] = out[c]
+        else:
+            fids[n] = f
+            xs[n] = i
+            n += 1
+    if n:
+        shade_span(n, fids, xs, j, vp, out, mat, lit, texel, frag, S)
+        for k in range(n):
+            for c in range(4):
+                color[j, xs[k], c] = out[k, c]
 
 
 @parallel_kernel
@@ -85,10 +88,10 @@ def raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty,
     Destination alpha becomes a_s + a_d (1 - a_s) (the "over" operator), so frame.alpha
     is the coverage of the composited image.
     """
-    dxn = 2.0 / vp[2]
-    dyn = 2.0 / vp[3]
     for k in prange(ntx * nty):
-        out = np.empty(4)
+        fids = np.empty(tile, np.int32)
+        xs = np.empty(tile, np.int64)
+        out = np.empty((tile, 4))
         mat = np.empty(MATERIAL_SIZE)
         lit = np.empty(6)
         texel = np.empty(4)
@@ -111,19 +114,24 @@ def raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty,
                 e0 = A0 * px0 + B0 * py + C0
                 e1 = A1 * px0 + B1 * py + C1
                 e2 = A2 * px0 + B2 * py + C2
-                yn = (j + 0.5 - vp[1]) * dyn - 1.0
+                n = 0
                 for i in range(i0, i1 + 1):
                     if (e0 | e1 | e2) >= 0:
                         z = np.float32(zx * (px0 + (i - i0) * SUBPIXEL) + zy * py + zc)
                         if z < depth[j, i]:
                             if depth_write:
                                 depth[j, i] = z
-                            xn = (i + 0.5 - vp[0]) * dxn - 1.0
-                            shade_fragment(f, xn, yn, dxn, dyn, out, mat, lit, texel, frag, S)
-                            a = out[3]
-                            for c in range(3):
-                                color[j, i, c] = a * out[c] + (1.0 - a) * color[j, i, c]
-                            color[j, i, 3] = a + (1.0 - a) * color[j, i, 3]
+                            fids[n] = f
+                            xs[n] = i
+                            n += 1
                     e0 += A0 * SUBPIXEL
                     e1 += A1 * SUBPIXEL
                     e2 += A2 * SUBPIXEL
+                if n:
+                    shade_span(n, fids, xs, j, vp, out, mat, lit, texel, frag, S)
+                    for q2 in range(n):
+                        i = xs[q2]
+                        a = out[q2, 3]
+                        for c in range(3):
+                            color[j, i, c] = a * out[q2, c] + (1.0 - a) * color[j, i, c]
+                        color[j, i, 3] = a + (1.0 - a) * color[j, i, 3]

@@ -16,9 +16,9 @@ import math
 
 import numpy as np
 
-from ..core.jit import inline_kernel, kernel
+from ..core.jit import kernel
 from ..lighting.equation import illuminate
-from ..lighting.material import M_ALPHA, M_TEXTURE, apply_color_material
+from ..lighting.material import M_ALPHA, M_TEXTURE, MATERIAL_SIZE, apply_color_material
 from ..texture.env import apply_env
 from ..texture.sampler import sample_texture
 from .fog import fog_factor
@@ -90,92 +90,101 @@ def surface_aux(f, xn, yn, S, aux):
     aux[3] = b0 * p_eye[i0, 2] + b1 * p_eye[i1, 2] + b2 * p_eye[i2, 2]
 
 
-@inline_kernel
-def shade_fragment(f, xn, yn, dxn, dyn, out, mat_scratch, lit, texel, frag, S):
-    """Colour of face f at the pixel whose centre is (xn, yn) in NDC.
+@kernel
+def shade_span(n, fids, xs, j, vp, out, mat_scratch, lit, texel, frag, S):
+    """Colours of n fragments of window row j: fragment k is face fids[k] at column xs[k].
 
+    out: (>= n, 4) <- RGBA after texture, colour sum and fog, in [0, 1].
+    mat_scratch (MATERIAL_SIZE,), lit (6,), texel (4,), frag (4,): per-thread scratch.
     S: the *shading inputs*, one tuple built once per draw by ``raster.pipeline.draw``:
     (faces, binv, fflags, fmat, fnormal, p_eye, n_eye, uv, vcolor, vcol, vsec, fcol, fsec,
     materials, lights, params, texels, levels, tinfo, tparams).
-    Inlined into the callers' pixel loops (a call with these arrays costs more than the
-    shading; and CPython compiles a call with more than 30 arguments as f(*args), which
-    Numba cannot inline: hence the tuple).
 
-    dxn, dyn: NDC size of one pixel (for texture derivatives).
-    out: (4,) <- RGBA after texture, colour sum and fog, in [0, 1].
-    mat_scratch (MATERIAL_SIZE,), lit (6,), texel (4,), frag (4,): per-thread scratch.
+    Fragments are shaded in spans (a row of the visibility buffer, or a triangle's
+    fragments in one row) rather than one call per pixel: the arrays are bound once per
+    span, where a per-pixel call costs more in reference counting than the shading.
     """
     (faces, binv, fflags, fmat, fnormal, p_eye, n_eye, uv, vcolor, vcol, vsec, fcol, fsec,
      materials, lights, params, texels, levels, tinfo, tparams) = S
-    i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-    b0, b1, b2 = barycentric(binv, f, xn, yn)
-    front = (fflags[f] & FACE_FRONT) != 0
-    side = 0 if (front or params[P_TWO_SIDED] == 0.0) else 1
+    dxn = 2.0 / vp[2]
+    dyn = 2.0 / vp[3]
+    yn = (j + 0.5 - vp[1]) * dyn - 1.0
+    two_sided = params[P_TWO_SIDED] != 0.0
     shade = int(params[P_SHADE])
-    m = fmat[f]
-    z_eye = b0 * p_eye[i0, 2] + b1 * p_eye[i1, 2] + b2 * p_eye[i2, 2]
-
-
-    if shade == SHADE_PHONG and params[P_LIGHTING] != 0.0:
-        nx, ny, nz = _shading_normal(b0, b1, b2, i0, i1, i2, n_eye)
-        for c in range(mat_scratch.shape[0]):
-            mat_scratch[c] = materials[m, side, c]
-        cm = fflags[f] >> 8          # the face's colour-material code
-        if cm != 0:
-            apply_color_material(mat_scratch, cm, side,
-                                 b0 * vcolor[i0, 0] + b1 * vcolor[i1, 0] + b2 * vcolor[i2, 0],
-                                 b0 * vcolor[i0, 1] + b1 * vcolor[i1, 1] + b2 * vcolor[i2, 1],
-                                 b0 * vcolor[i0, 2] + b1 * vcolor[i1, 2] + b2 * vcolor[i2, 2],
-                                 b0 * vcolor[i0, 3] + b1 * vcolor[i1, 3] + b2 * vcolor[i2, 3])
-        px = b0 * p_eye[i0, 0] + b1 * p_eye[i1, 0] + b2 * p_eye[i2, 0]
-        py = b0 * p_eye[i0, 1] + b1 * p_eye[i1, 1] + b2 * p_eye[i2, 1]
-        sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
-        illuminate(px, py, z_eye, sgn * nx, sgn * ny, sgn * nz, mat_scratch, lights,
-                   int(params[P_N_LIGHTS]), params[P_AMBIENT:P_AMBIENT + 3],
-                   params[P_LOCAL_VIEWER] != 0.0, int(params[P_SPECULAR]), lit)
-        if params[P_SEPARATE_SPECULAR] != 0.0:
-            for c in range(3):
-                frag[c] = min(max(lit[c], 0.0), 1.0)
-                lit[3 + c] = min(max(lit[3 + c], 0.0), 1.0)
-        else:
-            for c in range(3):
-                frag[c] = min(max(lit[c] + lit[3 + c], 0.0), 1.0)
-                lit[3 + c] = 0.0
-        frag[3] = min(max(mat_scratch[M_ALPHA], 0.0), 1.0)
-    elif shade == SHADE_FLAT:
-        for c in range(4):
-            frag[c] = fcol[f, side, c]
-        for c in range(3):
-            lit[3 + c] = fsec[f, side, c]
-    else:
-        for c in range(4):
-            frag[c] = b0 * vcol[i0, side, c] + b1 * vcol[i1, side, c] + b2 * vcol[i2, side, c]
-        for c in range(3):
-            lit[3 + c] = b0 * vsec[i0, side, c] + b1 * vsec[i1, side, c] + b2 * vsec[i2, side, c]
-
-    tex = int(materials[m, side, M_TEXTURE])
-    if tex >= 0:
-        s = b0 * uv[i0, 0] + b1 * uv[i1, 0] + b2 * uv[i2, 0]
-        t = b0 * uv[i0, 1] + b1 * uv[i1, 1] + b2 * uv[i2, 1]
-        c0, c1, c2 = barycentric(binv, f, xn + dxn, yn)
-        sx = c0 * uv[i0, 0] + c1 * uv[i1, 0] + c2 * uv[i2, 0]
-        tx = c0 * uv[i0, 1] + c1 * uv[i1, 1] + c2 * uv[i2, 1]
-        c0, c1, c2 = barycentric(binv, f, xn, yn + dyn)
-        sy = c0 * uv[i0, 0] + c1 * uv[i1, 0] + c2 * uv[i2, 0]
-        ty = c0 * uv[i0, 1] + c1 * uv[i1, 1] + c2 * uv[i2, 1]
-        sample_texture(texels, levels, tinfo, tparams, tex, s, t, sx - s, tx - t, sy - s, ty - t,
-                       texel)
-        apply_env(tinfo[tex, 5], tinfo[tex, 6], frag, texel, tparams[tex, 4:8], out)
-    else:
-        for c in range(4):
-            out[c] = frag[c]
-    # colour sum: the secondary (separate specular) colour is added after texturing
-    for c in range(3):
-        out[c] = min(out[c] + lit[3 + c], 1.0)
-
+    per_pixel = shade == SHADE_PHONG and params[P_LIGHTING] != 0.0
+    separate = params[P_SEPARATE_SPECULAR] != 0.0
+    n_lights = int(params[P_N_LIGHTS])
+    local_viewer = params[P_LOCAL_VIEWER] != 0.0
+    specular_model = int(params[P_SPECULAR])
+    scene_ambient = params[P_AMBIENT:P_AMBIENT + 3]
     fog_mode = int(params[P_FOG_MODE])
-    if fog_mode != 0:
-        g = fog_factor(fog_mode, abs(z_eye), params[P_FOG_START], params[P_FOG_END],
-                       params[P_FOG_DENSITY])
+    fog_start, fog_end, fog_density = params[P_FOG_START], params[P_FOG_END], params[P_FOG_DENSITY]
+    for k in range(n):
+        f = fids[k]
+        xn = (xs[k] + 0.5 - vp[0]) * dxn - 1.0
+        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+        b0, b1, b2 = barycentric(binv, f, xn, yn)
+        front = (fflags[f] & FACE_FRONT) != 0
+        side = 0 if (front or not two_sided) else 1
+        m = fmat[f]
+        z_eye = b0 * p_eye[i0, 2] + b1 * p_eye[i1, 2] + b2 * p_eye[i2, 2]
+
+        if per_pixel:
+            nx, ny, nz = _shading_normal(b0, b1, b2, i0, i1, i2, n_eye)
+            for c in range(MATERIAL_SIZE):
+                mat_scratch[c] = materials[m, side, c]
+            cm = fflags[f] >> 8          # the face's colour-material code
+            if cm != 0:
+                apply_color_material(mat_scratch, cm, side,
+                                     b0 * vcolor[i0, 0] + b1 * vcolor[i1, 0] + b2 * vcolor[i2, 0],
+                                     b0 * vcolor[i0, 1] + b1 * vcolor[i1, 1] + b2 * vcolor[i2, 1],
+                                     b0 * vcolor[i0, 2] + b1 * vcolor[i1, 2] + b2 * vcolor[i2, 2],
+                                     b0 * vcolor[i0, 3] + b1 * vcolor[i1, 3] + b2 * vcolor[i2, 3])
+            px = b0 * p_eye[i0, 0] + b1 * p_eye[i1, 0] + b2 * p_eye[i2, 0]
+            py = b0 * p_eye[i0, 1] + b1 * p_eye[i1, 1] + b2 * p_eye[i2, 1]
+            sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
+            illuminate(px, py, z_eye, sgn * nx, sgn * ny, sgn * nz, mat_scratch, lights,
+                       n_lights, scene_ambient, local_viewer, specular_model, lit)
+            if separate:
+                for c in range(3):
+                    frag[c] = min(max(lit[c], 0.0), 1.0)
+                    lit[3 + c] = min(max(lit[3 + c], 0.0), 1.0)
+            else:
+                for c in range(3):
+                    frag[c] = min(max(lit[c] + lit[3 + c], 0.0), 1.0)
+                    lit[3 + c] = 0.0
+            frag[3] = min(max(mat_scratch[M_ALPHA], 0.0), 1.0)
+        elif shade == SHADE_FLAT:
+            for c in range(4):
+                frag[c] = fcol[f, side, c]
+            for c in range(3):
+                lit[3 + c] = fsec[f, side, c]
+        else:
+            for c in range(4):
+                frag[c] = b0 * vcol[i0, side, c] + b1 * vcol[i1, side, c] + b2 * vcol[i2, side, c]
+            for c in range(3):
+                lit[3 + c] = b0 * vsec[i0, side, c] + b1 * vsec[i1, side, c] + b2 * vsec[i2, side, c]
+
+        tex = int(materials[m, side, M_TEXTURE])
+        if tex >= 0:
+            s = b0 * uv[i0, 0] + b1 * uv[i1, 0] + b2 * uv[i2, 0]
+            t = b0 * uv[i0, 1] + b1 * uv[i1, 1] + b2 * uv[i2, 1]
+            # derivatives from the same rational function one pixel right and up
+            c0, c1, c2 = barycentric(binv, f, xn + dxn, yn)
+            sx = c0 * uv[i0, 0] + c1 * uv[i1, 0] + c2 * uv[i2, 0]
+            tx = c0 * uv[i0, 1] + c1 * uv[i1, 1] + c2 * uv[i2, 1]
+            c0, c1, c2 = barycentric(binv, f, xn, yn + dyn)
+            sy = c0 * uv[i0, 0] + c1 * uv[i1, 0] + c2 * uv[i2, 0]
+            ty = c0 * uv[i0, 1] + c1 * uv[i1, 1] + c2 * uv[i2, 1]
+            sample_texture(texels, levels, tinfo, tparams, tex, s, t, sx - s, tx - t, sy - s,
+                           ty - t, texel)
+            apply_env(tinfo[tex, 5], tinfo[tex, 6], frag, texel, tparams[tex, 4:8], frag)
+        # colour sum: the secondary (separate specular) colour is added after texturing
         for c in range(3):
-            out[c] = g * out[c] + (1.0 - g) * params[P_FOG_COLOR + c]
+            frag[c] = min(frag[c] + lit[3 + c], 1.0)
+        if fog_mode != 0:
+            g = fog_factor(fog_mode, abs(z_eye), fog_start, fog_end, fog_density)
+            for c in range(3):
+                frag[c] = g * frag[c] + (1.0 - g) * params[P_FOG_COLOR + c]
+        for c in range(4):
+            out[k, c] = frag[c]
