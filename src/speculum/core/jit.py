@@ -19,13 +19,6 @@ def kernel(fn):
     return numba.njit(**_OPTIONS)(fn)
 
 
-def inline_kernel(fn):
-    """A compiled kernel inlined into its callers at Numba's IR level: for the big
-    per-fragment functions, whose call (dozens of array arguments) would otherwise cost
-    more than their work."""
-    return numba.njit(inline="always", **_OPTIONS)(fn)
-
-
 def parallel_kernel(fn):
     """A compiled kernel whose ``prange`` loops run on all of Numba's threads."""
     return numba.njit(parallel=True, **_OPTIONS)(fn)
