@@ -134,14 +134,18 @@ def face_setup(clip, faces, mirrored, ndc, binv, front, ok):
         binv[f, 8] = (a * e - b * d) * inv
 
 
-def _rasterize(geom, faces_sel, face_ids, vp, rect, width, height, gx, gy):
-    """Clip, set up and bin the selected faces; sface refers to the original face ids."""
-    codes = np.empty(len(faces_sel), np.int8)
-    keep = np.ones(len(faces_sel), np.bool_)
-    n_partial = classify(geom.clip, faces_sel, keep, gx, gy, codes)
-    sx, sy, sz, sface, T = setup_triangles(geom.clip, faces_sel, codes, n_partial, vp,
+def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy):
+    """Clip, set up and bin the faces where keep (F,) bool, in their order, or, when order
+    (K,) is given, the faces order[k] in that order; sface refers to the face ids."""
+    faces = geom.faces
+    if order is not None:
+        faces = np.ascontiguousarray(faces[order])
+        keep = np.ones(len(order), np.bool_)
+    codes = np.empty(len(faces), np.int8)
+    n_partial = classify(geom.clip, faces, keep, gx, gy, codes)
+    sx, sy, sz, sface, T = setup_triangles(geom.clip, faces, codes, n_partial, vp,
                                            np.array([0.0, 1.0]), gx, gy)
-    sface = face_ids[sface[:T]].astype(np.int32)
+    sface = sface[:T] if order is None else order[sface[:T]].astype(np.int32)
     ntx = (width + TILE - 1) // TILE
     nty = (height + TILE - 1) // TILE
     tile_start, tile_tris, bb = bin_triangles(sx, sy, T, rect, TILE, ntx, nty)
@@ -178,17 +182,20 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             ndc = np.divide(geom.clip[:, :2], w, out=np.zeros((V, 2)), where=w > 0)
         face_setup(geom.clip, geom.faces, geom.mirrored, ndc, binv, front, ok)
         fflags = np.where(front, FACE_FRONT, 0).astype(np.int32)
-        fflags |= geom.vcm[geom.faces[:, 0]].astype(np.int32) << 8
+        if geom.vcm.any():
+            fflags |= geom.vcm[geom.faces[:, 0]].astype(np.int32) << 8
         keep = ok if not cull_back else ok & front
 
         # face normals in eye space (flat shading, and the aux normal buffer for flat)
         p = geom.p_eye
-        fn = np.cross(p[geom.faces[:, 1]] - p[geom.faces[:, 0]], p[geom.faces[:, 2]] - p[geom.faces[:, 0]])
-        fn[geom.mirrored] *= -1.0
-        nrm = np.linalg.norm(fn, axis=1, keepdims=True)
-        fnormal = np.divide(fn, nrm, out=np.zeros_like(fn), where=nrm > 0)
-
         shade = int(params[P_SHADE])
+        fnormal = np.zeros((1, 3))
+        if shade == SHADE_FLAT:         # only flat shading uses the face normals
+            fn = np.cross(p[geom.faces[:, 1]] - p[geom.faces[:, 0]], p[geom.faces[:, 2]] - p[geom.faces[:, 0]])
+            fn[geom.mirrored] *= -1.0
+            nrm = np.linalg.norm(fn, axis=1, keepdims=True)
+            fnormal = np.divide(fn, nrm, out=np.zeros_like(fn), where=nrm > 0)
+
         sides = 2
         vcol = np.zeros((1, sides, 4))
         vsec = np.zeros((1, sides, 3))
@@ -223,9 +230,8 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
 
         depth = np.ones((height, width), np.float32)
         ids = np.full((height, width), -1, np.int32)
-        opaque = np.nonzero(keep & ~geom.transparent)[0].astype(np.int64)
-        r = _rasterize(geom, np.ascontiguousarray(geom.faces[opaque]), opaque, vp, rect,
-                       width, height, gx, gy)
+        r = _rasterize(geom, keep & ~geom.transparent if geom.transparent.any() else keep, None,
+                       vp, rect, width, height, gx, gy)
         sx, sy, sz, sface, tile_start, tile_tris, bb, ntx, nty = r
         raster_visibility(sx, sy, sz, sface, tile_start, tile_tris, bb, TILE, ntx, nty, depth, ids)
 
@@ -237,8 +243,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             # back to front by the centroid's eye depth (most negative z_eye first)
             zc = p[geom.faces[glass], 2].mean(axis=1)
             glass = glass[np.argsort(zc, kind="stable")].astype(np.int64)
-            r = _rasterize(geom, np.ascontiguousarray(geom.faces[glass]), glass, vp, rect,
-                           width, height, gx, gy)
+            r = _rasterize(geom, None, glass, vp, rect, width, height, gx, gy)
             sx, sy, sz, sface, tile_start, tile_tris, bb, ntx, nty = r
             raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, TILE, ntx, nty, vp,
                            depth, False, color, S)
