@@ -328,7 +328,8 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
         context = dict(ids=buf.ids, geom=geom, binv=_face_binv(geom), materials=materials,
                        lights=lights, n_lights=n_lights, ambient=scene.ambient,
                        local_viewer=scene.local_viewer, specular=specular, shading=shading)
-    return Frame(np.ascontiguousarray(color, dtype=np.float32), ids, aux, face_offsets,
+    # a bottom-up view, not a copy: the 8-bit image is made from it on access
+    return Frame(color if color.dtype == np.float32 else color.astype(np.float32), ids, aux, face_offsets,
                  camera.eye_from_world[:3, :3].T, output, context)
 
 
