@@ -204,10 +204,9 @@ def test_install_redirects_opengl_imports():
 
 
 def test_unsupported_state_is_refused_not_ignored():
-    gl.glEnable(gl.GL_STENCIL_TEST)
-    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glEnable(gl.GL_LINE_STIPPLE)
+    gl.glBegin(gl.GL_LINES)
     gl.glVertex2f(0, 0)
     gl.glVertex2f(1, 0)
-    gl.glVertex2f(0, 1)
-    with pytest.raises(gl.GLNotSupported, match="GL_STENCIL_TEST"):
+    with pytest.raises(gl.GLNotSupported, match="GL_LINE_STIPPLE"):
         gl.glEnd()

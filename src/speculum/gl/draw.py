@@ -23,7 +23,10 @@ from ..raster.clip import GUARD_BAND_PX, classify, setup_triangles
 from ..raster.fragment_ops import (F_ALPHA_REF, F_BLEND_COLOR, F_POLYGON_OFFSET, O_ALPHA_FUNC,
                                    O_ALPHA_TEST, O_BLEND, O_DEPTH_FUNC, O_DEPTH_MASK,
                                    O_DEPTH_TEST, O_DST_A, O_DST_RGB, O_MASK_R, O_SRC_A,
-                                   O_SRC_RGB, OPS_SIZE, OPSF_SIZE, raster_gl)
+                                   O_SRC_RGB, O_STENCIL_FAIL, O_STENCIL_FUNC, O_STENCIL_REF,
+                                   O_STENCIL_TEST, O_STENCIL_VALUE_MASK, O_STENCIL_WRITE_MASK,
+                                   O_STENCIL_ZFAIL, O_STENCIL_ZPASS, OPS_SIZE, OPSF_SIZE,
+                                   raster_gl)
 from ..raster.pipeline import face_setup
 from ..raster.scan import TILE, bin_triangles
 from ..shading.fog import FOG_EXP, FOG_EXP2, FOG_LINEAR
@@ -47,6 +50,8 @@ _CM_MODES = {C.GL_AMBIENT: CM_AMBIENT, C.GL_DIFFUSE: CM_DIFFUSE,
              C.GL_AMBIENT_AND_DIFFUSE: CM_AMBIENT_AND_DIFFUSE, C.GL_SPECULAR: CM_SPECULAR,
              C.GL_EMISSION: CM_EMISSION}
 _CM_FACES = {C.GL_FRONT: CM_FRONT, C.GL_BACK: CM_BACK, C.GL_FRONT_AND_BACK: CM_FRONT | CM_BACK}
+_STENCIL_OPS = {C.GL_KEEP: 0, C.GL_ZERO: 1, C.GL_REPLACE: 2, C.GL_INCR: 3, C.GL_DECR: 4,
+                C.GL_INVERT: 5, C.GL_INCR_WRAP: 6, C.GL_DECR_WRAP: 7}
 _FOG = {C.GL_LINEAR: FOG_LINEAR, C.GL_EXP: FOG_EXP, C.GL_EXP2: FOG_EXP2}
 _WRAP = {C.GL_REPEAT: "repeat", C.GL_CLAMP_TO_EDGE: "clamp_to_edge", C.GL_CLAMP: "clamp_gl",
          C.GL_MIRRORED_REPEAT: "mirrored_repeat", C.GL_CLAMP_TO_BORDER: "clamp_gl"}
@@ -258,6 +263,14 @@ def fragment_ops(ctx):
         ops[O_MASK_R + c] = ctx.color_mask[c]
     ops[O_ALPHA_TEST] = ctx.enabled[C.GL_ALPHA_TEST]
     ops[O_ALPHA_FUNC] = ctx.alpha_func - C.GL_NEVER
+    ops[O_STENCIL_TEST] = ctx.enabled[C.GL_STENCIL_TEST]
+    func, ref, mask = ctx.stencil_func
+    ops[O_STENCIL_FUNC] = func - C.GL_NEVER
+    ops[O_STENCIL_REF] = min(max(ref, 0), 255)
+    ops[O_STENCIL_VALUE_MASK] = mask & 0xFF
+    ops[O_STENCIL_WRITE_MASK] = ctx.stencil_mask & 0xFF
+    for slot, op in zip((O_STENCIL_FAIL, O_STENCIL_ZFAIL, O_STENCIL_ZPASS), ctx.stencil_op):
+        ops[slot] = _STENCIL_OPS[op]
     opsf[F_ALPHA_REF] = ctx.alpha_ref
     opsf[F_BLEND_COLOR:F_BLEND_COLOR + 4] = ctx.blend_color
     return ops, opsf
@@ -421,7 +434,7 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
               if ctx.enabled[C.GL_CLIP_PLANE0 + i]]
     planes = np.array(planes, dtype=np.float64).reshape(-1, 4)
     raster_gl(sx, sy, sz, sface[:T].copy(), tile_start, tile_tris, bb, TILE, ntx, nty, vp, ops,
-              opsf, planes, ctx.depth, ctx.color, S)
+              opsf, planes, ctx.depth, ctx.color, ctx.stencil, S)
 
 
 def _polygon_offset(ctx, sx, sy, sz, T):

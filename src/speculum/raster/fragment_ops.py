@@ -27,7 +27,17 @@ O_DST_A = 7
 O_MASK_R = 8          # 4 colour-mask flags
 O_ALPHA_TEST = 12
 O_ALPHA_FUNC = 13     # 0..7 like depth
-OPS_SIZE = 14
+O_STENCIL_TEST = 14
+O_STENCIL_FUNC = 15   # 0..7 like depth
+O_STENCIL_REF = 16
+O_STENCIL_VALUE_MASK = 17
+O_STENCIL_WRITE_MASK = 18
+O_STENCIL_FAIL = 19   # STENCIL_* op codes below, for stencil fail, depth fail, depth pass
+O_STENCIL_ZFAIL = 20
+O_STENCIL_ZPASS = 21
+OPS_SIZE = 22
+STENCIL_KEEP, STENCIL_ZERO, STENCIL_REPLACE, STENCIL_INCR, STENCIL_DECR, STENCIL_INVERT, \
+    STENCIL_INCR_WRAP, STENCIL_DECR_WRAP = range(8)
 # opsf: (OPSF_SIZE,) float64
 F_ALPHA_REF = 0
 F_BLEND_COLOR = 1     # 4
@@ -95,15 +105,50 @@ def _factor(code, c, src, dst, const):
 
 
 @kernel
-def write_fragment(j, i, z, src, dst, ops, opsf, depth, color):
-    """Alpha test, depth test, blend, mask and store one shaded fragment (src RGBA)."""
+def _stencil_op(op, value, ref, write_mask):
+    """The new stencil value after op (GL 2.1 table 4.1), through the write mask."""
+    if op == STENCIL_KEEP:
+        return value
+    if op == STENCIL_ZERO:
+        v = 0
+    elif op == STENCIL_REPLACE:
+        v = ref
+    elif op == STENCIL_INCR:
+        v = min(value + 1, 255)
+    elif op == STENCIL_DECR:
+        v = max(value - 1, 0)
+    elif op == STENCIL_INVERT:
+        v = ~value & 255
+    elif op == STENCIL_INCR_WRAP:
+        v = (value + 1) & 255
+    else:
+        v = (value - 1) & 255
+    return (value & ~write_mask & 255) | (v & write_mask)
+
+
+@kernel
+def write_fragment(j, i, z, src, dst, ops, opsf, depth, color, stencil):
+    """Alpha test, stencil test, depth test, blend, mask and store one shaded fragment."""
     if ops[O_ALPHA_TEST] != 0 and not compare(ops[O_ALPHA_FUNC], src[3], opsf[F_ALPHA_REF]):
         return
+    use_stencil = ops[O_STENCIL_TEST] != 0
+    if use_stencil:
+        s_val = np.int64(stencil[j, i])
+        ref = ops[O_STENCIL_REF] & 255
+        vmask = ops[O_STENCIL_VALUE_MASK]
+        wmask = ops[O_STENCIL_WRITE_MASK]
+        if not compare(ops[O_STENCIL_FUNC], ref & vmask, s_val & vmask):
+            stencil[j, i] = np.uint8(_stencil_op(ops[O_STENCIL_FAIL], s_val, ref, wmask))
+            return
     if ops[O_DEPTH_TEST] != 0:
         if not compare(ops[O_DEPTH_FUNC], z, depth[j, i]):
+            if use_stencil:
+                stencil[j, i] = np.uint8(_stencil_op(ops[O_STENCIL_ZFAIL], s_val, ref, wmask))
             return
         if ops[O_DEPTH_MASK] != 0:
             depth[j, i] = z
+    if use_stencil:
+        stencil[j, i] = np.uint8(_stencil_op(ops[O_STENCIL_ZPASS], s_val, ref, wmask))
     for c in range(4):
         dst[c] = color[j, i, c] / 255.0
     if ops[O_BLEND] != 0:
@@ -133,11 +178,11 @@ def _inside_planes(planes, f, xn, yn, faces, binv, p_eye):
 
 @parallel_kernel
 def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, ops, opsf,
-              planes, depth, color, S):
+              planes, depth, color, stencil, S):
     """Scan-convert, shade and apply the per-fragment operations to every fragment.
 
     vp: (4,) viewport; planes: (K, 4) enabled user clip planes in eye space (K may be 0);
-    depth: (H, W) float32; color: (H, W, 4) uint8; rows bottom first.
+    depth: (H, W) float32; color: (H, W, 4) uint8; stencil: (H, W) uint8; rows bottom first.
     User clip planes are applied per fragment to the interpolated eye-space position, which
     keeps exactly the part of the (planar) primitive where plane . p_eye >= 0, as
     clipping the geometry would.  A triangle's fragments in one row are shaded as a span,
@@ -146,7 +191,9 @@ def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
     dxn = 2.0 / vp[2]
     dyn = 2.0 / vp[3]
     offset = opsf[F_POLYGON_OFFSET]
-    early_z = ops[O_ALPHA_TEST] == 0 and ops[O_DEPTH_TEST] != 0
+    # early depth rejection is exact only when nothing between shading and the depth test
+    # can discard or count the fragment (alpha test, stencil)
+    early_z = ops[O_ALPHA_TEST] == 0 and ops[O_DEPTH_TEST] != 0 and ops[O_STENCIL_TEST] == 0
     faces, binv, p_eye = S[0], S[1], S[5]
     for k in prange(ntx * nty):
         fids = np.empty(tile, np.int32)
@@ -201,4 +248,4 @@ def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
                     for q2 in range(n):
                         for c in range(4):
                             src[c] = out[q2, c]
-                        write_fragment(j, xs[q2], zs[q2], src, dst, ops, opsf, depth, color)
+                        write_fragment(j, xs[q2], zs[q2], src, dst, ops, opsf, depth, color, stencil)
