@@ -14,7 +14,7 @@ glGetError.  ``install()`` makes ``import OpenGL.GL`` (and GLU, GLUT) resolve to
 """
 from .constants import *  # noqa: F401,F403
 from . import api as _api
-from .api import create_context, get_current_context, make_current, set_raise_errors  # noqa: F401
+from .api import create_context, flush, get_current_context, make_current, set_raise_errors  # noqa: F401
 from .errors import GLError, GLNotSupported  # noqa: F401
 
 globals().update(_api._EXPORTS)
@@ -28,6 +28,7 @@ GLuint = int
 
 def read_image():
     """The current context's colour buffer as (H, W, 4) uint8, top row first."""
+    flush()
     return _api._ctx().image_rgba()
 
 

@@ -35,6 +35,8 @@ def make_current(ctx):
     global _current
     if ctx is not None and not isinstance(ctx, Context):
         raise TypeError("make_current expects a context from create_context()")
+    if _current is not None and _current is not ctx:
+        _flush(_current)
     _current = ctx
 
 
@@ -86,6 +88,41 @@ _IN_BEGIN = {
 }
 
 
+# calls that leave the queued primitives' state alone: immediate-mode primitives drawn
+# between two state changes are batched into one pass of the pipeline
+_NO_FLUSH = ("glVertex", "glColor", "glSecondaryColor", "glNormal", "glTexCoord", "glEdgeFlag",
+             "glBegin", "glEnd", "glGetError", "glGetString", "glIsEnabled", "glGetBoolean",
+             "glGetInteger", "glGetFloat", "glGetDouble", "glGetLight", "glGetMaterial",
+             "glIsList", "glIsTexture", "glArrayElement")
+
+
+def _flush(ctx):
+    """Draw the queued immediate-mode primitives (one pipeline pass per class)."""
+    pending, ctx.pending = ctx.pending, []
+    if not pending:
+        return
+    parts = [(mode, len(a[0])) for mode, a in pending]
+    arrays = [np.concatenate([a[k] for _, a in pending]) for k in range(5)]
+    draw(ctx, pending[0][0], *arrays, parts=parts)
+
+
+_CLASS = {C.GL_POINTS: 0, C.GL_LINES: 1, C.GL_LINE_STRIP: 1, C.GL_LINE_LOOP: 1}
+
+
+def _queue(ctx, mode, arrays):
+    if ctx.pending and _CLASS.get(ctx.pending[0][0], 2) != _CLASS.get(mode, 2):
+        _flush(ctx)
+    ctx.pending.append((mode, arrays))
+    if sum(len(a[0]) for _, a in ctx.pending) > 1 << 20:
+        _flush(ctx)
+
+
+def flush():
+    """Draw what immediate mode has queued (glFinish, glFlush and glReadPixels do this)."""
+    if _current is not None:
+        _flush(_current)
+
+
 def entry(fn=None, *, name=None):
     """Declare a GL entry point implemented by fn(ctx, *args)."""
     if fn is None:
@@ -94,9 +131,13 @@ def entry(fn=None, *, name=None):
     family = next((f for f in _IN_BEGIN if gl_name.startswith(f)), None)
     compiled = gl_name not in _NOT_COMPILED
 
+    flushes = not any(gl_name.startswith(p) for p in _NO_FLUSH)
+
     @functools.wraps(fn)
     def call(*args):
         ctx = _ctx()
+        if ctx.pending and flushes and ctx.begin_mode is None:
+            _flush(ctx)
         if ctx.compiling is not None and compiled:
             ctx.compiling[2].append((call, _snapshot(args)))
             if ctx.compiling[1] == C.GL_COMPILE:
@@ -613,11 +654,14 @@ def glEnd(ctx):
         _fail(ctx.error)
     if pos:
         _check_supported(ctx)
-        many = len(states) > 1         # glMaterial between glBegin and glEnd: per vertex
-        draw(ctx, mode, np.array(pos, dtype=np.float64), np.array(nrm, dtype=np.float64),
-             np.array(col, dtype=np.float64), np.array(sec, dtype=np.float64),
-             np.array(tex, dtype=np.float64), np.array(mat, np.int32) if many else None,
-             states if many else None)
+        arrays = (np.array(pos, dtype=np.float64), np.array(nrm, dtype=np.float64),
+                  np.array(col, dtype=np.float64), np.array(sec, dtype=np.float64),
+                  np.array(tex, dtype=np.float64))
+        if len(states) > 1:            # glMaterial between glBegin and glEnd: per vertex
+            _flush(ctx)
+            draw(ctx, mode, *arrays, np.array(mat, np.int32), states)
+        else:
+            _queue(ctx, mode, arrays)
 
 
 def _check_supported(ctx):
@@ -630,55 +674,61 @@ def _check_supported(ctx):
             raise GLNotSupported(f"{what} is enabled: speculum does not implement it yet")
 
 
+def _floats(args, n, name):
+    """n floats from scalars or one sequence (the hot path of immediate mode: no NumPy for
+    plain scalars)."""
+    try:
+        if n == 3:
+            return (float(args[0]), float(args[1]), float(args[2]))
+        if n == 2:
+            return (float(args[0]), float(args[1]))
+        if n == 4:
+            return (float(args[0]), float(args[1]), float(args[2]), float(args[3]))
+    except (TypeError, IndexError):
+        pass
+    return tuple(float(a) for a in _values(args, n, name))
+
+
 def _vertex(n, t):
     def impl(ctx, *args):
-        v = _values(args, n, "glVertex")
-        if t in _INT_SCALE:
-            v = v.astype(np.float64)
-        x, y = float(v[0]), float(v[1])
-        z = float(v[2]) if n >= 3 else 0.0
-        w = float(v[3]) if n >= 4 else 1.0
+        v = _floats(args, n, "glVertex")
         if ctx.begin_mode is None:
             return     # GL: a vertex outside glBegin/glEnd has undefined effect; ignore
-        _emit_vertex(ctx, x, y, z, w)
+        _emit_vertex(ctx, v[0], v[1], v[2] if n >= 3 else 0.0, v[3] if n >= 4 else 1.0)
     return impl
 
 
 def _color(n, t):
     def impl(ctx, *args):
-        v = _values(args, n, "glColor")
+        v = _floats(args, n, "glColor")
         if t in _INT_SCALE:
-            v = _normalize_ints(v, t)
-        c = np.ones(4)
-        c[:n] = v
-        ctx.current_color = c
+            v = tuple(_normalize_ints(np.array(v), t))
+        ctx.current_color = v if n == 4 else (v[0], v[1], v[2], 1.0)
     return impl
 
 
 def _secondary(t):
     def impl(ctx, *args):
-        v = _values(args, 3, "glSecondaryColor")
+        v = _floats(args, 3, "glSecondaryColor")
         if t in _INT_SCALE:
-            v = _normalize_ints(v, t)
-        ctx.current_secondary = np.array([v[0], v[1], v[2], 1.0])
+            v = tuple(_normalize_ints(np.array(v), t))
+        ctx.current_secondary = (v[0], v[1], v[2], 1.0)
     return impl
 
 
 def _normal(t):
     def impl(ctx, *args):
-        v = _values(args, 3, "glNormal")
+        v = _floats(args, 3, "glNormal")
         if t in ("b", "s", "i"):
-            v = _normalize_ints(v, t)
-        ctx.current_normal = np.array(v, dtype=np.float64)
+            v = tuple(_normalize_ints(np.array(v), t))
+        ctx.current_normal = v
     return impl
 
 
 def _texcoord(n):
     def impl(ctx, *args):
-        v = _values(args, n, "glTexCoord")
-        c = np.array([0.0, 0.0, 0.0, 1.0])
-        c[:n] = v
-        ctx.current_texcoord = c
+        v = _floats(args, n, "glTexCoord")
+        ctx.current_texcoord = v + (0.0, 0.0, 0.0, 1.0)[n:]
     return impl
 
 
@@ -855,12 +905,13 @@ def _array_attributes(ctx, idx):
 
 
 def _draw_indices(ctx, mode, idx):
+    _flush(ctx)
     if not ctx.client_enabled[C.GL_VERTEX_ARRAY] or C.GL_VERTEX_ARRAY not in ctx.pointers:
         return      # GL: nothing is drawn without a vertex array
     _check_supported(ctx)
     pos, nrm, col, sec, tex = _array_attributes(ctx, idx)
     if ctx.client_enabled[C.GL_COLOR_ARRAY] and len(idx):
-        ctx.current_color = col[-1].copy()      # GL: the current colour becomes the last one
+        ctx.current_color = tuple(col[-1])      # GL: the current colour becomes the last one
     draw(ctx, mode, pos, nrm, col, sec, tex)
 
 
@@ -873,6 +924,7 @@ def _compiled_draw(mode, pos, nrm, col, sec, tex):
             ctx.compiling[2].append((replay, ()))
             if ctx.compiling[1] == C.GL_COMPILE:
                 return
+        _flush(ctx)
         _check_supported(ctx)
         draw(ctx, mode, pos, nrm, col, sec, tex)
     return replay
@@ -896,6 +948,7 @@ def _array_draw(name, mode, idx):
         ctx.compiling[2].append((replay, ()))
         if ctx.compiling[1] == C.GL_COMPILE:
             return
+        _flush(ctx)
         _check_supported(ctx)
         draw(ctx, mode, *data)
         return
@@ -948,9 +1001,9 @@ def glArrayElement(ctx, i):
     if not ctx.client_enabled[C.GL_VERTEX_ARRAY] or C.GL_VERTEX_ARRAY not in ctx.pointers:
         return
     pos, nrm, col, sec, tex = _array_attributes(ctx, np.array([int(i)]))
-    ctx.current_normal, ctx.current_secondary, ctx.current_texcoord = nrm[0], sec[0], tex[0]
+    ctx.current_normal, ctx.current_secondary, ctx.current_texcoord = tuple(nrm[0]), tuple(sec[0]), tuple(tex[0])
     if ctx.client_enabled[C.GL_COLOR_ARRAY]:
-        ctx.current_color = col[0]
+        ctx.current_color = tuple(col[0])
     if ctx.begin_mode is not None:
         _emit_vertex(ctx, *pos[0])
 

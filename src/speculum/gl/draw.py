@@ -286,11 +286,34 @@ def _raster_rect(ctx):
 
 
 # --------------------------------------------------------------------------- the draw
-def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None):
+def _batched_triangles(parts):
+    """Triangles and provoking vertices of consecutive primitives [(mode, n), ...]."""
+    faces, prov, off = [np.zeros((0, 3), np.int64)], [np.zeros(0, np.int64)], 0
+    for mode, n in parts:
+        f, p = assemble_triangles(mode, n)
+        faces.append(f + off)
+        prov.append(p + off)
+        off += n
+    return np.concatenate(faces), np.concatenate(prov)
+
+
+def _batched_lines(parts):
+    segs, off = [np.zeros((0, 2), np.int64)], 0
+    for mode, n in parts:
+        segs.append(assemble_lines(mode, n) + off)
+        off += n
+    return np.concatenate(segs)
+
+
+def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, parts=None):
     """pos (N, 4), nrm (N, 3), col (N, 4), sec (N, 4), tex (N, 4) float64 object-space
-    vertex arrays of one primitive of ``mode``.  vmat (N,) int32 and material_states (a
-    list of (front, back) MaterialState) give per-vertex materials when glMaterial was
-    called between glBegin and glEnd; by default every vertex has the current material."""
+    vertex arrays of one primitive of ``mode`` or, with ``parts`` = [(mode, n), ...], of
+    consecutive primitives of one class (triangles, lines or points) drawn with the same
+    state, batched into one pass.  vmat (N,) int32 and material_states (a list of (front,
+    back) MaterialState) give per-vertex materials when glMaterial was called between
+    glBegin and glEnd; by default every vertex has the current material."""
+    if parts is None:
+        parts = [(mode, len(pos))]
     n = len(pos)
     if n == 0 or ctx.render_mode != C.GL_RENDER:
         return
@@ -351,18 +374,19 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None):
     uv = np.ascontiguousarray(np.divide(tq[:, :2], q, out=tq[:, :2].copy(), where=q != 0))
 
     if mode in TRIANGLE_MODES:
-        faces, prov = assemble_triangles(mode, n)
+        faces, prov = _batched_triangles(parts)
         fill_front, fill_back = ctx.polygon_mode
         if fill_front != C.GL_FILL or fill_back != C.GL_FILL:
-            _polygon_modes(ctx, faces, prov, polygon_edges(mode, n), clip, p_eye, n_eye, uv, col,
+            edges = np.concatenate([polygon_edges(m, k) for m, k in parts])
+            _polygon_modes(ctx, faces, prov, edges, clip, p_eye, n_eye, uv, col,
                            vcol, vsec, materials, lights, params, texture, rect)
             return
         _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
                    lights, params, texture, rect, cull=True, flat_colors=None,
                    fmat=vmat[prov] if len(material_states) > 1 else None)
     elif mode in LINE_MODES:
-        _lines(ctx, assemble_lines(mode, n), clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
-               lights, params, texture, rect)
+        _lines(ctx, _batched_lines(parts), clip, p_eye, n_eye, uv, col, vcol, vsec,
+               materials, lights, params, texture, rect)
     else:
         _points(ctx, np.arange(n), clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
                 params, texture, rect)

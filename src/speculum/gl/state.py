@@ -128,10 +128,11 @@ class Context:
         self.scissor = [0, 0, self.width, self.height]
         self.clip_planes = [np.zeros(4) for _ in range(MAX_CLIP_PLANES)]   # eye space
         # current vertex attributes
-        self.current_color = np.array([1.0, 1.0, 1.0, 1.0])
-        self.current_secondary = np.array([0.0, 0.0, 0.0, 1.0])
-        self.current_normal = np.array([0.0, 0.0, 1.0])
-        self.current_texcoord = np.array([0.0, 0.0, 0.0, 1.0])
+        # current attributes are tuples of floats: immediate mode appends them per vertex
+        self.current_color = (1.0, 1.0, 1.0, 1.0)
+        self.current_secondary = (0.0, 0.0, 0.0, 1.0)
+        self.current_normal = (0.0, 0.0, 1.0)
+        self.current_texcoord = (0.0, 0.0, 0.0, 1.0)
         self.current_edge_flag = True
         # lighting
         self.lights = [LightState(i) for i in range(MAX_LIGHTS)]
@@ -195,6 +196,7 @@ class Context:
         self.begin_mode = None
         self.vertices = None
         self.begin_materials = None
+        self.pending = []                # immediate-mode primitives queued for one batched draw
         # attribute stacks
         self.attrib_stack = []
         self.client_attrib_stack = []
