@@ -26,9 +26,10 @@ def incident(light, px, py, pz):
         lz = light[L_POSITION + 2] / w - pz
         d = math.sqrt(lx * lx + ly * ly + lz * lz)
         if d > 0.0:
-            lx /= d
-            ly /= d
-            lz /= d
+            inv = 1.0 / d
+            lx *= inv
+            ly *= inv
+            lz *= inv
         f = distance_attenuation(light[L_ATTEN], light[L_ATTEN + 1], light[L_ATTEN + 2], d)
     else:
         lx, ly, lz = light[L_POSITION], light[L_POSITION + 1], light[L_POSITION + 2]

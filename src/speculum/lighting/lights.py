@@ -169,3 +169,119 @@ def pack_lights(lights, eye_from_world):
     if rows:
         out[:len(rows)] = rows
     return out
+
+
+# ---------------------------------------------------------------------- area lights
+# Packed layout of an area light's geometry (float64, eye space), for the ray tracer.
+A_KIND = 0          # 1: AREA_NONE (not an area light), AREA_RECT, AREA_DISC
+A_STRATA = 1        # 1: m, the m x m stratified shadow samples per shading point
+A_CENTER = 2        # 3
+A_U = 5             # 3: rect: the edge vector u; disc: radius * first tangent
+A_V = 8             # 3: rect: the edge vector v; disc: radius * second tangent
+AREA_SIZE = 11
+AREA_NONE = 0
+AREA_RECT = 1
+AREA_DISC = 2
+
+
+def _square_samples(samples):
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)):
+        raise ValueError(f"samples must be a square integer (1, 4, 9, 16, ...), got {samples!r}")
+    m = int(round(math.sqrt(samples))) if samples > 0 else 0
+    if m < 1 or m * m != samples:
+        raise ValueError(f"samples must be a square integer (1, 4, 9, 16, ...), got {samples!r}")
+    return m
+
+
+class _AreaLight(PointLight):
+    """A point light spread uniformly over a surface: an isotropic emitter of the same
+    colours and attenuation (no cos fall-off), so it converges to a point light at its
+    centre as it shrinks.  The rasterizer (``pack_lights``) draws it as that point light;
+    the ray tracer splits it into ``samples`` (a square number) point lights at stratified
+    positions on the surface, each of 1/samples of the colours and each shadowed on its
+    own, which gives soft shadows (umbra and penumbra)."""
+
+    def __init__(self, center, samples, attenuation, **colors):
+        super().__init__(center, attenuation, **colors)
+        self.samples = int(samples)
+        self._m = _square_samples(samples)
+
+    @property
+    def center(self):
+        return self.position
+
+    def _area_row(self, eye_from_world, kind, U, V):
+        row = np.zeros(AREA_SIZE)
+        row[A_KIND] = kind
+        row[A_STRATA] = self._m
+        R = np.eye(3) if self.space == "camera" else eye_from_world[:3, :3]
+        row[A_CENTER:A_CENTER + 3] = self._position_row(eye_from_world)[L_POSITION:L_POSITION + 3]
+        row[A_U:A_U + 3] = R @ U
+        row[A_V:A_V + 3] = R @ V
+        return row
+
+
+class RectLight(_AreaLight):
+    """A rectangular area light: the points center + a u + b v for a, b in [-1/2, 1/2]
+    (``u`` and ``v`` are the edge vectors, full lengths).  ``samples``: shadow rays per
+    shading point (a square number, stratified on the rectangle)."""
+
+    def __init__(self, center=(0.0, 0.0, 1.0), u=(1.0, 0.0, 0.0), v=(0.0, 1.0, 0.0), samples=16,
+                 attenuation=(1.0, 0.0, 0.0), **colors):
+        super().__init__(center, samples, attenuation, **colors)
+        _unit(u, "u"), _unit(v, "v")                         # validates: finite, non-zero
+        self.u = np.asarray(u, dtype=np.float64).reshape(3)
+        self.v = np.asarray(v, dtype=np.float64).reshape(3)
+        if np.linalg.norm(np.cross(self.u, self.v)) < 1e-12 * np.linalg.norm(self.u) * np.linalg.norm(self.v):
+            raise ValueError("u and v must not be parallel")
+
+    @property
+    def normal(self):
+        n = np.cross(self.u, self.v)
+        return n / np.linalg.norm(n)
+
+    def area_packed(self, eye_from_world):
+        """(AREA_SIZE,) eye-space geometry row for the ray tracer."""
+        return self._area_row(eye_from_world, AREA_RECT, self.u, self.v)
+
+    def __repr__(self):
+        return (f"RectLight(center={self.position.tolist()}, u={self.u.tolist()}, "
+                f"v={self.v.tolist()}, samples={self.samples}, {self._colors_repr()})")
+
+
+class DiscLight(_AreaLight):
+    """A disc-shaped area light of ``radius`` centred at ``center``, facing ``normal``.
+    ``samples``: shadow rays per shading point (a square number, stratified on the disc by
+    Shirley and Chiu's concentric map)."""
+
+    def __init__(self, center=(0.0, 0.0, 1.0), normal=(0.0, 0.0, -1.0), radius=0.5, samples=16,
+                 attenuation=(1.0, 0.0, 0.0), **colors):
+        super().__init__(center, samples, attenuation, **colors)
+        self.normal = _unit(normal, "normal")
+        radius = float(radius)
+        if not (np.isfinite(radius) and radius > 0):
+            raise ValueError(f"radius must be a finite number > 0, got {radius}")
+        self.radius = radius
+
+    def area_packed(self, eye_from_world):
+        n = self.normal
+        a = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+        t1 = np.cross(n, a)
+        t1 /= np.linalg.norm(t1)
+        t2 = np.cross(n, t1)
+        return self._area_row(eye_from_world, AREA_DISC, self.radius * t1, self.radius * t2)
+
+    def __repr__(self):
+        return (f"DiscLight(center={self.position.tolist()}, normal={self.normal.tolist()}, "
+                f"radius={self.radius:g}, samples={self.samples}, {self._colors_repr()})")
+
+
+def pack_area_lights(lights, eye_from_world):
+    """(L, AREA_SIZE) float64 eye-space rows, one per light in the order of
+    :func:`pack_lights` (kind AREA_NONE for lights that are not area lights); L >= 1."""
+    e = np.asarray(eye_from_world, dtype=np.float64)
+    out = np.zeros((max(1, len(lights)), AREA_SIZE))
+    for i, lt in enumerate(lights):
+        if isinstance(lt, _AreaLight):
+            out[i] = lt.area_packed(e)
+    return out

@@ -23,9 +23,22 @@ def lambert(n_dot_l):
 
 @kernel
 def specular_power(c, shininess):
-    """max(c, 0)^n with 0^0 = 1 (GL: shininess 0 gives full specular wherever lit)."""
+    """max(c, 0)^n with 0^0 = 1 (GL: shininess 0 gives full specular wherever lit).
+
+    Integer exponents (the usual case) go by repeated squaring: a handful of
+    multiplications instead of a libm pow call."""
     if c <= 0.0:
         return 1.0 if shininess == 0.0 else 0.0
+    k = int(shininess)
+    if k == shininess and k <= 1024:
+        r = 1.0
+        b = c
+        while k > 0:
+            if k & 1:
+                r *= b
+            b *= b
+            k >>= 1
+        return r
     return c ** shininess
 
 
@@ -43,7 +56,7 @@ def phong(nx, ny, nz, lx, ly, lz, vx, vy, vz, shininess):
 def blinn(nx, ny, nz, lx, ly, lz, vx, vy, vz, shininess):
     """Blinn's specular term (N.H)^n with the half vector H = (L + V)/|L + V|."""
     hx, hy, hz = lx + vx, ly + vy, lz + vz
-    hn = math.sqrt(hx * hx + hy * hy + hz * hz)
-    if hn == 0.0:           # L = -V: no half vector, no highlight
+    hh = hx * hx + hy * hy + hz * hz
+    if hh == 0.0:           # L = -V: no half vector, no highlight
         return 0.0
-    return specular_power((nx * hx + ny * hy + nz * hz) / hn, shininess)
+    return specular_power((nx * hx + ny * hy + nz * hz) / math.sqrt(hh), shininess)
