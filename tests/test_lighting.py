@@ -226,3 +226,33 @@ def test_light_and_material_validation():
     np.testing.assert_allclose(m.ambient, 0.2)
     np.testing.assert_allclose(m.diffuse, 0.8)
     assert m.shininess == 0 and m.alpha == 1 and not m.specular.any() and not m.emission.any()
+
+
+@pytest.mark.parametrize("specular", ["phong", "blinn"])
+@pytest.mark.parametrize("local", [False, True])
+@pytest.mark.parametrize("shininess", [0.0, 1.0, 37.0, 12.5])
+def test_span_lighting_equals_pointwise(specular, local, shininess):
+    """illuminate_span (structure of arrays, light by light) == illuminate at every point."""
+    from speculum.lighting.equation import illuminate_span
+    from speculum.lighting.material import MATERIAL_SIZE
+    rng = np.random.default_rng(11)
+    lt = lights(sp.DirectionalLight(rng.normal(size=3), ambient=rng.random(3)),
+                sp.PointLight(rng.normal(size=3) * 3, attenuation=(1, 0.2, 0.05), ambient=rng.random(3)),
+                sp.SpotLight(rng.normal(size=3) * 3, rng.normal(size=3), cutoff=60, exponent=0),
+                sp.SpotLight(rng.normal(size=3) * 3, rng.normal(size=3), cutoff=70, exponent=3.5),
+                sp.SpotLight(rng.normal(size=3) * 3, rng.normal(size=3), cutoff=80, exponent=4))
+    n = 257
+    P = rng.normal(size=(3, n)) * 2
+    N = rng.normal(size=(3, n))
+    N /= np.linalg.norm(N, axis=0)
+    N[:, :5] = 0.0                                  # zero normals too
+    mats = np.stack([row(ambient=rng.random(3), diffuse=rng.random(3), specular=rng.random(3),
+                         emission=rng.random(3) * 0.1, shininess=shininess) for _ in range(n)])
+    prim, sec, work = np.zeros((3, n)), np.zeros((3, n)), np.zeros((12, n))
+    model = SPECULAR_PHONG if specular == "phong" else SPECULAR_BLINN
+    amb = np.array([0.2, 0.1, 0.3])
+    illuminate_span(n, P, N, mats, lt, len(lt), amb, local, model, prim, sec, work)
+    for k in range(n):
+        a, b = _compiled(P[:, k], N[:, k], mats[k], lt, amb, local, specular)
+        np.testing.assert_allclose(prim[:, k], a, rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(sec[:, k], b, rtol=1e-9, atol=1e-12)

@@ -15,7 +15,8 @@ import math
 
 from ..core.jit import kernel
 from .attenuation import incident
-from .lights import L_AMBIENT, L_DIFFUSE, L_SPECULAR
+from .lights import (L_AMBIENT, L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT, L_POSITION,
+                     L_SPECULAR, L_SPOT_DIR)
 from .material import M_AMBIENT, M_DIFFUSE, M_EMISSION, M_SHININESS, M_SPECULAR
 from .models import SPECULAR_PHONG, blinn, lambert, phong
 
@@ -60,3 +61,116 @@ def illuminate(px, py, pz, nx, ny, nz, material, lights, n_lights, scene_ambient
             out[c] += f * (material[M_AMBIENT + c] * light[L_AMBIENT + c]
                            + material[M_DIFFUSE + c] * light[L_DIFFUSE + c] * dif)
             out[3 + c] += f * material[M_SPECULAR + c] * light[L_SPECULAR + c] * s
+
+
+@kernel
+def _power_uniform(base, r, n, exponent):
+    """r[:n] <- base[:n] ** exponent for one exponent shared by the span: by repeated
+    squaring when it is a small integer (simple loops the compiler vectorises), else pow.
+    base is overwritten.  0^0 = 1, like specular_power."""
+    k = int(exponent)
+    if k == exponent and k <= 1024:
+        for i in range(n):
+            r[i] = 1.0
+        while k > 0:
+            if k & 1:
+                for i in range(n):
+                    r[i] *= base[i]
+            for i in range(n):
+                base[i] *= base[i]
+            k >>= 1
+    else:
+        for i in range(n):
+            r[i] = base[i] ** exponent if base[i] > 0.0 else (1.0 if exponent == 0.0 else 0.0)
+
+
+@kernel
+def illuminate_span(n, P, N, mats, lights, n_lights, scene_ambient, local_viewer,
+                    specular_model, prim, sec, work):
+    """The lighting equation for n points at once, structure of arrays, light by light.
+
+    P, N: (3, >= n) eye-space points and unit normals; mats: (>= n, MATERIAL_SIZE) rows;
+    prim, sec: (3, >= n) out, unclamped, as ``illuminate``'s; work: (12, >= n) scratch.
+    The per-light loops are branch-free over the span (selects), so they vectorise; the
+    result equals ``illuminate`` at every point (tested).  The span must share one
+    shininess (mats[:, M_SHININESS]); callers fall back to ``illuminate`` otherwise.
+    """
+    V = work[0:3]
+    L = work[3:6]
+    F = work[6]
+    DIF = work[7]
+    B = work[8]
+    SP = work[9]
+    for i in range(n):
+        for c in range(3):
+            prim[c, i] = mats[i, M_EMISSION + c] + mats[i, M_AMBIENT + c] * scene_ambient[c]
+            sec[c, i] = 0.0
+        if local_viewer:
+            vx, vy, vz = -P[0, i], -P[1, i], -P[2, i]
+            vn = math.sqrt(vx * vx + vy * vy + vz * vz)
+            inv = 1.0 / vn if vn > 0.0 else 0.0
+            V[0, i], V[1, i], V[2, i] = vx * inv, vy * inv, vz * inv
+        else:
+            V[0, i], V[1, i], V[2, i] = 0.0, 0.0, 1.0
+    shin = mats[0, M_SHININESS]
+    for li in range(n_lights):
+        light = lights[li]
+        w = light[L_POSITION + 3]
+        kc, kl, kq = light[L_ATTEN], light[L_ATTEN + 1], light[L_ATTEN + 2]
+        cos_cut = light[L_COS_CUTOFF]
+        sdx, sdy, sdz = light[L_SPOT_DIR], light[L_SPOT_DIR + 1], light[L_SPOT_DIR + 2]
+        # direction to the light and distance attenuation
+        if w != 0.0:
+            lpx, lpy, lpz = light[L_POSITION] / w, light[L_POSITION + 1] / w, light[L_POSITION + 2] / w
+            for i in range(n):
+                lx, ly, lz = lpx - P[0, i], lpy - P[1, i], lpz - P[2, i]
+                d = math.sqrt(lx * lx + ly * ly + lz * lz)
+                inv = 1.0 / d if d > 0.0 else 0.0
+                L[0, i], L[1, i], L[2, i] = lx * inv, ly * inv, lz * inv
+                F[i] = 1.0 / (kc + kl * d + kq * d * d)
+        else:
+            for i in range(n):
+                L[0, i], L[1, i], L[2, i] = light[L_POSITION], light[L_POSITION + 1], light[L_POSITION + 2]
+                F[i] = 1.0
+        if cos_cut > -1.5:       # spot: inside the cone cos^e, outside 0 (the ambient too)
+            e = light[L_EXPONENT]
+            for i in range(n):
+                c = -(L[0, i] * sdx + L[1, i] * sdy + L[2, i] * sdz)
+                SP[i] = 1.0 if c >= cos_cut else 0.0         # inside the cone
+                B[i] = c if (c >= cos_cut and c > 0.0) else 0.0
+            if e == 0.0:
+                for i in range(n):
+                    F[i] *= SP[i]
+            else:
+                for i in range(n):
+                    F[i] *= SP[i]
+                _power_uniform(B, SP, n, e)
+                for i in range(n):
+                    F[i] *= SP[i]
+        # Lambert, and the base of the specular power (no specular where N.L <= 0)
+        for i in range(n):
+            ndl = N[0, i] * L[0, i] + N[1, i] * L[1, i] + N[2, i] * L[2, i]
+            DIF[i] = max(ndl, 0.0)
+            if specular_model == SPECULAR_PHONG:
+                rx = 2.0 * ndl * N[0, i] - L[0, i]
+                ry = 2.0 * ndl * N[1, i] - L[1, i]
+                rz = 2.0 * ndl * N[2, i] - L[2, i]
+                base = rx * V[0, i] + ry * V[1, i] + rz * V[2, i]
+            else:
+                hx, hy, hz = L[0, i] + V[0, i], L[1, i] + V[1, i], L[2, i] + V[2, i]
+                hh = hx * hx + hy * hy + hz * hz
+                base = (N[0, i] * hx + N[1, i] * hy + N[2, i] * hz) / math.sqrt(hh) if hh > 0.0 else 0.0
+            B[i] = max(base, 0.0)
+        if shin == 0.0:          # x^0 = 1, and 0^0 = 1 too (GL)
+            for i in range(n):
+                SP[i] = 1.0
+        else:
+            _power_uniform(B, SP, n, shin)
+        for i in range(n):
+            f = F[i]
+            lit = N[0, i] * L[0, i] + N[1, i] * L[1, i] + N[2, i] * L[2, i] > 0.0
+            s = SP[i] if lit else 0.0
+            for c in range(3):
+                prim[c, i] += f * (mats[i, M_AMBIENT + c] * light[L_AMBIENT + c]
+                                   + mats[i, M_DIFFUSE + c] * light[L_DIFFUSE + c] * DIF[i])
+                sec[c, i] += f * mats[i, M_SPECULAR + c] * light[L_SPECULAR + c] * s

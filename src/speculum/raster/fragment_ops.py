@@ -10,8 +10,7 @@ on the thread count.
 import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
-from ..lighting.material import MATERIAL_SIZE
-from ..shading.fragment import barycentric, shade_span
+from ..shading.fragment import barycentric, shade_span, span_scratch
 from .clip import SUBPIXEL
 from .scan import _tri_setup
 
@@ -199,11 +198,8 @@ def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
         fids = np.empty(tile, np.int32)
         xs = np.empty(tile, np.int64)
         zs = np.empty(tile, np.float32)
-        out = np.empty((tile, 4))
-        mat = np.empty(MATERIAL_SIZE)
-        lit = np.empty(6)
-        texel = np.empty(4)
-        frag = np.empty(4)
+        scr = span_scratch(tile)
+        out = scr[0]
         src = np.empty(4)
         dst = np.empty(4)
         ty0 = (k // ntx) * tile
@@ -244,7 +240,7 @@ def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
                     e1 += A1 * SUBPIXEL
                     e2 += A2 * SUBPIXEL
                 if n:
-                    shade_span(n, fids, xs, j, vp, out, mat, lit, texel, frag, S)
+                    shade_span(n, fids, xs, j, vp, scr, S)
                     for q2 in range(n):
                         for c in range(4):
                             src[c] = out[q2, c]

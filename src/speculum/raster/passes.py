@@ -11,8 +11,7 @@ Both call the same ``shade_fragment``, so they give the same colour for the same
 import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
-from ..lighting.material import MATERIAL_SIZE
-from ..shading.fragment import shade_span, surface_aux
+from ..shading.fragment import shade_span, span_scratch, surface_aux
 from .clip import SUBPIXEL
 from .scan import _tri_setup
 
@@ -23,11 +22,8 @@ def _resolve_row(j, ids, vp, background, color, S):
     W = ids.shape[1]
     fids = np.empty(W, np.int32)
     xs = np.empty(W, np.int64)
-    out = np.empty((W, 4))
-    mat = np.empty(MATERIAL_SIZE)
-    lit = np.empty(6)
-    texel = np.empty(4)
-    frag = np.empty(4)
+    scr = span_scratch(W)
+    out = scr[0]
     n = 0
     for i in range(W):
         f = ids[j, i]
@@ -39,7 +35,7 @@ def _resolve_row(j, ids, vp, background, color, S):
             xs[n] = i
             n += 1
     if n:
-        shade_span(n, fids, xs, j, vp, out, mat, lit, texel, frag, S)
+        shade_span(n, fids, xs, j, vp, scr, S)
         for k in range(n):
             for c in range(4):
                 color[j, xs[k], c] = out[k, c]
@@ -91,11 +87,8 @@ def raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty,
     for k in prange(ntx * nty):
         fids = np.empty(tile, np.int32)
         xs = np.empty(tile, np.int64)
-        out = np.empty((tile, 4))
-        mat = np.empty(MATERIAL_SIZE)
-        lit = np.empty(6)
-        texel = np.empty(4)
-        frag = np.empty(4)
+        scr = span_scratch(tile)
+        out = scr[0]
         ty0 = (k // ntx) * tile
         tx0 = (k % ntx) * tile
         for q in range(tile_start[k], tile_start[k + 1]):
@@ -128,7 +121,7 @@ def raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty,
                     e1 += A1 * SUBPIXEL
                     e2 += A2 * SUBPIXEL
                 if n:
-                    shade_span(n, fids, xs, j, vp, out, mat, lit, texel, frag, S)
+                    shade_span(n, fids, xs, j, vp, scr, S)
                     for q2 in range(n):
                         i = xs[q2]
                         a = out[q2, 3]

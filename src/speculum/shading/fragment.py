@@ -17,8 +17,8 @@ import math
 import numpy as np
 
 from ..core.jit import kernel
-from ..lighting.equation import illuminate
-from ..lighting.material import M_ALPHA, M_TEXTURE, MATERIAL_SIZE, apply_color_material
+from ..lighting.equation import illuminate, illuminate_span
+from ..lighting.material import M_ALPHA, M_SHININESS, M_TEXTURE, MATERIAL_SIZE, apply_color_material
 from ..texture.env import apply_env
 from ..texture.sampler import sample_texture
 from .fog import fog_factor
@@ -91,21 +91,46 @@ def surface_aux(f, xn, yn, S, aux):
 
 
 @kernel
-def shade_span(n, fids, xs, j, vp, out, mat_scratch, lit, texel, frag, S):
+def span_scratch(width):
+    """Per-thread scratch for ``shade_span`` over spans of at most ``width`` fragments."""
+    return (np.empty((width, 4)),              # 0 out: the shaded RGBA
+            np.empty(MATERIAL_SIZE),           # 1 a material row
+            np.empty(6),                       # 2 lit: primary + secondary of one fragment
+            np.empty(4),                       # 3 texel
+            np.empty(4),                       # 4 frag
+            np.empty((3, width)),              # 5 barycentrics
+            np.empty(width),                   # 6 z_eye
+            np.empty(width, np.int64),         # 7 side (0 front, 1 back)
+            np.empty((4, width)),              # 8 primary RGBA before texturing
+            np.empty((3, width)),              # 9 secondary RGB
+            np.empty((3, width)),              # 10 P: eye-space points (per-pixel lighting)
+            np.empty((3, width)),              # 11 N: shading normals
+            np.empty((width, MATERIAL_SIZE)),  # 12 per-fragment materials
+            np.empty((3, width)),              # 13 lit primary
+            np.empty((3, width)),              # 14 lit secondary
+            np.empty((12, width)))             # 15 illuminate_span's work
+
+
+@kernel
+def shade_span(n, fids, xs, j, vp, scr, S):
     """Colours of n fragments of window row j: fragment k is face fids[k] at column xs[k].
 
-    out: (>= n, 4) <- RGBA after texture, colour sum and fog, in [0, 1].
-    mat_scratch (MATERIAL_SIZE,), lit (6,), texel (4,), frag (4,): per-thread scratch.
+    scr: ``span_scratch(width)`` with width >= n; the colours land in scr[0][:n] (RGBA
+    after texture, colour sum and fog, in [0, 1]).
     S: the *shading inputs*, one tuple built once per draw by ``raster.pipeline.draw``:
     (faces, binv, fflags, fmat, fnormal, p_eye, n_eye, uv, vcolor, vcol, vsec, fcol, fsec,
     materials, lights, params, texels, levels, tinfo, tparams).
 
     Fragments are shaded in spans (a row of the visibility buffer, or a triangle's
     fragments in one row) rather than one call per pixel: the arrays are bound once per
-    span, where a per-pixel call costs more in reference counting than the shading.
+    span, where a per-pixel call costs more in reference counting than the shading, and
+    per-pixel lighting runs light by light over the whole span (``illuminate_span``), in
+    loops the compiler vectorises.
     """
     (faces, binv, fflags, fmat, fnormal, p_eye, n_eye, uv, vcolor, vcol, vsec, fcol, fsec,
      materials, lights, params, texels, levels, tinfo, tparams) = S
+    (out, mat_scratch, lit, texel, frag, BARY, ZE, SIDE, FR, SC, P, N, MATS, PRIM, SEC,
+     work) = scr
     dxn = 2.0 / vp[2]
     dyn = 2.0 / vp[3]
     yn = (j + 0.5 - vp[1]) * dyn - 1.0
@@ -119,54 +144,82 @@ def shade_span(n, fids, xs, j, vp, out, mat_scratch, lit, texel, frag, S):
     scene_ambient = params[P_AMBIENT:P_AMBIENT + 3]
     fog_mode = int(params[P_FOG_MODE])
     fog_start, fog_end, fog_density = params[P_FOG_START], params[P_FOG_END], params[P_FOG_DENSITY]
+
+    # pass 1: interpolation; the colour for flat / Gouraud, the geometry for Phong
+    uniform_shininess = True
     for k in range(n):
         f = fids[k]
         xn = (xs[k] + 0.5 - vp[0]) * dxn - 1.0
         i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
         b0, b1, b2 = barycentric(binv, f, xn, yn)
+        BARY[0, k], BARY[1, k], BARY[2, k] = b0, b1, b2
         front = (fflags[f] & FACE_FRONT) != 0
         side = 0 if (front or not two_sided) else 1
-        m = fmat[f]
-        z_eye = b0 * p_eye[i0, 2] + b1 * p_eye[i1, 2] + b2 * p_eye[i2, 2]
-
+        SIDE[k] = side
+        ZE[k] = b0 * p_eye[i0, 2] + b1 * p_eye[i1, 2] + b2 * p_eye[i2, 2]
         if per_pixel:
+            m = fmat[f]
             nx, ny, nz = _shading_normal(b0, b1, b2, i0, i1, i2, n_eye)
+            sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
+            N[0, k], N[1, k], N[2, k] = sgn * nx, sgn * ny, sgn * nz
+            P[0, k] = b0 * p_eye[i0, 0] + b1 * p_eye[i1, 0] + b2 * p_eye[i2, 0]
+            P[1, k] = b0 * p_eye[i0, 1] + b1 * p_eye[i1, 1] + b2 * p_eye[i2, 1]
+            P[2, k] = ZE[k]
             for c in range(MATERIAL_SIZE):
-                mat_scratch[c] = materials[m, side, c]
+                MATS[k, c] = materials[m, side, c]
             cm = fflags[f] >> 8          # the face's colour-material code
             if cm != 0:
-                apply_color_material(mat_scratch, cm, side,
+                apply_color_material(MATS[k], cm, side,
                                      b0 * vcolor[i0, 0] + b1 * vcolor[i1, 0] + b2 * vcolor[i2, 0],
                                      b0 * vcolor[i0, 1] + b1 * vcolor[i1, 1] + b2 * vcolor[i2, 1],
                                      b0 * vcolor[i0, 2] + b1 * vcolor[i1, 2] + b2 * vcolor[i2, 2],
                                      b0 * vcolor[i0, 3] + b1 * vcolor[i1, 3] + b2 * vcolor[i2, 3])
-            px = b0 * p_eye[i0, 0] + b1 * p_eye[i1, 0] + b2 * p_eye[i2, 0]
-            py = b0 * p_eye[i0, 1] + b1 * p_eye[i1, 1] + b2 * p_eye[i2, 1]
-            sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
-            illuminate(px, py, z_eye, sgn * nx, sgn * ny, sgn * nz, mat_scratch, lights,
-                       n_lights, scene_ambient, local_viewer, specular_model, lit)
-            if separate:
-                for c in range(3):
-                    frag[c] = min(max(lit[c], 0.0), 1.0)
-                    lit[3 + c] = min(max(lit[3 + c], 0.0), 1.0)
-            else:
-                for c in range(3):
-                    frag[c] = min(max(lit[c] + lit[3 + c], 0.0), 1.0)
-                    lit[3 + c] = 0.0
-            frag[3] = min(max(mat_scratch[M_ALPHA], 0.0), 1.0)
+            if MATS[k, M_SHININESS] != MATS[0, M_SHININESS]:
+                uniform_shininess = False
         elif shade == SHADE_FLAT:
             for c in range(4):
-                frag[c] = fcol[f, side, c]
+                FR[c, k] = fcol[f, side, c]
             for c in range(3):
-                lit[3 + c] = fsec[f, side, c]
+                SC[c, k] = fsec[f, side, c]
         else:
             for c in range(4):
-                frag[c] = b0 * vcol[i0, side, c] + b1 * vcol[i1, side, c] + b2 * vcol[i2, side, c]
+                FR[c, k] = b0 * vcol[i0, side, c] + b1 * vcol[i1, side, c] + b2 * vcol[i2, side, c]
             for c in range(3):
-                lit[3 + c] = b0 * vsec[i0, side, c] + b1 * vsec[i1, side, c] + b2 * vsec[i2, side, c]
+                SC[c, k] = b0 * vsec[i0, side, c] + b1 * vsec[i1, side, c] + b2 * vsec[i2, side, c]
 
-        tex = int(materials[m, side, M_TEXTURE])
+    # pass 2 (Phong): the lighting equation at every fragment of the span
+    if per_pixel:
+        if uniform_shininess:
+            illuminate_span(n, P, N, MATS, lights, n_lights, scene_ambient, local_viewer,
+                            specular_model, PRIM, SEC, work)
+        else:
+            for k in range(n):
+                illuminate(P[0, k], P[1, k], P[2, k], N[0, k], N[1, k], N[2, k], MATS[k],
+                           lights, n_lights, scene_ambient, local_viewer, specular_model, lit)
+                for c in range(3):
+                    PRIM[c, k] = lit[c]
+                    SEC[c, k] = lit[3 + c]
+        for k in range(n):
+            for c in range(3):
+                if separate:
+                    FR[c, k] = min(max(PRIM[c, k], 0.0), 1.0)
+                    SC[c, k] = min(max(SEC[c, k], 0.0), 1.0)
+                else:
+                    FR[c, k] = min(max(PRIM[c, k] + SEC[c, k], 0.0), 1.0)
+                    SC[c, k] = 0.0
+            FR[3, k] = min(max(MATS[k, M_ALPHA], 0.0), 1.0)
+
+    # pass 3: texturing, the colour sum, fog
+    for k in range(n):
+        f = fids[k]
+        side = SIDE[k]
+        for c in range(4):
+            frag[c] = FR[c, k]
+        tex = int(materials[fmat[f], side, M_TEXTURE])
         if tex >= 0:
+            i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+            b0, b1, b2 = BARY[0, k], BARY[1, k], BARY[2, k]
+            xn = (xs[k] + 0.5 - vp[0]) * dxn - 1.0
             s = b0 * uv[i0, 0] + b1 * uv[i1, 0] + b2 * uv[i2, 0]
             t = b0 * uv[i0, 1] + b1 * uv[i1, 1] + b2 * uv[i2, 1]
             # derivatives from the same rational function one pixel right and up
@@ -181,9 +234,9 @@ def shade_span(n, fids, xs, j, vp, out, mat_scratch, lit, texel, frag, S):
             apply_env(tinfo[tex, 5], tinfo[tex, 6], frag, texel, tparams[tex, 4:8], frag)
         # colour sum: the secondary (separate specular) colour is added after texturing
         for c in range(3):
-            frag[c] = min(frag[c] + lit[3 + c], 1.0)
+            frag[c] = min(frag[c] + SC[c, k], 1.0)
         if fog_mode != 0:
-            g = fog_factor(fog_mode, abs(z_eye), fog_start, fog_end, fog_density)
+            g = fog_factor(fog_mode, abs(ZE[k]), fog_start, fog_end, fog_density)
             for c in range(3):
                 frag[c] = g * frag[c] + (1.0 - g) * params[P_FOG_COLOR + c]
         for c in range(4):
