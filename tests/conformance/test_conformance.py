@@ -1,0 +1,335 @@
+"""Conformance of speculum.gl / speculum.glu with real OpenGL (Mesa llvmpipe through OSMesa).
+
+Every GL program in ``programs/`` (``draw(gl, glu, glut)`` plus optional ``SIZE``) is
+rendered twice in the same test: through Mesa (``tests/mesa.py``: a subprocess on OSMesa)
+and through speculum (``speculum_backend.render``).  The two images must agree under the
+project's policy (``mesa.compare``: 2/255 per channel, 1-px edge slack, <= 0.2 % bad
+pixels); on failure the images and a diff go to ``tests/_failures/conformance_<name>.*``.
+
+``test_formula_probe`` runs ``programs/formula_probes.py`` -- one pixel per case, each the
+colour GL computes for ONE vertex -- and checks Mesa's and speculum's pixels against the GL
+2.1 lighting and fog equations evaluated here in closed form, within 1/255 (RGBA).
+
+A known difference is marked ``xfail(strict=True)`` with its diagnosis in XFAIL /
+PROBE_XFAIL below: it XPASSes (and so fails the run) as soon as speculum is fixed, so the
+mark must then be removed.  See README.md.
+"""
+import functools
+import glob
+import importlib.util
+import math
+import os
+import sys
+
+import numpy as np
+import pytest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TESTS = os.path.dirname(HERE)
+sys.path.insert(0, TESTS)
+sys.path.insert(0, HERE)
+
+import mesa  # noqa: E402
+import speculum_backend  # noqa: E402
+
+PROGRAM_DIR = os.path.join(HERE, "programs")
+PROBES = "formula_probes"
+
+# program name -> why speculum differs from Mesa there (strict xfail: XPASS once fixed)
+XFAIL = {
+    "color_material_tracking": (
+        "GL_COLOR_MATERIAL does not update the material state: speculum substitutes the vertex "
+        "colour at lighting time only, so after glDisable(GL_COLOR_MATERIAL) the material "
+        "reverts to the last glMaterial value (quad 2: grey default instead of the tracked red), "
+        "and a glMaterial(GL_DIFFUSE, blue) issued while GL_DIFFUSE was tracked is not ignored: "
+        "once glColorMaterial switches to GL_EMISSION, quad 5 shows the blue diffuse instead of "
+        "the tracked green. Besides, glColorMaterial does not flush the immediate-mode batch "
+        "('glColor' prefix in _NO_FLUSH, see masks_scissor_viewport), so quad 4 is lit with the "
+        "NEXT mode (blue diffuse + green emission = cyan; with a glFlush() before "
+        "glColorMaterial it is right). Fix: while GL_COLOR_MATERIAL is enabled, write the "
+        "current colour into ctx.front/ctx.back for the tracked pname(s) at glColor*/"
+        "glEnable(GL_COLOR_MATERIAL)/glColorMaterial and from the last vertex colour at glEnd, "
+        "ignore glMaterial for tracked pnames, and make glColorMaterial flush."),
+    "smooth_quads_clipped": (
+        "llvmpipe splits GL_QUADS along v1-v3 ((v0 v1 v3), (v1 v2 v3): Mesa's draw-module "
+        "decomposition) for EVERY quad of a draw in which some vertex needs the clipper -- one "
+        "behind the near plane, or one outside the viewport's side planes (a quad reaching "
+        "x_ndc = 1.5 is enough: no guard band for this decision) -- and along v0-v2 only when "
+        "nothing in the draw is clipped. Mesa's draw = its vertex batch: consecutive "
+        "glBegin/glEnd pairs without a state change in between (like speculum's own batching "
+        "since 2cd27a8). speculum always uses v0-v2. Fix (to match the reference): in draw(), "
+        "if any vertex of the batch has |x| > w, |y| > w, |z| > w (or w <= 0, or fails an "
+        "enabled user clip plane), assemble all its GL_QUADS as (0,1,3),(1,2,3) (provoking "
+        "vertex still v3). GL_QUAD_STRIP already matches on both paths."),
+    "quads_indexed": (
+        "glDrawElements(GL_QUADS) in llvmpipe splits every quad along v1-v3 ((v0 v1 v3), "
+        "(v1 v2 v3): the index-translation path), glDrawArrays / immediate mode along v0-v2; "
+        "speculum uses v0-v2 for both. GL_QUAD_STRIP, GL_POLYGON and flat provoking vertices "
+        "agree. Fix: pass an 'indexed' flag from glDrawElements/glDrawRangeElements to "
+        "assemble_triangles and use (0,1,3),(1,2,3) for GL_QUADS there."),
+    "alpha_test_equal": (
+        "Alpha test on constant-alpha primitives: speculum interpolates a constant alpha as "
+        "b0*a + b1*a + b2*a (round-off around 0.25 / 0.5 / 128/255) and compares src[3] with "
+        "the reference in floating point (fragment_ops.py: compare(O_ALPHA_FUNC, src[3], "
+        "F_ALPHA_REF)), so GL_EQUAL drops and GL_NOTEQUAL keeps scattered fragments; llvmpipe's "
+        "constant attribute has zero slopes (exact) and it compares alpha and reference at "
+        "8-bit precision (a ramp passes GL_EQUAL 0.4321 on a 1-px column). Fix: compare "
+        "round(alpha*255) with round(ref*255) in raster/fragment_ops.py's alpha test (and/or "
+        "interpolate from a plane equation a0 + dadx*x + dady*y)."),
+    "polygon_mode_flat": (
+        "glPolygonMode(GL_LINE / GL_POINT) with GL_FLAT: speculum draws the outline as ordinary "
+        "lines (each segment coloured by its second vertex) and the points with their own vertex "
+        "colours; GL/Mesa colour every edge and vertex of a polygon with the POLYGON's provoking "
+        "vertex (last of a triangle/quad/strip element, first of a GL_POLYGON). Fix: in "
+        "_polygon_modes pass flat_colors = vcol[prov] of the source triangle to _lines/_points."),
+    "edge_flags": (
+        "glEdgeFlag is stored (ctx.current_edge_flag) but never used: speculum draws every "
+        "polygon edge in GL_LINE mode and every vertex in GL_POINT mode; GL draws an edge only "
+        "if the edge flag of its first vertex is TRUE, and a vertex in point mode only if its "
+        "flag is TRUE. Fix: record the edge flag per vertex in _emit_vertex (and from "
+        "GL_EDGE_FLAG_ARRAY) and AND it into polygon_edges() / the GL_POINT vertex set."),
+    "points_lines_clipping": (
+        "Wide points / lines are turned into screen-aligned quads BEFORE clipping, so a size-9 "
+        "point whose vertex is 1-3 px outside the window (or a width-7 line just outside) still "
+        "draws the part of its square that reaches into the viewport; GL (and Mesa) discard a "
+        "point whose vertex is outside the clip volume and clip a line as a segment before "
+        "widening it. Fix: in _points drop vertices with |x| > w or |y| > w (and z) before "
+        "building the squares; in _lines clip the segment against the view volume first."),
+    "tex_mipmap_lod": (
+        "llvmpipe's level of detail is lod = 0.5 * log2(rho^2) with a piecewise-linear log2 "
+        "(exponent + mantissa - 1: exact only at lod = n and n + 0.5); speculum uses the exact "
+        "log2, so the LINEAR_MIPMAP_LINEAR blend weight differs by up to ~0.09 (e.g. at "
+        "lod 0.125 llvmpipe blends 0.094 of the next level, speculum 0.125; at 0.75: 0.706 vs "
+        "0.75). Fix (to match the reference): lambda = 0.5*(e + m - 1) where rho^2 = m*2^e, "
+        "m in [1, 2), rho^2 = max(dudx^2 + dvdx^2, dudy^2 + dvdy^2) in texels. Exact-ratio "
+        "mipmapping passes (tex_mipmap.py)."),
+    "masks_scissor_viewport": (
+        "glColorMask does not flush the immediate-mode batch (commit 2cd27a8): gl/api.py "
+        "_NO_FLUSH is matched with str.startswith, and 'glColor' is a prefix of 'glColorMask' "
+        "(and of 'glColorMaterial'), so quads queued before glColorMask(1, 0, 0, 1) are drawn "
+        "later under the final mask (all true): white instead of red-only / cyan-only writes, "
+        "and the quad drawn under glColorMask(0, 0, 0, 0) appears (blue); with a glFlush() "
+        "before each glColorMask the program passes. Fix: match the "
+        "_NO_FLUSH names exactly or by the family regex (glColor[34]..., glNormal3..., ...), "
+        "not by prefix."),
+    "polygon_offset": (
+        "The polygon offset factor term uses ONE slope per draw -- the largest of all its "
+        "triangles (gl/draw.py _polygon_offset), and since immediate-mode batching (2cd27a8) a "
+        "draw is every glBegin/glEnd between two state changes -- instead of each polygon's own "
+        "max depth slope: the near-silhouette quads of the sphere set a huge offset for all of "
+        "them, the whole fill is pushed past depth 1 (clamped; fails GL_LESS against the cleared "
+        "1.0) and the sphere vanishes (earlier, per glEnd, only its outer strips did, letting "
+        "back-face outlines show through). Fix: compute m = max(|dz/dx|, |dz/dy|) per triangle "
+        "(per polygon) and add factor*m + units*r per fragment of that triangle."),
+    "polygon_offset_coplanar": (
+        "Coplanar quads under perspective get depths that differ by up to ~100 depth-buffer "
+        "steps (2^-24) instead of ~1, so glPolygonOffset(0, -4) decals z-fight: speculum "
+        "interpolates window z from the 1/256-pixel SNAPPED vertex positions, and on a steep "
+        "plane (dz/dx ~ 0.002 per pixel) a 1/512 px snap moves z by ~65 steps; llvmpipe snaps "
+        "only the edge functions and builds the z plane from the unsnapped float positions. "
+        "Fix: set up the depth (and attribute) plane equations from the float window "
+        "coordinates; use the snapped ones for coverage only."),
+}
+
+# formula-probe case name -> reason (speculum differs from the closed form there)
+PROBE_XFAIL = {}
+
+
+def _program_names():
+    return sorted(os.path.splitext(os.path.basename(p))[0]
+                  for p in glob.glob(os.path.join(PROGRAM_DIR, "*.py")))
+
+
+def load_program(name):
+    path = os.path.join(PROGRAM_DIR, name + ".py")
+    spec = importlib.util.spec_from_file_location("conformance_prog_" + name, path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    with open(path) as f:
+        source = f.read()
+    return mod, source
+
+
+def _size(mod):
+    return tuple(getattr(mod, "SIZE", None) or (128, 128))
+
+
+def _params():
+    out = []
+    for name in _program_names():
+        if name == PROBES:
+            continue        # checked pixel by pixel against the closed form instead
+        if name in XFAIL:
+            out.append(pytest.param(name, id=name,
+                                    marks=pytest.mark.xfail(strict=True, reason=XFAIL[name])))
+        else:
+            out.append(pytest.param(name, id=name))
+    return out
+
+
+def test_xfail_marks_name_existing_programs():
+    names = set(_program_names())
+    assert set(XFAIL) <= names, sorted(set(XFAIL) - names)
+
+
+@pytest.mark.parametrize("name", _params())
+def test_program(name):
+    mesa.require_mesa()
+    mod, source = load_program(name)
+    w, h = _size(mod)
+    ref = mesa.render(source, w, h)
+    img = speculum_backend.render(mod.draw, w, h)
+    assert img.shape == ref.shape == (h, w, 4)
+    r = mesa.compare(ref, img)
+    if not r["ok"]:
+        folder = mesa.save_failure("conformance_" + name, ref, img, r["bad_mask"])
+        ys, xs = np.nonzero(r["bad_mask"])
+        where = ""
+        if len(xs):
+            k = len(xs) // 2
+            x, y = int(xs[k]), int(ys[k])
+            where = (f"; e.g. pixel (x={x}, row {y} from the top): Mesa {ref[y, x].tolist()} "
+                     f"speculum {img[y, x].tolist()}")
+        pytest.fail(f"{name}: {r['bad_fraction'] * 100:.3f} % bad pixels (policy <= 0.2 %), max "
+                    f"|diff| {r['max_abs_diff']}, mean |diff| {r['mean_abs_diff']:.3f}{where}; "
+                    f"images in {folder}/conformance_{name}.*.png")
+
+
+# ----------------------------------------------------------------------------- formula probes
+def _unit(v):
+    v = np.asarray(v, float)
+    n = np.linalg.norm(v)
+    return v / n if n > 0 else v
+
+
+def _apply_color_material(c, front, back):
+    cm = c.get("cm")
+    front, back = dict(front), dict(back)
+    if not cm:
+        return front, back
+    face, mode, colour = cm
+    pnames = {"AMBIENT": ("ambient",), "DIFFUSE": ("diffuse",),
+              "AMBIENT_AND_DIFFUSE": ("ambient", "diffuse"), "SPECULAR": ("specular",),
+              "EMISSION": ("emission",)}[mode]
+    for m, f in ((front, "FRONT"), (back, "BACK")):
+        if face in (f, "FRONT_AND_BACK"):
+            for p in pnames:
+                m[p] = list(colour)
+    return front, back
+
+
+def closed_form(c):
+    """The RGBA colour (floats in [0, 1]) GL 2.1 computes for the case's probe vertex."""
+    mv = np.asarray(c["mv"], float)
+    lmv = np.asarray(c.get("light_mv", mv), float)
+    p4 = mv @ np.append(np.asarray(c["vertex"], float), 1.0)
+    p = p4[:3] / p4[3]
+    if not c.get("lighting", True):
+        col = np.clip(np.asarray(c.get("color", (1, 1, 1, 1)), float), 0.0, 1.0)
+    else:
+        inv3 = np.linalg.inv(mv[:3, :3])
+        n = inv3.T @ np.asarray(c["normal"], float)
+        if c.get("nmode") == "NORMALIZE":
+            n = _unit(n)
+        elif c.get("nmode") == "RESCALE_NORMAL":
+            n = n / math.sqrt(inv3[2, 0] ** 2 + inv3[2, 1] ** 2 + inv3[2, 2] ** 2)
+        md = c["model"]
+        front, back = _apply_color_material(c, c["front"], c["back"])
+        m = front
+        if c["prim"] == "back" and md.get("two_side"):
+            m, n = back, -n
+        prim = (np.asarray(m["emission"][:3], float)
+                + np.asarray(m["ambient"][:3], float) * np.asarray(md.get("ambient", [0.2] * 3)[:3], float))
+        spec = np.zeros(3)
+        for lt in c["lights"]:
+            pos = lmv @ np.asarray(lt["position"], float)
+            sd = _unit(lmv[:3, :3] @ np.asarray(lt["spot_dir"], float))
+            if pos[3] != 0.0:
+                vp = pos[:3] / pos[3] - p
+                d = np.linalg.norm(vp)
+                vp = vp / d
+                kc, kl, kq = lt["att"]
+                att = 1.0 / (kc + kl * d + kq * d * d)
+            else:
+                vp = _unit(pos[:3])
+                att = 1.0
+            if lt["cutoff"] != 180.0:
+                cs = float(np.dot(-vp, sd))
+                spot = max(cs, 0.0) ** lt["exponent"] if cs >= math.cos(math.radians(lt["cutoff"])) else 0.0
+            else:
+                spot = 1.0
+            ndl = float(np.dot(n, vp))
+            eye = _unit(-p) if md.get("local") else np.array([0.0, 0.0, 1.0])
+            ndh = max(float(np.dot(n, _unit(vp + eye))), 0.0)
+            amb = np.asarray(m["ambient"][:3], float) * np.asarray(lt["ambient"][:3], float)
+            dif = max(ndl, 0.0) * np.asarray(m["diffuse"][:3], float) * np.asarray(lt["diffuse"][:3], float)
+            spc = ((ndh ** m["shininess"]) if ndl > 0.0 else 0.0) * \
+                np.asarray(m["specular"][:3], float) * np.asarray(lt["specular"][:3], float)
+            prim = prim + att * spot * (amb + dif)
+            spec = spec + att * spot * spc
+        alpha = float(m["diffuse"][3])
+        if md.get("separate"):
+            rgb = np.clip(np.clip(prim, 0, 1) + np.clip(spec, 0, 1), 0, 1)
+        else:
+            rgb = np.clip(prim + spec, 0, 1)
+        col = np.append(rgb, min(max(alpha, 0.0), 1.0))
+    fog = c.get("fog")
+    if fog:
+        z = abs(p[2])
+        if fog["mode"] == "LINEAR":
+            f = (fog["end"] - z) / (fog["end"] - fog["start"])
+        elif fog["mode"] == "EXP":
+            f = math.exp(-fog["density"] * z)
+        else:
+            f = math.exp(-(fog["density"] * z) ** 2)
+        f = min(max(f, 0.0), 1.0)
+        col = col.copy()
+        col[:3] = f * col[:3] + (1.0 - f) * np.asarray(fog["color"][:3], float)
+    return col
+
+
+@functools.lru_cache(maxsize=None)
+def _probe_images():
+    mod, source = load_program(PROBES)
+    w, h = _size(mod)
+    ref = mesa.render(source, w, h)[0].astype(int)
+    try:
+        img = speculum_backend.render(mod.draw, w, h)[0].astype(int)
+    except Exception as exc:        # reported per case
+        img = exc
+    expected = np.array([np.floor(closed_form(c) * 255.0 + 0.5) for c in mod.CASES]).astype(int)
+    return mod.CASES, ref, img, expected
+
+
+def _probe_params():
+    mod, _ = load_program(PROBES)
+    out = []
+    for i, c in enumerate(mod.CASES):
+        pid = f"{i:02d}-" + "".join(ch if ch.isalnum() else "_" for ch in c["name"])[:60]
+        marks = ()
+        if c["name"] in PROBE_XFAIL:
+            marks = (pytest.mark.xfail(strict=True, reason=PROBE_XFAIL[c["name"]]),)
+        out.append(pytest.param(i, id=pid, marks=marks))
+    return out
+
+
+@pytest.mark.parametrize("index", _probe_params())
+def test_formula_probe(index):
+    mesa.require_mesa()
+    cases, ref, img, expected = _probe_images()
+    c, exp = cases[index], expected[index]
+    d_mesa = int(np.abs(ref[index] - exp).max())
+    assert d_mesa <= 1, (f"{c['name']}: Mesa {ref[index].tolist()} differs from the closed form "
+                         f"{exp.tolist()} by {d_mesa}/255: the case or the formula is wrong")
+    if isinstance(img, Exception):
+        pytest.fail(f"speculum raised {type(img).__name__}: {img}")
+    d = int(np.abs(img[index] - exp).max())
+    assert d <= 1, (f"{c['name']}: speculum {img[index].tolist()}, closed form (= Mesa "
+                    f"{ref[index].tolist()}) {exp.tolist()}: off by {d}/255")
+
+
+def test_probe_xfail_marks_name_existing_cases():
+    mod, _ = load_program(PROBES)
+    names = {c["name"] for c in mod.CASES}
+    assert len(names) == len(mod.CASES), "probe case names must be unique"
+    assert set(PROBE_XFAIL) <= names, sorted(set(PROBE_XFAIL) - names)
