@@ -37,19 +37,6 @@ PROBES = "formula_probes"
 
 # program name -> why speculum differs from Mesa there (strict xfail: XPASS once fixed)
 XFAIL = {
-    "color_material_tracking": (
-        "GL_COLOR_MATERIAL does not update the material state: speculum substitutes the vertex "
-        "colour at lighting time only, so after glDisable(GL_COLOR_MATERIAL) the material "
-        "reverts to the last glMaterial value (quad 2: grey default instead of the tracked red), "
-        "and a glMaterial(GL_DIFFUSE, blue) issued while GL_DIFFUSE was tracked is not ignored: "
-        "once glColorMaterial switches to GL_EMISSION, quad 5 shows the blue diffuse instead of "
-        "the tracked green. Besides, glColorMaterial does not flush the immediate-mode batch "
-        "('glColor' prefix in _NO_FLUSH, see masks_scissor_viewport), so quad 4 is lit with the "
-        "NEXT mode (blue diffuse + green emission = cyan; with a glFlush() before "
-        "glColorMaterial it is right). Fix: while GL_COLOR_MATERIAL is enabled, write the "
-        "current colour into ctx.front/ctx.back for the tracked pname(s) at glColor*/"
-        "glEnable(GL_COLOR_MATERIAL)/glColorMaterial and from the last vertex colour at glEnd, "
-        "ignore glMaterial for tracked pnames, and make glColorMaterial flush."),
     "smooth_quads_clipped": (
         "llvmpipe splits GL_QUADS along v1-v3 ((v0 v1 v3), (v1 v2 v3): Mesa's draw-module "
         "decomposition) for EVERY quad of a draw in which some vertex needs the clipper -- one "
@@ -103,15 +90,6 @@ XFAIL = {
         "0.75). Fix (to match the reference): lambda = 0.5*(e + m - 1) where rho^2 = m*2^e, "
         "m in [1, 2), rho^2 = max(dudx^2 + dvdx^2, dudy^2 + dvdy^2) in texels. Exact-ratio "
         "mipmapping passes (tex_mipmap.py)."),
-    "masks_scissor_viewport": (
-        "glColorMask does not flush the immediate-mode batch (commit 2cd27a8): gl/api.py "
-        "_NO_FLUSH is matched with str.startswith, and 'glColor' is a prefix of 'glColorMask' "
-        "(and of 'glColorMaterial'), so quads queued before glColorMask(1, 0, 0, 1) are drawn "
-        "later under the final mask (all true): white instead of red-only / cyan-only writes, "
-        "and the quad drawn under glColorMask(0, 0, 0, 0) appears (blue); with a glFlush() "
-        "before each glColorMask the program passes. Fix: match the "
-        "_NO_FLUSH names exactly or by the family regex (glColor[34]..., glNormal3..., ...), "
-        "not by prefix."),
     "polygon_offset": (
         "The polygon offset factor term uses ONE slope per draw -- the largest of all its "
         "triangles (gl/draw.py _polygon_offset), and since immediate-mode batching (2cd27a8) a "

@@ -131,7 +131,9 @@ def entry(fn=None, *, name=None):
     family = next((f for f in _IN_BEGIN if gl_name.startswith(f)), None)
     compiled = gl_name not in _NOT_COMPILED
 
-    flushes = not any(gl_name.startswith(p) for p in _NO_FLUSH)
+    flushes = not any(gl_name.startswith(p) and (len(gl_name) == len(p) or not gl_name[len(p)].isalpha()
+                                                 or gl_name[len(p):] in ("f", "d", "i", "s", "b", "ub", "us", "ui"))
+                      for p in _NO_FLUSH)
 
     @functools.wraps(fn)
     def call(*args):
@@ -232,6 +234,8 @@ def _cap(cap):
 @entry
 def glEnable(ctx, cap):
     ctx.enabled[_cap(cap)] = True
+    if int(cap) == C.GL_COLOR_MATERIAL:
+        _track_color_material(ctx)
 
 
 @entry
@@ -629,6 +633,27 @@ def glBegin(ctx, mode):
     ctx.begin_materials = [(ctx.front, ctx.back)]
 
 
+def _track_color_material(ctx):
+    """With GL_COLOR_MATERIAL enabled the tracked material colours follow the current
+    colour (GL 2.1 2.14.3).  Inside glBegin/glEnd the vertices carry their colours to the
+    lighting stage and the material state is brought up to date at glEnd."""
+    if not ctx.enabled[C.GL_COLOR_MATERIAL] or ctx.begin_mode is not None:
+        return
+    c = np.array(ctx.current_color, dtype=np.float64)
+    face, mode = ctx.color_material_face, ctx.color_material_mode
+    for f, m in ((C.GL_FRONT, ctx.front), (C.GL_BACK, ctx.back)):
+        if face not in (f, C.GL_FRONT_AND_BACK):
+            continue
+        if mode in (C.GL_AMBIENT, C.GL_AMBIENT_AND_DIFFUSE):
+            m.ambient = c.copy()
+        if mode in (C.GL_DIFFUSE, C.GL_AMBIENT_AND_DIFFUSE):
+            m.diffuse = c.copy()
+        if mode == C.GL_SPECULAR:
+            m.specular = c.copy()
+        if mode == C.GL_EMISSION:
+            m.emission = c.copy()
+
+
 def _emit_vertex(ctx, x, y, z, w):
     pos, nrm, col, sec, tex, mat = ctx.vertices
     mat.append(len(ctx.begin_materials) - 1)
@@ -662,6 +687,9 @@ def glEnd(ctx):
             draw(ctx, mode, *arrays, np.array(mat, np.int32), states)
         else:
             _queue(ctx, mode, arrays)
+    # queued primitives take the tracked colours from their vertices, so bringing the
+    # material up to date here does not change them
+    _track_color_material(ctx)
 
 
 def _check_supported(ctx):
@@ -704,6 +732,8 @@ def _color(n, t):
         if t in _INT_SCALE:
             v = tuple(_normalize_ints(np.array(v), t))
         ctx.current_color = v if n == 4 else (v[0], v[1], v[2], 1.0)
+        if ctx.begin_mode is None and ctx.enabled[C.GL_COLOR_MATERIAL]:
+            _track_color_material(ctx)
     return impl
 
 
@@ -1216,6 +1246,15 @@ def _set_material(ctx, face, pname, v, ints):
         ctx.begin_materials.append((ctx.front, ctx.back))
     targets = [m for f, m in ((C.GL_FRONT, ctx.front), (C.GL_BACK, ctx.back))
                if face in (f, C.GL_FRONT_AND_BACK)]
+    tracked, tracked_faces = set(), []
+    if ctx.enabled[C.GL_COLOR_MATERIAL]:
+        # the colours GL_COLOR_MATERIAL tracks ignore glMaterial (as Mesa does)
+        mode = ctx.color_material_mode
+        tracked = {C.GL_AMBIENT: {"ambient"}, C.GL_DIFFUSE: {"diffuse"},
+                   C.GL_AMBIENT_AND_DIFFUSE: {"ambient", "diffuse"}, C.GL_SPECULAR: {"specular"},
+                   C.GL_EMISSION: {"emission"}}[mode]
+        tracked_faces = {C.GL_FRONT: [ctx.front], C.GL_BACK: [ctx.back],
+                         C.GL_FRONT_AND_BACK: [ctx.front, ctx.back]}[ctx.color_material_face]
     for m in targets:
         if pname == C.GL_SHININESS:
             m.shininess = float(v[0])
@@ -1223,13 +1262,14 @@ def _set_material(ctx, face, pname, v, ints):
             m.color_indexes = v[:3].copy()
         else:
             c = (v[:4] / (2 ** 31 - 1) if ints else v[:4]).copy()
-            if pname in (C.GL_AMBIENT, C.GL_AMBIENT_AND_DIFFUSE):
+            skip = tracked if any(m is t for t in tracked_faces) else set()
+            if pname in (C.GL_AMBIENT, C.GL_AMBIENT_AND_DIFFUSE) and "ambient" not in skip:
                 m.ambient = c.copy()
-            if pname in (C.GL_DIFFUSE, C.GL_AMBIENT_AND_DIFFUSE):
+            if pname in (C.GL_DIFFUSE, C.GL_AMBIENT_AND_DIFFUSE) and "diffuse" not in skip:
                 m.diffuse = c.copy()
-            if pname == C.GL_SPECULAR:
+            if pname == C.GL_SPECULAR and "specular" not in skip:
                 m.specular = c
-            if pname == C.GL_EMISSION:
+            if pname == C.GL_EMISSION and "emission" not in skip:
                 m.emission = c
 
 
@@ -1330,6 +1370,7 @@ def glColorMaterial(ctx, face, mode):
     ctx.color_material_face = _enum(face, _FACES)
     ctx.color_material_mode = _enum(mode, (C.GL_AMBIENT, C.GL_DIFFUSE, C.GL_AMBIENT_AND_DIFFUSE,
                                            C.GL_SPECULAR, C.GL_EMISSION))
+    _track_color_material(ctx)
 
 
 @entry
