@@ -37,23 +37,6 @@ PROBES = "formula_probes"
 
 # program name -> why speculum differs from Mesa there (strict xfail: XPASS once fixed)
 XFAIL = {
-    "smooth_quads_clipped": (
-        "llvmpipe splits GL_QUADS along v1-v3 ((v0 v1 v3), (v1 v2 v3): Mesa's draw-module "
-        "decomposition) for EVERY quad of a draw in which some vertex needs the clipper -- one "
-        "behind the near plane, or one outside the viewport's side planes (a quad reaching "
-        "x_ndc = 1.5 is enough: no guard band for this decision) -- and along v0-v2 only when "
-        "nothing in the draw is clipped. Mesa's draw = its vertex batch: consecutive "
-        "glBegin/glEnd pairs without a state change in between (like speculum's own batching "
-        "since 2cd27a8). speculum always uses v0-v2. Fix (to match the reference): in draw(), "
-        "if any vertex of the batch has |x| > w, |y| > w, |z| > w (or w <= 0, or fails an "
-        "enabled user clip plane), assemble all its GL_QUADS as (0,1,3),(1,2,3) (provoking "
-        "vertex still v3). GL_QUAD_STRIP already matches on both paths."),
-    "quads_indexed": (
-        "glDrawElements(GL_QUADS) in llvmpipe splits every quad along v1-v3 ((v0 v1 v3), "
-        "(v1 v2 v3): the index-translation path), glDrawArrays / immediate mode along v0-v2; "
-        "speculum uses v0-v2 for both. GL_QUAD_STRIP, GL_POLYGON and flat provoking vertices "
-        "agree. Fix: pass an 'indexed' flag from glDrawElements/glDrawRangeElements to "
-        "assemble_triangles and use (0,1,3),(1,2,3) for GL_QUADS there."),
     "alpha_test_equal": (
         "Alpha test on constant-alpha primitives: speculum interpolates a constant alpha as "
         "b0*a + b1*a + b2*a (round-off around 0.25 / 0.5 / 128/255) and compares src[3] with "

@@ -934,7 +934,7 @@ def _array_attributes(ctx, idx):
     return pos, nrm, col, sec, tex
 
 
-def _draw_indices(ctx, mode, idx):
+def _draw_indices(ctx, mode, idx, indexed=False):
     _flush(ctx)
     if not ctx.client_enabled[C.GL_VERTEX_ARRAY] or C.GL_VERTEX_ARRAY not in ctx.pointers:
         return      # GL: nothing is drawn without a vertex array
@@ -942,10 +942,10 @@ def _draw_indices(ctx, mode, idx):
     pos, nrm, col, sec, tex = _array_attributes(ctx, idx)
     if ctx.client_enabled[C.GL_COLOR_ARRAY] and len(idx):
         ctx.current_color = tuple(col[-1])      # GL: the current colour becomes the last one
-    draw(ctx, mode, pos, nrm, col, sec, tex)
+    draw(ctx, mode, pos, nrm, col, sec, tex, indexed=indexed)
 
 
-def _compiled_draw(mode, pos, nrm, col, sec, tex):
+def _compiled_draw(mode, pos, nrm, col, sec, tex, indexed=False):
     """Replay of a vertex-array draw recorded into a display list (data dereferenced at
     compile time, as the spec says)."""
     def replay(*_):
@@ -956,11 +956,11 @@ def _compiled_draw(mode, pos, nrm, col, sec, tex):
                 return
         _flush(ctx)
         _check_supported(ctx)
-        draw(ctx, mode, pos, nrm, col, sec, tex)
+        draw(ctx, mode, pos, nrm, col, sec, tex, indexed=indexed)
     return replay
 
 
-def _array_draw(name, mode, idx):
+def _array_draw(name, mode, idx, indexed=False):
     ctx = _ctx()
     if ctx.begin_mode is not None:
         _record(ctx, C.GL_INVALID_OPERATION, name, (mode,))
@@ -974,15 +974,15 @@ def _array_draw(name, mode, idx):
         if not ctx.client_enabled[C.GL_VERTEX_ARRAY] or C.GL_VERTEX_ARRAY not in ctx.pointers:
             return
         data = _array_attributes(ctx, idx)
-        replay = _compiled_draw(mode, *data)
+        replay = _compiled_draw(mode, *data, indexed=indexed)
         ctx.compiling[2].append((replay, ()))
         if ctx.compiling[1] == C.GL_COMPILE:
             return
         _flush(ctx)
         _check_supported(ctx)
-        draw(ctx, mode, *data)
+        draw(ctx, mode, *data, indexed=indexed)
         return
-    _draw_indices(ctx, mode, idx)
+    _draw_indices(ctx, mode, idx, indexed)
 
 
 def glDrawArrays(mode, first, count):
@@ -1010,7 +1010,7 @@ def glDrawElements(mode, count, type, indices):
     else:
         idx = np.asarray(indices).reshape(-1).astype(_INDEX_TYPES[int(type)])
     idx = idx[:int(count)].astype(np.int64)
-    _array_draw("glDrawElements", mode, idx)
+    _array_draw("glDrawElements", mode, idx, indexed=True)
 
 
 _EXPORTS["glDrawElements"] = glDrawElements

@@ -70,15 +70,16 @@ PRIMITIVES = (C.GL_POINTS,) + LINE_MODES + TRIANGLE_MODES
 
 
 # --------------------------------------------------------------------------- assembly
-def assemble_triangles(mode, n):
+def assemble_triangles(mode, n, quads_13=False):
     """Triangles (T, 3) and their provoking vertex (T,) for n vertices of a primitive.
 
     Winding follows the spec (strips alternate so every triangle keeps the strip's
     orientation).  Provoking vertex: the last vertex of each triangle, quad or strip
     element; the first vertex for GL_POLYGON (GL 2.1 table 2.12).  A quad v0 v1 v2 v3
-    splits along its v0-v2 diagonal (v0 v1 v2, v0 v2 v3), as llvmpipe does (measured: the
-    centre of a quad with four vertex colours is the mean of v0's and v2's), which matters
-    for smooth colours across a non-planar colour field.
+    splits along its v0-v2 diagonal (v0 v1 v2, v0 v2 v3), or with ``quads_13`` along v1-v3
+    (v0 v1 v3, v1 v2 v3).  The split matters for smooth colours across a non-planar colour
+    field; llvmpipe (measured) uses v0-v2 for unclipped array or immediate-mode draws and
+    v1-v3 for indexed draws and for any batch in which a vertex needs clipping.
     """
     i = np.arange(n)
     if mode == C.GL_TRIANGLES:
@@ -100,8 +101,12 @@ def assemble_triangles(mode, n):
     if mode == C.GL_QUADS:
         q = i[:n - n % 4].reshape(-1, 4)
         tri = np.empty((2 * len(q), 3), np.int64)
-        tri[0::2] = q[:, [0, 1, 2]]
-        tri[1::2] = q[:, [0, 2, 3]]
+        if quads_13:
+            tri[0::2] = q[:, [0, 1, 3]]
+            tri[1::2] = q[:, [1, 2, 3]]
+        else:
+            tri[0::2] = q[:, [0, 1, 2]]
+            tri[1::2] = q[:, [0, 2, 3]]
         return tri, np.repeat(q[:, 3], 2)
     if mode == C.GL_QUAD_STRIP:
         nq = (n - 2) // 2 if n >= 4 else 0
@@ -286,11 +291,11 @@ def _raster_rect(ctx):
 
 
 # --------------------------------------------------------------------------- the draw
-def _batched_triangles(parts):
+def _batched_triangles(parts, quads_13=False):
     """Triangles and provoking vertices of consecutive primitives [(mode, n), ...]."""
     faces, prov, off = [np.zeros((0, 3), np.int64)], [np.zeros(0, np.int64)], 0
     for mode, n in parts:
-        f, p = assemble_triangles(mode, n)
+        f, p = assemble_triangles(mode, n, quads_13)
         faces.append(f + off)
         prov.append(p + off)
         off += n
@@ -305,7 +310,8 @@ def _batched_lines(parts):
     return np.concatenate(segs)
 
 
-def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, parts=None):
+def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, parts=None,
+         indexed=False):
     """pos (N, 4), nrm (N, 3), col (N, 4), sec (N, 4), tex (N, 4) float64 object-space
     vertex arrays of one primitive of ``mode`` or, with ``parts`` = [(mode, n), ...], of
     consecutive primitives of one class (triangles, lines or points) drawn with the same
@@ -374,7 +380,14 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     uv = np.ascontiguousarray(np.divide(tq[:, :2], q, out=tq[:, :2].copy(), where=q != 0))
 
     if mode in TRIANGLE_MODES:
-        faces, prov = _batched_triangles(parts)
+        quads_13 = indexed
+        if not quads_13 and any(m == C.GL_QUADS for m, _ in parts):
+            wc = clip[:, 3:4]
+            quads_13 = bool((np.abs(clip[:, :3]) > wc).any() or (wc <= 0).any())
+            for i in range(len(ctx.clip_planes)):
+                if not quads_13 and ctx.enabled[C.GL_CLIP_PLANE0 + i]:
+                    quads_13 = bool(((p_eye4 @ ctx.clip_planes[i]) < 0).any())
+        faces, prov = _batched_triangles(parts, quads_13)
         fill_front, fill_back = ctx.polygon_mode
         if fill_front != C.GL_FILL or fill_back != C.GL_FILL:
             edges = np.concatenate([polygon_edges(m, k) for m, k in parts])
