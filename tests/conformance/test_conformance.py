@@ -37,15 +37,6 @@ PROBES = "formula_probes"
 
 # program name -> why speculum differs from Mesa there (strict xfail: XPASS once fixed)
 XFAIL = {
-    "alpha_test_equal": (
-        "Alpha test on constant-alpha primitives: speculum interpolates a constant alpha as "
-        "b0*a + b1*a + b2*a (round-off around 0.25 / 0.5 / 128/255) and compares src[3] with "
-        "the reference in floating point (fragment_ops.py: compare(O_ALPHA_FUNC, src[3], "
-        "F_ALPHA_REF)), so GL_EQUAL drops and GL_NOTEQUAL keeps scattered fragments; llvmpipe's "
-        "constant attribute has zero slopes (exact) and it compares alpha and reference at "
-        "8-bit precision (a ramp passes GL_EQUAL 0.4321 on a 1-px column). Fix: compare "
-        "round(alpha*255) with round(ref*255) in raster/fragment_ops.py's alpha test (and/or "
-        "interpolate from a plane equation a0 + dadx*x + dady*y)."),
     "polygon_mode_flat": (
         "glPolygonMode(GL_LINE / GL_POINT) with GL_FLAT: speculum draws the outline as ordinary "
         "lines (each segment coloured by its second vertex) and the points with their own vertex "

@@ -536,7 +536,7 @@ def _draw_quads(ctx, corners, src_index, prov, p_eye, n_eye, uv, col, vcol, vsec
 
 
 def _lines(ctx, seg, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
-           texture, rect):
+           texture, rect, provoking=None):
     """Width-w lines as quads: an x-major line extends w/2 pixels up and down, a y-major one
     left and right (GL's non-antialiased wide lines), from endpoint to endpoint."""
     if len(seg) == 0:
@@ -553,12 +553,12 @@ def _lines(ctx, seg, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
     oy = np.where(xmajor, half * 2.0 / h, 0.0)
     corners = _quads_from_offsets(a, b, ox, oy, ox, oy)
     src = np.stack([seg[:, 0], seg[:, 0], seg[:, 1], seg[:, 1]], axis=1)
-    _draw_quads(ctx, corners, src, seg[:, 1], p_eye, n_eye, uv, col, vcol, vsec, materials,
-                lights, params, texture, rect)
+    _draw_quads(ctx, corners, src, seg[:, 1] if provoking is None else provoking, p_eye, n_eye,
+                uv, col, vcol, vsec, materials, lights, params, texture, rect)
 
 
 def _points(ctx, idx, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
-            texture, rect):
+            texture, rect, provoking=None):
     """Size-s points as squares of s x s pixels centred on the vertex."""
     if len(idx) == 0:
         return
@@ -575,8 +575,8 @@ def _points(ctx, idx, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights
         corners[:, k, 0] += sxn * ox * c[:, 3]
         corners[:, k, 1] += syn * oy * c[:, 3]
     src = np.repeat(idx[:, None], 4, axis=1)
-    _draw_quads(ctx, corners, src, idx, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
-                params, texture, rect)
+    _draw_quads(ctx, corners, src, idx if provoking is None else provoking, p_eye, n_eye, uv, col,
+                vcol, vsec, materials, lights, params, texture, rect)
 
 
 def _polygon_modes(ctx, faces, prov, edge_mask, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
@@ -596,13 +596,21 @@ def _polygon_modes(ctx, faces, prov, edge_mask, clip, p_eye, n_eye, uv, col, vco
     if fill.any():
         _triangles(ctx, faces[fill], prov[fill], clip, p_eye, n_eye, uv, col, vcol, vsec,
                    materials, lights, params, texture, rect, cull=False)
+    # flat shading colours every edge and vertex of a polygon with its provoking vertex
+    flat = params[P_SHADE] == SHADE_FLAT
     line = keep & (mode_of == C.GL_LINE)
     if line.any():
-        f, m = faces[line], edge_mask[line]
+        f, m, pv = faces[line], edge_mask[line], prov[line]
         seg = np.concatenate([f[m[:, 0]][:, [0, 1]], f[m[:, 1]][:, [1, 2]], f[m[:, 2]][:, [2, 0]]])
+        seg_prov = np.concatenate([pv[m[:, 0]], pv[m[:, 1]], pv[m[:, 2]]])
         _lines(ctx, seg, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
-               texture, rect)
+               texture, rect, provoking=seg_prov if flat else None)
     point = keep & (mode_of == C.GL_POINT)
     if point.any():
-        _points(ctx, np.unique(faces[point]), clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
-                lights, params, texture, rect)
+        f, pv = faces[point], prov[point]
+        idx = f.reshape(-1)
+        pts_prov = np.repeat(pv, 3)
+        # each vertex once; in flat mode the colour of the first polygon that has it
+        idx, first = np.unique(idx, return_index=True)
+        _points(ctx, idx, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
+                texture, rect, provoking=pts_prov[first] if flat else None)

@@ -128,7 +128,11 @@ def _stencil_op(op, value, ref, write_mask):
 @kernel
 def write_fragment(j, i, z, src, dst, ops, opsf, depth, color, stencil):
     """Alpha test, stencil test, depth test, blend, mask and store one shaded fragment."""
-    if ops[O_ALPHA_TEST] != 0 and not compare(ops[O_ALPHA_FUNC], src[3], opsf[F_ALPHA_REF]):
+    # the alpha test compares at the framebuffer's 8-bit precision, as llvmpipe does (a
+    # constant alpha interpolated with round-off must still pass GL_EQUAL)
+    if ops[O_ALPHA_TEST] != 0 and not compare(ops[O_ALPHA_FUNC],
+                                              np.floor(min(max(src[3], 0.0), 1.0) * 255.0 + 0.5),
+                                              np.floor(opsf[F_ALPHA_REF] * 255.0 + 0.5)):
         return
     use_stencil = ops[O_STENCIL_TEST] != 0
     if use_stencil:

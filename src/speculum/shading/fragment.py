@@ -182,10 +182,14 @@ def shade_span(n, fids, xs, j, vp, scr, S):
             for c in range(3):
                 SC[c, k] = fsec[f, side, c]
         else:
+            # v0 + b1 (v1 - v0) + b2 (v2 - v0): equal to the weighted sum, and exact for a
+            # constant colour (an alpha test of GL_EQUAL must pass a constant alpha)
             for c in range(4):
-                FR[c, k] = b0 * vcol[i0, side, c] + b1 * vcol[i1, side, c] + b2 * vcol[i2, side, c]
+                a = vcol[i0, side, c]
+                FR[c, k] = a + b1 * (vcol[i1, side, c] - a) + b2 * (vcol[i2, side, c] - a)
             for c in range(3):
-                SC[c, k] = b0 * vsec[i0, side, c] + b1 * vsec[i1, side, c] + b2 * vsec[i2, side, c]
+                a = vsec[i0, side, c]
+                SC[c, k] = a + b1 * (vsec[i1, side, c] - a) + b2 * (vsec[i2, side, c] - a)
 
     # pass 2 (Phong): the lighting equation at every fragment of the span
     if per_pixel:
