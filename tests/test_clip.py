@@ -323,8 +323,14 @@ def run_clipper(clip, faces, W, H):
     codes = np.empty(F, np.int8)
     n_partial = classify(clip, faces, np.ones(F, np.bool_), gx, gy, codes)
     vp = np.array([0.0, 0.0, float(W), float(H)])
-    sx, sy, sz, sface, T = setup_triangles(clip, faces, codes, n_partial, vp, np.array([0.0, 1.0]), gx, gy)
-    return sx[:T], sy[:T], sz[:T], sface[:T]
+    sx, sy, zp, sface, T = setup_triangles(clip, faces, codes, n_partial, vp, np.array([0.0, 1.0]), gx, gy)
+    # setup gives each sub-triangle its depth plane z = zx x + zy y + zc (from the unsnapped
+    # vertices): evaluate it at the snapped ones, which moves z by at most half a 1/256-px
+    # step times the slope
+    zp = zp[:T]
+    sz = zp[:, :1] * sx[:T] + zp[:, 1:2] * sy[:T] + zp[:, 2:3]
+    run_clipper.tolerance = 1e-9 + 0.5 * (np.abs(zp[:, :1]) + np.abs(zp[:, 1:2]))
+    return sx[:T], sy[:T], sz, sface[:T]
 
 
 def check_subtriangles(sx, sy, sz, W, H):
@@ -332,7 +338,8 @@ def check_subtriangles(sx, sy, sz, W, H):
     assert np.all(sx >= -g) and np.all(sx <= W * SUBPIXEL + g), "x outside the guard band"
     assert np.all(sy >= -g) and np.all(sy <= H * SUBPIXEL + g), "y outside the guard band"
     assert np.all(np.isfinite(sz))
-    assert np.all(sz >= -1e-9) and np.all(sz <= 1 + 1e-9), "window z outside [0, 1]"
+    tol = run_clipper.tolerance
+    assert np.all(sz >= -tol) and np.all(sz <= 1 + tol), "window z outside [0, 1]"
     area = (sx[:, 1] - sx[:, 0]) * (sy[:, 2] - sy[:, 0]) - (sy[:, 1] - sy[:, 0]) * (sx[:, 2] - sx[:, 0])
     assert np.all(area > 0), "a sub-triangle is not counter-clockwise"
 
@@ -433,7 +440,7 @@ def test_clipper_keeps_inside_triangles_unchanged_and_drops_outside():
     sx, sy, sz, sface = run_clipper(clip, [[0, 1, 2], [3, 4, 5], [6, 7, 8]], W, H)
     assert len(sx) == 1 and sface[0] == 0
     np.testing.assert_array_equal(np.sort(sx[0]), [8 * SUBPIXEL, 16 * SUBPIXEL, 24 * SUBPIXEL])
-    np.testing.assert_allclose(np.sort(sz[0]), [0.4, 0.5, 0.6])
+    np.testing.assert_allclose(np.sort(sz[0]), [0.4, 0.5, 0.6], atol=float(run_clipper.tolerance.max()))
 
 
 @pytest.mark.parametrize("size, sub", [(40.0, 9), (4e4, 7)])

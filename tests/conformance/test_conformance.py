@@ -64,23 +64,6 @@ XFAIL = {
         "0.75). Fix (to match the reference): lambda = 0.5*(e + m - 1) where rho^2 = m*2^e, "
         "m in [1, 2), rho^2 = max(dudx^2 + dvdx^2, dudy^2 + dvdy^2) in texels. Exact-ratio "
         "mipmapping passes (tex_mipmap.py)."),
-    "polygon_offset": (
-        "The polygon offset factor term uses ONE slope per draw -- the largest of all its "
-        "triangles (gl/draw.py _polygon_offset), and since immediate-mode batching (2cd27a8) a "
-        "draw is every glBegin/glEnd between two state changes -- instead of each polygon's own "
-        "max depth slope: the near-silhouette quads of the sphere set a huge offset for all of "
-        "them, the whole fill is pushed past depth 1 (clamped; fails GL_LESS against the cleared "
-        "1.0) and the sphere vanishes (earlier, per glEnd, only its outer strips did, letting "
-        "back-face outlines show through). Fix: compute m = max(|dz/dx|, |dz/dy|) per triangle "
-        "(per polygon) and add factor*m + units*r per fragment of that triangle."),
-    "polygon_offset_coplanar": (
-        "Coplanar quads under perspective get depths that differ by up to ~100 depth-buffer "
-        "steps (2^-24) instead of ~1, so glPolygonOffset(0, -4) decals z-fight: speculum "
-        "interpolates window z from the 1/256-pixel SNAPPED vertex positions, and on a steep "
-        "plane (dz/dx ~ 0.002 per pixel) a 1/512 px snap moves z by ~65 steps; llvmpipe snaps "
-        "only the edge functions and builds the z plane from the unsnapped float positions. "
-        "Fix: set up the depth (and attribute) plane equations from the float window "
-        "coordinates; use the snapped ones for coverage only."),
 }
 
 # formula-probe case name -> reason (speculum differs from the closed form there)

@@ -19,8 +19,8 @@ from ..lighting.material import (CM_AMBIENT, CM_AMBIENT_AND_DIFFUSE, CM_BACK, CM
                                  M_DIFFUSE, M_EMISSION, M_SHININESS, M_SPECULAR, M_TEXTURE,
                                  MATERIAL_SIZE)
 from ..lighting.models import SPECULAR_BLINN
-from ..raster.clip import GUARD_BAND_PX, classify, setup_triangles
-from ..raster.fragment_ops import (F_ALPHA_REF, F_BLEND_COLOR, F_POLYGON_OFFSET, O_ALPHA_FUNC,
+from ..raster.clip import GUARD_BAND_PX, SUBPIXEL, classify, setup_triangles
+from ..raster.fragment_ops import (F_ALPHA_REF, F_BLEND_COLOR, O_ALPHA_FUNC,
                                    O_ALPHA_TEST, O_BLEND, O_DEPTH_FUNC, O_DEPTH_MASK,
                                    O_DEPTH_TEST, O_DST_A, O_DST_RGB, O_MASK_R, O_SRC_A,
                                    O_SRC_RGB, O_STENCIL_FAIL, O_STENCIL_FUNC, O_STENCIL_REF,
@@ -127,13 +127,16 @@ def assemble_triangles(mode, n, quads_13=False):
     return np.stack([np.zeros_like(k), k, k + 1], axis=1), np.zeros(len(k), np.int64)
 
 
-def polygon_edges(mode, n):
+def polygon_edges(mode, n, quads_13=False):
     """The edges glPolygonMode(GL_LINE) draws, per triangle of ``assemble_triangles``:
     (T, 3) bools for the edges (v0 v1, v1 v2, v2 v0).  The diagonals that split quads and
     polygons are not edges of the primitive (GL's edge flags)."""
-    tri, _ = assemble_triangles(mode, n)
+    tri, _ = assemble_triangles(mode, n, quads_13)
     mask = np.ones((len(tri), 3), bool)
-    if mode == C.GL_QUADS:
+    if mode == C.GL_QUADS and quads_13:
+        mask[0::2, 1] = False       # (v0 v1 v3): v1-v3 is the diagonal
+        mask[1::2, 2] = False       # (v1 v2 v3): v3-v1 is the diagonal
+    elif mode == C.GL_QUADS:
         mask[0::2, 2] = False       # (v0 v1 v2): v2-v0 is the diagonal
         mask[1::2, 0] = False       # (v0 v2 v3): v0-v2 is the diagonal
     elif mode == C.GL_QUAD_STRIP:
@@ -390,7 +393,7 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
         faces, prov = _batched_triangles(parts, quads_13)
         fill_front, fill_back = ctx.polygon_mode
         if fill_front != C.GL_FILL or fill_back != C.GL_FILL:
-            edges = np.concatenate([polygon_edges(m, k) for m, k in parts])
+            edges = np.concatenate([polygon_edges(m, k, quads_13) for m, k in parts])
             _polygon_modes(ctx, faces, prov, edges, clip, p_eye, n_eye, uv, col,
                            vcol, vsec, materials, lights, params, texture, rect)
             return
@@ -455,7 +458,7 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     gy = 1.0 + 2.0 * GUARD_BAND_PX / max(h, 1)
     codes = np.empty(F, np.int8)
     n_partial = classify(clip, faces, keep, gx, gy, codes)
-    sx, sy, sz, sface, T = setup_triangles(clip, faces, codes, n_partial, vp,
+    sx, sy, zp, sface, T = setup_triangles(clip, faces, codes, n_partial, vp,
                                            np.array(ctx.depth_range, dtype=np.float64), gx, gy)
     if T == 0:
         return
@@ -463,33 +466,22 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     nty = (ctx.height + TILE - 1) // TILE
     tile_start, tile_tris, bb = bin_triangles(sx, sy, T, rect, TILE, ntx, nty)
     ops, opsf = fragment_ops(ctx)
-    if polygon_offset is not None:
-        opsf[F_POLYGON_OFFSET] = polygon_offset
-    elif ctx.enabled[C.GL_POLYGON_OFFSET_FILL]:
-        opsf[F_POLYGON_OFFSET] = _polygon_offset(ctx, sx, sy, sz, T)
+    if polygon_offset is None and ctx.enabled[C.GL_POLYGON_OFFSET_FILL]:
+        zoff = _polygon_offset(ctx, zp, T)
+    else:
+        zoff = np.zeros(T)
     planes = [ctx.clip_planes[i] for i in range(len(ctx.clip_planes))
               if ctx.enabled[C.GL_CLIP_PLANE0 + i]]
     planes = np.array(planes, dtype=np.float64).reshape(-1, 4)
-    raster_gl(sx, sy, sz, sface[:T].copy(), tile_start, tile_tris, bb, TILE, ntx, nty, vp, ops,
-              opsf, planes, ctx.depth, ctx.color, ctx.stencil, S)
+    raster_gl(sx, sy, zp, sface[:T].copy(), tile_start, tile_tris, bb, TILE, ntx, nty, vp, ops,
+              opsf, zoff, planes, ctx.depth, ctx.color, ctx.stencil, S)
 
 
-def _polygon_offset(ctx, sx, sy, sz, T):
-    """factor * max depth slope + units * r, with r the smallest resolvable depth step of a
-    24-bit buffer.  One offset per draw (the largest slope of its triangles) keeps the
-    kernels simple; GL computes it per polygon, which matters only for the factor term."""
+def _polygon_offset(ctx, zp, T):
+    """Per triangle: factor * its maximum depth slope (per pixel) + units * r, with r the
+    smallest resolvable step of a 24-bit depth buffer (GL 2.1 3.5.5)."""
     factor, units = ctx.polygon_offset
-    slope = 0.0
-    if factor != 0.0 and T > 0:
-        x = sx[:T].astype(np.float64) / 256.0
-        y = sy[:T].astype(np.float64) / 256.0
-        z = sz[:T]
-        area = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (y[:, 1] - y[:, 0]) * (x[:, 2] - x[:, 0])
-        good = area != 0
-        if good.any():
-            dzdx = ((z[:, 1] - z[:, 0]) * (y[:, 2] - y[:, 0]) - (z[:, 2] - z[:, 0]) * (y[:, 1] - y[:, 0]))[good] / area[good]
-            dzdy = ((z[:, 2] - z[:, 0]) * (x[:, 1] - x[:, 0]) - (z[:, 1] - z[:, 0]) * (x[:, 2] - x[:, 0]))[good] / area[good]
-            slope = float(np.max(np.maximum(np.abs(dzdx), np.abs(dzdy))))
+    slope = np.maximum(np.abs(zp[:T, 0]), np.abs(zp[:T, 1])) * SUBPIXEL
     return factor * slope + units / float(1 << 24)
 
 

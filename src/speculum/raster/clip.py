@@ -10,7 +10,8 @@ window coordinates stay far inside int64.
 
 Setup then divides, maps to window coordinates (GL: y up, pixel (i, j) covers
 [i, i+1) x [j, j+1), its centre at (i + 0.5, j + 0.5)), snaps x and y to 1/256 pixel
-(SUBPIXEL_BITS = 8, as llvmpipe does) and orders each sub-triangle counter-clockwise.
+(SUBPIXEL_BITS = 8, as llvmpipe does) for coverage, orders each sub-triangle
+counter-clockwise, and gives it its depth plane from the unsnapped coordinates.
 """
 import math
 
@@ -113,48 +114,64 @@ def _clip_polygon(poly, n, tmp, gx, gy):
 
 
 @kernel
-def _emit(x0, y0, z0, x1, y1, z1, x2, y2, z2, face, sx, sy, sz, sface, t):
-    """Store one window-space sub-triangle, counter-clockwise; skip zero area."""
+def _emit(x0, y0, z0, x1, y1, z1, x2, y2, z2, f0x, f0y, f1x, f1y, f2x, f2y, face, sx, sy, zp,
+          sface, t):
+    """Store one window-space sub-triangle, counter-clockwise; skip zero area.
+
+    Coverage uses the snapped integer coordinates; the depth plane zp[t] = (zx, zy, zc),
+    z = zx x + zy y + zc in the same fixed-point units, comes from the unsnapped ones, so
+    that coplanar polygons get the same depths (glPolygonOffset decals, multi-pass)."""
     area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
     if area == 0:
         return t
     if area < 0:
         x1, y1, z1, x2, y2, z2 = x2, y2, z2, x1, y1, z1
+        f1x, f1y, f2x, f2y = f2x, f2y, f1x, f1y
     sx[t, 0], sx[t, 1], sx[t, 2] = x0, x1, x2
     sy[t, 0], sy[t, 1], sy[t, 2] = y0, y1, y2
-    sz[t, 0], sz[t, 1], sz[t, 2] = z0, z1, z2
+    fa = (f1x - f0x) * (f2y - f0y) - (f1y - f0y) * (f2x - f0x)
+    if fa == 0.0:           # degenerate before snapping: fall back to the snapped plane
+        f0x, f0y, f1x, f1y, f2x, f2y = float(x0), float(y0), float(x1), float(y1), float(x2), float(y2)
+        fa = float(area) if area > 0 else -float(area)
+    zx = ((z1 - z0) * (f2y - f0y) - (z2 - z0) * (f1y - f0y)) / fa
+    zy = ((z2 - z0) * (f1x - f0x) - (z1 - z0) * (f2x - f0x)) / fa
+    zp[t, 0], zp[t, 1], zp[t, 2] = zx, zy, z0 - zx * f0x - zy * f0y
     sface[t] = face
     return t + 1
 
 
 @kernel
 def _to_window(x, y, z, w, vp, depth_range):
-    """Divide, viewport-transform, snap: -> (x_fixed, y_fixed, z_window)."""
+    """Divide, viewport-transform, snap: -> (x_fixed, y_fixed, z_window, x, y) with x, y the
+    unsnapped window coordinates in the same 1/256-pixel units."""
     xn, yn, zn = x / w, y / w, z / w
-    xw = vp[0] + (xn + 1.0) * 0.5 * vp[2]
-    yw = vp[1] + (yn + 1.0) * 0.5 * vp[3]
+    xw = (vp[0] + (xn + 1.0) * 0.5 * vp[2]) * SUBPIXEL
+    yw = (vp[1] + (yn + 1.0) * 0.5 * vp[3]) * SUBPIXEL
     zw = depth_range[0] + (zn + 1.0) * 0.5 * (depth_range[1] - depth_range[0])
-    return (np.int64(math.floor(xw * SUBPIXEL + 0.5)), np.int64(math.floor(yw * SUBPIXEL + 0.5)), zw)
+    return (np.int64(math.floor(xw + 0.5)), np.int64(math.floor(yw + 0.5)), zw, xw, yw)
 
 
 @kernel
 def setup_triangles(clip, faces, codes, n_partial, vp, depth_range, gx, gy):
-    """Clip, divide, snap.  Returns (sx, sy, sz, sface, T):
+    """Clip, divide, snap.  Returns (sx, sy, zp, sface, T):
 
     sx, sy: (T, 3) int64 window coordinates in 1/256 pixel, counter-clockwise;
-    sz: (T, 3) float64 window depth; sface: (T,) int32 the face each sub-triangle came from.
+    zp: (T, 3) float64 depth planes (zx, zy, zc) in those units (see ``_emit``);
+    sface: (T,) int32 the face each sub-triangle came from.
     """
     F = faces.shape[0]
     cap = F + (MAX_POLY - 2) * n_partial
     sx = np.empty((cap, 3), np.int64)
     sy = np.empty((cap, 3), np.int64)
-    sz = np.empty((cap, 3), np.float64)
+    zp = np.empty((cap, 3), np.float64)
     sface = np.empty(cap, np.int32)
     poly = np.empty((MAX_POLY, 4))
     tmp = np.empty((MAX_POLY, 4))
     wx = np.empty(MAX_POLY, np.int64)
     wy = np.empty(MAX_POLY, np.int64)
     wz = np.empty(MAX_POLY)
+    fx = np.empty(MAX_POLY)
+    fy = np.empty(MAX_POLY)
     t = 0
     for f in range(F):
         code = codes[f]
@@ -164,8 +181,8 @@ def setup_triangles(clip, faces, codes, n_partial, vp, depth_range, gx, gy):
             n = 3
             for k in range(3):
                 v = faces[f, k]
-                wx[k], wy[k], wz[k] = _to_window(clip[v, 0], clip[v, 1], clip[v, 2], clip[v, 3],
-                                                 vp, depth_range)
+                wx[k], wy[k], wz[k], fx[k], fy[k] = _to_window(clip[v, 0], clip[v, 1], clip[v, 2],
+                                                               clip[v, 3], vp, depth_range)
         else:
             for k in range(3):
                 v = faces[f, k]
@@ -173,8 +190,8 @@ def setup_triangles(clip, faces, codes, n_partial, vp, depth_range, gx, gy):
                     poly[k, c] = clip[v, c]
             n = _clip_polygon(poly, 3, tmp, gx, gy)
             for k in range(n):
-                wx[k], wy[k], wz[k] = _to_window(poly[k, 0], poly[k, 1], poly[k, 2], poly[k, 3],
-                                                 vp, depth_range)
+                wx[k], wy[k], wz[k], fx[k], fy[k] = _to_window(poly[k, 0], poly[k, 1], poly[k, 2],
+                                                               poly[k, 3], vp, depth_range)
         # after clipping every vertex has w > 0, except a vertex exactly at the clip-space
         # origin (0, 0, 0, 0), which no plane excludes: such a polygon is degenerate
         degenerate = False
@@ -190,5 +207,5 @@ def setup_triangles(clip, faces, codes, n_partial, vp, depth_range, gx, gy):
             continue
         for k in range(1, n - 1):    # the clipped polygon is convex: a fan
             t = _emit(wx[0], wy[0], wz[0], wx[k], wy[k], wz[k], wx[k + 1], wy[k + 1], wz[k + 1],
-                      f, sx, sy, sz, sface, t)
-    return sx, sy, sz, sface, t
+                      fx[0], fy[0], fx[k], fy[k], fx[k + 1], fy[k + 1], f, sx, sy, zp, sface, t)
+    return sx, sy, zp, sface, t

@@ -40,8 +40,7 @@ STENCIL_KEEP, STENCIL_ZERO, STENCIL_REPLACE, STENCIL_INCR, STENCIL_DECR, STENCIL
 # opsf: (OPSF_SIZE,) float64
 F_ALPHA_REF = 0
 F_BLEND_COLOR = 1     # 4
-F_POLYGON_OFFSET = 5  # constant depth offset added to every fragment's window z
-OPSF_SIZE = 6
+OPSF_SIZE = 5
 
 BLEND_ZERO, BLEND_ONE, BLEND_SRC_COLOR, BLEND_ONE_MINUS_SRC_COLOR, BLEND_DST_COLOR, \
     BLEND_ONE_MINUS_DST_COLOR, BLEND_SRC_ALPHA, BLEND_ONE_MINUS_SRC_ALPHA, BLEND_DST_ALPHA, \
@@ -180,11 +179,12 @@ def _inside_planes(planes, f, xn, yn, faces, binv, p_eye):
 
 
 @parallel_kernel
-def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, ops, opsf,
-              planes, depth, color, stencil, S):
+def raster_gl(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, ops, opsf,
+              zoff, planes, depth, color, stencil, S):
     """Scan-convert, shade and apply the per-fragment operations to every fragment.
 
-    vp: (4,) viewport; planes: (K, 4) enabled user clip planes in eye space (K may be 0);
+    vp: (4,) viewport; zoff: (T,) per-triangle polygon offset added to window z;
+    planes: (K, 4) enabled user clip planes in eye space (K may be 0);
     depth: (H, W) float32; color: (H, W, 4) uint8; stencil: (H, W) uint8; rows bottom first.
     User clip planes are applied per fragment to the interpolated eye-space position, which
     keeps exactly the part of the (planar) primitive where plane . p_eye >= 0, as
@@ -193,7 +193,6 @@ def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
     """
     dxn = 2.0 / vp[2]
     dyn = 2.0 / vp[3]
-    offset = opsf[F_POLYGON_OFFSET]
     # early depth rejection is exact only when nothing between shading and the depth test
     # can discard or count the fragment (alpha test, stencil)
     early_z = ops[O_ALPHA_TEST] == 0 and ops[O_DEPTH_TEST] != 0 and ops[O_STENCIL_TEST] == 0
@@ -216,8 +215,9 @@ def raster_gl(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
             j1 = min(bb[t, 3], ty0 + tile - 1)
             if i0 > i1 or j0 > j1:
                 continue
-            A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, sz, t)
+            A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, zp, t)
             f = sface[t]
+            offset = zoff[t]
             px0 = i0 * SUBPIXEL + SUBPIXEL // 2
             for j in range(j0, j1 + 1):
                 py = j * SUBPIXEL + SUBPIXEL // 2

@@ -75,7 +75,7 @@ def resolve_aux(ids, vp, normal, z_eye, S):
 
 
 @parallel_kernel
-def raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp,
+def raster_forward(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp,
                    depth, depth_write, color, S):
     """Scan-convert, shade, depth-test (LESS) and blend (source alpha, one minus source
     alpha) every fragment, in submission order within each tile.
@@ -99,7 +99,7 @@ def raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty,
             j1 = min(bb[t, 3], ty0 + tile - 1)
             if i0 > i1 or j0 > j1:
                 continue
-            A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, sz, t)
+            A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, zp, t)
             f = sface[t]
             px0 = i0 * SUBPIXEL + SUBPIXEL // 2
             for j in range(j0, j1 + 1):

@@ -143,13 +143,13 @@ def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy):
         keep = np.ones(len(order), np.bool_)
     codes = np.empty(len(faces), np.int8)
     n_partial = classify(geom.clip, faces, keep, gx, gy, codes)
-    sx, sy, sz, sface, T = setup_triangles(geom.clip, faces, codes, n_partial, vp,
+    sx, sy, zp, sface, T = setup_triangles(geom.clip, faces, codes, n_partial, vp,
                                            np.array([0.0, 1.0]), gx, gy)
     sface = sface[:T] if order is None else order[sface[:T]].astype(np.int32)
     ntx = (width + TILE - 1) // TILE
     nty = (height + TILE - 1) // TILE
     tile_start, tile_tris, bb = bin_triangles(sx, sy, T, rect, TILE, ntx, nty)
-    return sx, sy, sz, sface, tile_start, tile_tris, bb, ntx, nty
+    return sx, sy, zp, sface, tile_start, tile_tris, bb, ntx, nty
 
 
 def draw(geom, materials, textures, lights, n_lights, params, width, height,
@@ -232,8 +232,8 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         ids = np.full((height, width), -1, np.int32)
         r = _rasterize(geom, keep & ~geom.transparent if geom.transparent.any() else keep, None,
                        vp, rect, width, height, gx, gy)
-        sx, sy, sz, sface, tile_start, tile_tris, bb, ntx, nty = r
-        raster_visibility(sx, sy, sz, sface, tile_start, tile_tris, bb, TILE, ntx, nty, depth, ids)
+        sx, sy, zp, sface, tile_start, tile_tris, bb, ntx, nty = r
+        raster_visibility(sx, sy, zp, sface, tile_start, tile_tris, bb, TILE, ntx, nty, depth, ids)
 
         color = np.empty((height, width, 4), np.float32)
         resolve_visibility(ids, vp, np.asarray(background, dtype=np.float64), color, S)
@@ -244,7 +244,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             zc = p[geom.faces[glass], 2].mean(axis=1)
             glass = glass[np.argsort(zc, kind="stable")].astype(np.int64)
             r = _rasterize(geom, None, glass, vp, rect, width, height, gx, gy)
-            sx, sy, sz, sface, tile_start, tile_tris, bb, ntx, nty = r
-            raster_forward(sx, sy, sz, sface, tile_start, tile_tris, bb, TILE, ntx, nty, vp,
+            sx, sy, zp, sface, tile_start, tile_tris, bb, ntx, nty = r
+            raster_forward(sx, sy, zp, sface, tile_start, tile_tris, bb, TILE, ntx, nty, vp,
                            depth, False, color, S)
     return Buffers(color, depth, ids, vp, S)

@@ -93,29 +93,15 @@ def _edges(sx, sy, t):
 
 
 @kernel
-def _tri_setup(sx, sy, sz, t):
+def _tri_setup(sx, sy, zp, t):
     """Edge coefficients (``_edges``) and the depth plane z = zx * x + zy * y + zc in the
-    same fixed-point units."""
-    x0, x1, x2 = sx[t, 0], sx[t, 1], sx[t, 2]
-    y0, y1, y2 = sy[t, 0], sy[t, 1], sy[t, 2]
-    # edge 0: v1 -> v2, edge 1: v2 -> v0, edge 2: v0 -> v1
-    A0, B0 = -(y2 - y1), x2 - x1
-    A1, B1 = -(y0 - y2), x0 - x2
-    A2, B2 = -(y1 - y0), x1 - x0
-    C0 = -(A0 * x1 + B0 * y1) - edge_bias(x1, y1, x2, y2)
-    C1 = -(A1 * x2 + B1 * y2) - edge_bias(x2, y2, x0, y0)
-    C2 = -(A2 * x0 + B2 * y0) - edge_bias(x0, y0, x1, y1)
-    area = float((x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0))
-    z0, z1, z2 = sz[t, 0], sz[t, 1], sz[t, 2]
-    # z as a plane: barycentric l_k = E_k / area (without bias)
-    zx = (A0 * z0 + A1 * z1 + A2 * z2) / area
-    zy = (B0 * z0 + B1 * z1 + B2 * z2) / area
-    zc = z0 - zx * x0 - zy * y0
-    return A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc
+    same fixed-point units (computed at setup, ``clip._emit``)."""
+    A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(sx, sy, t)
+    return A0, B0, C0, A1, B1, C1, A2, B2, C2, zp[t, 0], zp[t, 1], zp[t, 2]
 
 
 @parallel_kernel
-def raster_visibility(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, nty,
+def raster_visibility(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, nty,
                       depth, ids):
     """The visibility pass: nearest sub-triangle per pixel (depth test LESS, depth written).
 
@@ -133,7 +119,7 @@ def raster_visibility(sx, sy, sz, sface, tile_start, tile_tris, bb, tile, ntx, n
             j1 = min(bb[t, 3], ty0 + tile - 1)
             if i0 > i1 or j0 > j1:
                 continue
-            A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, sz, t)
+            A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, zp, t)
             f = sface[t]
             px0 = i0 * SUBPIXEL + SUBPIXEL // 2
             step0, step1, step2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL
