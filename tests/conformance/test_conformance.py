@@ -56,14 +56,6 @@ XFAIL = {
         "point whose vertex is outside the clip volume and clip a line as a segment before "
         "widening it. Fix: in _points drop vertices with |x| > w or |y| > w (and z) before "
         "building the squares; in _lines clip the segment against the view volume first."),
-    "tex_mipmap_lod": (
-        "llvmpipe's level of detail is lod = 0.5 * log2(rho^2) with a piecewise-linear log2 "
-        "(exponent + mantissa - 1: exact only at lod = n and n + 0.5); speculum uses the exact "
-        "log2, so the LINEAR_MIPMAP_LINEAR blend weight differs by up to ~0.09 (e.g. at "
-        "lod 0.125 llvmpipe blends 0.094 of the next level, speculum 0.125; at 0.75: 0.706 vs "
-        "0.75). Fix (to match the reference): lambda = 0.5*(e + m - 1) where rho^2 = m*2^e, "
-        "m in [1, 2), rho^2 = max(dudx^2 + dvdx^2, dudy^2 + dvdy^2) in texels. Exact-ratio "
-        "mipmapping passes (tex_mipmap.py)."),
 }
 
 # formula-probe case name -> reason (speculum differs from the closed form there)

@@ -233,6 +233,7 @@ def bound_texture(ctx):
                               wrap_s=_WRAP[obj.wrap_s], wrap_t=_WRAP[obj.wrap_t],
                               env=_ENV.get(ctx.tex_env_mode, "modulate"),
                               border_color=obj.border_color, env_color=ctx.tex_env_color)
+    tex.lod_approx = True       # Mesa's level of detail, so that mipmap blends match
     obj._cache = (key, tex)
     return tex
 

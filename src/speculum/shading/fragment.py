@@ -226,15 +226,24 @@ def shade_span(n, fids, xs, j, vp, scr, S):
             xn = (xs[k] + 0.5 - vp[0]) * dxn - 1.0
             s = b0 * uv[i0, 0] + b1 * uv[i1, 0] + b2 * uv[i2, 0]
             t = b0 * uv[i0, 1] + b1 * uv[i1, 1] + b2 * uv[i2, 1]
-            # derivatives from the same rational function one pixel right and up
-            c0, c1, c2 = barycentric(binv, f, xn + dxn, yn)
+            # derivatives as a GPU takes them: differences across the pixel's 2x2 quad
+            # (columns and rows aligned to even window coordinates), evaluated from the
+            # face's rational function, so one level of detail serves the whole quad
+            qx = (xs[k] & ~1) + 0.5
+            qy = (j & ~1) + 0.5
+            xq = (qx - vp[0]) * dxn - 1.0
+            yq = (qy - vp[1]) * dyn - 1.0
+            c0, c1, c2 = barycentric(binv, f, xq, yq)
+            s0 = c0 * uv[i0, 0] + c1 * uv[i1, 0] + c2 * uv[i2, 0]
+            t0 = c0 * uv[i0, 1] + c1 * uv[i1, 1] + c2 * uv[i2, 1]
+            c0, c1, c2 = barycentric(binv, f, xq + dxn, yq)
             sx = c0 * uv[i0, 0] + c1 * uv[i1, 0] + c2 * uv[i2, 0]
             tx = c0 * uv[i0, 1] + c1 * uv[i1, 1] + c2 * uv[i2, 1]
-            c0, c1, c2 = barycentric(binv, f, xn, yn + dyn)
+            c0, c1, c2 = barycentric(binv, f, xq, yq + dyn)
             sy = c0 * uv[i0, 0] + c1 * uv[i1, 0] + c2 * uv[i2, 0]
             ty = c0 * uv[i0, 1] + c1 * uv[i1, 1] + c2 * uv[i2, 1]
-            sample_texture(texels, levels, tinfo, tparams, tex, s, t, sx - s, tx - t, sy - s,
-                           ty - t, texel)
+            sample_texture(texels, levels, tinfo, tparams, tex, s, t, sx - s0, tx - t0, sy - s0,
+                           ty - t0, texel)
             apply_env(tinfo[tex, 5], tinfo[tex, 6], frag, texel, tparams[tex, 4:8], frag)
         # colour sum: the secondary (separate specular) colour is added after texturing
         for c in range(3):

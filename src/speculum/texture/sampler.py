@@ -66,6 +66,7 @@ INFO_WRAP_S = 3
 INFO_WRAP_T = 4
 INFO_ENV = 5
 INFO_COMPONENTS = 6
+INFO_LOD_APPROX = 7       # 1: llvmpipe's level-of-detail approximation (the GL API)
 PARAM_BORDER = 0          # 4 floats
 PARAM_ENV_COLOR = 4       # 4 floats
 
@@ -166,14 +167,25 @@ def sample_level(texels, levels, params, tex, level, linear, s, t, wrap_s, wrap_
 
 
 @kernel
-def texture_lambda(levels, tex, dsdx, dtdx, dsdy, dtdy):
-    """lambda = log2(rho) with level-0 size; -inf when rho is 0 or NaN."""
+def texture_lambda(levels, tex, dsdx, dtdx, dsdy, dtdy, lod_approx=0):
+    """lambda = log2(rho) with level-0 size; -inf when rho is 0 or NaN.
+
+    lod_approx = 1: llvmpipe's approximation, lambda = 0.5 * log2(rho^2) with the
+    piecewise-linear log2 (exponent + mantissa - 1), exact at integer and half-integer
+    levels (the GL spec allows an approximation of rho and lambda; the GL API uses this
+    one to match Mesa)."""
     w = np.float64(levels[tex, 0, 1])
     h = np.float64(levels[tex, 0, 2])
     ax = dsdx * w
     ay = dtdx * h
     bx = dsdy * w
     by = dtdy * h
+    if lod_approx:
+        r2 = max(ax * ax + ay * ay, bx * bx + by * by)
+        if not r2 > 0.0:
+            return -np.inf
+        m, e = math.frexp(r2)            # r2 = m 2^e, m in [0.5, 1)
+        return 0.5 * ((e - 1) + (2.0 * m - 1.0))
     rx = math.sqrt(ax * ax + ay * ay)
     ry = math.sqrt(bx * bx + by * by)
     rho = rx if rx > ry else ry
@@ -202,7 +214,7 @@ def sample_texture(texels, levels, info, params, tex, s, t, dsdx, dtdx, dsdy, dt
     ss = wrap_coord(s, ws)
     tt = wrap_coord(t, wt)
     lam = texture_lambda(levels, tex, np.float64(dsdx), np.float64(dtdx),
-                         np.float64(dsdy), np.float64(dtdy))
+                         np.float64(dsdy), np.float64(dtdy), info[tex, INFO_LOD_APPROX])
     c = 0.0
     if magf == FILTER_LINEAR and (minf == FILTER_NEAREST_MIPMAP_NEAREST
                                   or minf == FILTER_NEAREST_MIPMAP_LINEAR):

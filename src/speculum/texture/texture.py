@@ -46,6 +46,7 @@ from .sampler import (  # noqa: F401  (re-exported codes)
     FILTER_NEAREST_MIPMAP_LINEAR,
     FILTER_NEAREST_MIPMAP_NEAREST,
     INFO_COMPONENTS,
+    INFO_LOD_APPROX,
     INFO_ENV,
     INFO_MAG,
     INFO_MIN,
@@ -471,6 +472,7 @@ def pack_textures(textures):
         info[i, INFO_WRAP_T] = tex.wrap_t
         info[i, INFO_ENV] = tex.env_mode
         info[i, INFO_COMPONENTS] = tex.components
+        info[i, INFO_LOD_APPROX] = int(getattr(tex, "lod_approx", False))
         params[i, PARAM_BORDER:PARAM_BORDER + 4] = tex.border_color
         params[i, PARAM_ENV_COLOR:PARAM_ENV_COLOR + 4] = tex.env_color
     texels = np.concatenate(chunks) if chunks else np.zeros((1, 4), dtype=np.float32)
