@@ -43,19 +43,6 @@ XFAIL = {
         "colours; GL/Mesa colour every edge and vertex of a polygon with the POLYGON's provoking "
         "vertex (last of a triangle/quad/strip element, first of a GL_POLYGON). Fix: in "
         "_polygon_modes pass flat_colors = vcol[prov] of the source triangle to _lines/_points."),
-    "edge_flags": (
-        "glEdgeFlag is stored (ctx.current_edge_flag) but never used: speculum draws every "
-        "polygon edge in GL_LINE mode and every vertex in GL_POINT mode; GL draws an edge only "
-        "if the edge flag of its first vertex is TRUE, and a vertex in point mode only if its "
-        "flag is TRUE. Fix: record the edge flag per vertex in _emit_vertex (and from "
-        "GL_EDGE_FLAG_ARRAY) and AND it into polygon_edges() / the GL_POINT vertex set."),
-    "points_lines_clipping": (
-        "Wide points / lines are turned into screen-aligned quads BEFORE clipping, so a size-9 "
-        "point whose vertex is 1-3 px outside the window (or a width-7 line just outside) still "
-        "draws the part of its square that reaches into the viewport; GL (and Mesa) discard a "
-        "point whose vertex is outside the clip volume and clip a line as a segment before "
-        "widening it. Fix: in _points drop vertices with |x| > w or |y| > w (and z) before "
-        "building the squares; in _lines clip the segment against the view volume first."),
 }
 
 # formula-probe case name -> reason (speculum differs from the closed form there)

@@ -102,8 +102,8 @@ def _flush(ctx):
     if not pending:
         return
     parts = [(mode, len(a[0])) for mode, a in pending]
-    arrays = [np.concatenate([a[k] for _, a in pending]) for k in range(5)]
-    draw(ctx, pending[0][0], *arrays, parts=parts)
+    arrays = [np.concatenate([a[k] for _, a in pending]) for k in range(6)]
+    draw(ctx, pending[0][0], *arrays[:5], parts=parts, edge_flags=arrays[5])
 
 
 _CLASS = {C.GL_POINTS: 0, C.GL_LINES: 1, C.GL_LINE_STRIP: 1, C.GL_LINE_LOOP: 1}
@@ -629,7 +629,8 @@ for _n, _f in (("glTranslated", glTranslatef), ("glScaled", glScalef), ("glRotat
 @entry
 def glBegin(ctx, mode):
     ctx.begin_mode = _enum(mode, PRIMITIVES)
-    ctx.vertices = ([], [], [], [], [], [])  # positions, normals, colours, secondary, texcoords, material
+    # positions, normals, colours, secondary, texcoords, material, edge flags
+    ctx.vertices = ([], [], [], [], [], [], [])
     ctx.begin_materials = [(ctx.front, ctx.back)]
 
 
@@ -655,8 +656,9 @@ def _track_color_material(ctx):
 
 
 def _emit_vertex(ctx, x, y, z, w):
-    pos, nrm, col, sec, tex, mat = ctx.vertices
+    pos, nrm, col, sec, tex, mat, edge = ctx.vertices
     mat.append(len(ctx.begin_materials) - 1)
+    edge.append(ctx.current_edge_flag)
     pos.append((x, y, z, w))
     nrm.append(ctx.current_normal)
     col.append(ctx.current_color)
@@ -669,7 +671,7 @@ def glEnd(ctx):
     mode = ctx.begin_mode
     if mode is None:
         _fail(C.GL_INVALID_OPERATION)
-    pos, nrm, col, sec, tex, mat = ctx.vertices
+    pos, nrm, col, sec, tex, mat, edge = ctx.vertices
     states = ctx.begin_materials
     ctx.begin_mode = None
     ctx.vertices = None
@@ -681,10 +683,10 @@ def glEnd(ctx):
         _check_supported(ctx)
         arrays = (np.array(pos, dtype=np.float64), np.array(nrm, dtype=np.float64),
                   np.array(col, dtype=np.float64), np.array(sec, dtype=np.float64),
-                  np.array(tex, dtype=np.float64))
+                  np.array(tex, dtype=np.float64), np.array(edge, dtype=np.bool_))
         if len(states) > 1:            # glMaterial between glBegin and glEnd: per vertex
             _flush(ctx)
-            draw(ctx, mode, *arrays, np.array(mat, np.int32), states)
+            draw(ctx, mode, *arrays[:5], np.array(mat, np.int32), states, edge_flags=arrays[5])
         else:
             _queue(ctx, mode, arrays)
     # queued primitives take the tracked colours from their vertices, so bringing the

@@ -315,7 +315,7 @@ def _batched_lines(parts):
 
 
 def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, parts=None,
-         indexed=False):
+         indexed=False, edge_flags=None):
     """pos (N, 4), nrm (N, 3), col (N, 4), sec (N, 4), tex (N, 4) float64 object-space
     vertex arrays of one primitive of ``mode`` or, with ``parts`` = [(mode, n), ...], of
     consecutive primitives of one class (triangles, lines or points) drawn with the same
@@ -395,8 +395,21 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
         fill_front, fill_back = ctx.polygon_mode
         if fill_front != C.GL_FILL or fill_back != C.GL_FILL:
             edges = np.concatenate([polygon_edges(m, k, quads_13) for m, k in parts])
+            point_ok = np.ones(n, bool)
+            if edge_flags is not None and not edge_flags.all():
+                # an edge is drawn when the flag of its first vertex is set (independent
+                # triangles, quads and polygons; strips and fans ignore the flags), and a
+                # vertex in point mode when its own flag is
+                flagged = np.concatenate([np.full(len(assemble_triangles(m, k)[0]),
+                                                  m in (C.GL_TRIANGLES, C.GL_QUADS, C.GL_POLYGON))
+                                          for m, k in parts])
+                first = edge_flags[faces]            # (T, 3): edge k starts at corner k
+                edges = edges & np.where(flagged[:, None], first, True)
+                applies = np.concatenate([np.full(k, m in (C.GL_TRIANGLES, C.GL_QUADS, C.GL_POLYGON))
+                                          for m, k in parts])
+                point_ok = edge_flags | ~applies
             _polygon_modes(ctx, faces, prov, edges, clip, p_eye, n_eye, uv, col,
-                           vcol, vsec, materials, lights, params, texture, rect)
+                           vcol, vsec, materials, lights, params, texture, rect, point_ok)
             return
         _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
                    lights, params, texture, rect, cull=True, flat_colors=None,
@@ -528,10 +541,62 @@ def _draw_quads(ctx, corners, src_index, prov, p_eye, n_eye, uv, col, vcol, vsec
                cull=False, flat_colors=(fcol, fsec), polygon_offset=0.0, always_front=True)
 
 
+def _plane_distances(ctx, clip, p_eye):
+    """(V, K) signed distances of the vertices to the view volume's six planes and the
+    enabled user clip planes (inside >= 0)."""
+    x, y, z, w = clip[:, 0], clip[:, 1], clip[:, 2], clip[:, 3]
+    d = [w + x, w - x, w + y, w - y, w + z, w - z]
+    for i in range(len(ctx.clip_planes)):
+        if ctx.enabled[C.GL_CLIP_PLANE0 + i]:
+            pl = ctx.clip_planes[i]
+            d.append(p_eye @ pl[:3] + pl[3])
+    return np.stack(d, axis=1)
+
+
+def _clip_segments(ctx, seg, provoking, arrays):
+    """Clip line segments against the view volume (and user planes) before they are
+    widened, as GL clips lines: returns the surviving segments, their provoking vertices
+    and the vertex arrays extended with the new endpoints (attributes interpolated
+    linearly in clip space)."""
+    clip, p_eye = arrays[0], arrays[1]
+    d = _plane_distances(ctx, clip, p_eye)
+    da, db = d[seg[:, 0]], d[seg[:, 1]]
+    if (da >= 0).all() and (db >= 0).all():
+        return seg, provoking, arrays
+    t0 = np.zeros(len(seg))
+    t1 = np.ones(len(seg))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = da / (da - db)
+    for k in range(d.shape[1]):
+        out_a, out_b = da[:, k] < 0, db[:, k] < 0
+        t0 = np.where(out_a & ~out_b, np.maximum(t0, t[:, k]), t0)
+        t1 = np.where(out_b & ~out_a, np.minimum(t1, t[:, k]), t1)
+        t1 = np.where(out_a & out_b, -1.0, t1)        # wholly outside this plane
+    keep = t0 <= t1
+    seg, provoking, t0, t1 = seg[keep], provoking[keep], t0[keep], t1[keep]
+    V = len(clip)
+    new = []
+    for arr in arrays:
+        va, vb = arr[seg[:, 0]], arr[seg[:, 1]]
+        shape = (-1,) + (1,) * (arr.ndim - 1)
+        ta, tb = t0.reshape(shape), t1.reshape(shape)
+        new.append(np.ascontiguousarray(np.concatenate([arr, va + ta * (vb - va), va + tb * (vb - va)])))
+    m = len(seg)
+    seg = np.stack([V + np.arange(m), V + m + np.arange(m)], axis=1)
+    # flat shading keeps the colour of the original provoking vertex
+    return seg, provoking, tuple(new)
+
+
 def _lines(ctx, seg, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
            texture, rect, provoking=None):
     """Width-w lines as quads: an x-major line extends w/2 pixels up and down, a y-major one
     left and right (GL's non-antialiased wide lines), from endpoint to endpoint."""
+    if len(seg) == 0:
+        return
+    if provoking is None:
+        provoking = seg[:, 1]
+    seg, provoking, (clip, p_eye, n_eye, uv, col, vcol, vsec) = _clip_segments(
+        ctx, seg, provoking, (clip, p_eye, n_eye, uv, col, vcol, vsec))
     if len(seg) == 0:
         return
     a, b = clip[seg[:, 0]], clip[seg[:, 1]]
@@ -546,13 +611,21 @@ def _lines(ctx, seg, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
     oy = np.where(xmajor, half * 2.0 / h, 0.0)
     corners = _quads_from_offsets(a, b, ox, oy, ox, oy)
     src = np.stack([seg[:, 0], seg[:, 0], seg[:, 1], seg[:, 1]], axis=1)
-    _draw_quads(ctx, corners, src, seg[:, 1] if provoking is None else provoking, p_eye, n_eye,
-                uv, col, vcol, vsec, materials, lights, params, texture, rect)
+    _draw_quads(ctx, corners, src, provoking, p_eye, n_eye, uv, col, vcol, vsec, materials,
+                lights, params, texture, rect)
 
 
 def _points(ctx, idx, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
             texture, rect, provoking=None):
     """Size-s points as squares of s x s pixels centred on the vertex."""
+    if len(idx) == 0:
+        return
+    # GL discards a point whose vertex is outside the view volume (or a user clip plane),
+    # however big the point
+    inside = (_plane_distances(ctx, clip[idx], p_eye[idx]) >= 0).all(axis=1)
+    idx = idx[inside]
+    if provoking is not None:
+        provoking = provoking[inside]
     if len(idx) == 0:
         return
     c = clip[idx]
@@ -572,8 +645,8 @@ def _points(ctx, idx, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights
                 vcol, vsec, materials, lights, params, texture, rect)
 
 
-def _polygon_modes(ctx, faces, prov, edge_mask, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
-                   params, texture, rect):
+def _polygon_modes(ctx, faces, prov, edge_mask, clip, p_eye, n_eye, uv, col, vcol, vsec,
+                   materials, lights, params, texture, rect, point_ok=None):
     """glPolygonMode GL_LINE / GL_POINT: the polygon's edges or vertices, per facing."""
     F = len(faces)
     binv = np.zeros((F, 9))
@@ -603,6 +676,9 @@ def _polygon_modes(ctx, faces, prov, edge_mask, clip, p_eye, n_eye, uv, col, vco
         f, pv = faces[point], prov[point]
         idx = f.reshape(-1)
         pts_prov = np.repeat(pv, 3)
+        if point_ok is not None:
+            ok = point_ok[idx]
+            idx, pts_prov = idx[ok], pts_prov[ok]
         # each vertex once; in flat mode the colour of the first polygon that has it
         idx, first = np.unique(idx, return_index=True)
         _points(ctx, idx, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
