@@ -37,12 +37,6 @@ PROBES = "formula_probes"
 
 # program name -> why speculum differs from Mesa there (strict xfail: XPASS once fixed)
 XFAIL = {
-    "polygon_mode_flat": (
-        "glPolygonMode(GL_LINE / GL_POINT) with GL_FLAT: speculum draws the outline as ordinary "
-        "lines (each segment coloured by its second vertex) and the points with their own vertex "
-        "colours; GL/Mesa colour every edge and vertex of a polygon with the POLYGON's provoking "
-        "vertex (last of a triangle/quad/strip element, first of a GL_POLYGON). Fix: in "
-        "_polygon_modes pass flat_colors = vcol[prov] of the source triangle to _lines/_points."),
 }
 
 # formula-probe case name -> reason (speculum differs from the closed form there)

@@ -666,9 +666,11 @@ def _polygon_modes(ctx, faces, prov, edge_mask, clip, p_eye, n_eye, uv, col, vco
     flat = params[P_SHADE] == SHADE_FLAT
     line = keep & (mode_of == C.GL_LINE)
     if line.any():
+        # polygon by polygon, its edges in order (an edge shared by two polygons is drawn
+        # twice, the later colour winning, as GL draws it)
         f, m, pv = faces[line], edge_mask[line], prov[line]
-        seg = np.concatenate([f[m[:, 0]][:, [0, 1]], f[m[:, 1]][:, [1, 2]], f[m[:, 2]][:, [2, 0]]])
-        seg_prov = np.concatenate([pv[m[:, 0]], pv[m[:, 1]], pv[m[:, 2]]])
+        seg = np.stack([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]], axis=1)[m]
+        seg_prov = np.repeat(pv[:, None], 3, axis=1)[m]
         _lines(ctx, seg, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
                texture, rect, provoking=seg_prov if flat else None)
     point = keep & (mode_of == C.GL_POINT)
@@ -679,7 +681,6 @@ def _polygon_modes(ctx, faces, prov, edge_mask, clip, p_eye, n_eye, uv, col, vco
         if point_ok is not None:
             ok = point_ok[idx]
             idx, pts_prov = idx[ok], pts_prov[ok]
-        # each vertex once; in flat mode the colour of the first polygon that has it
-        idx, first = np.unique(idx, return_index=True)
+        # polygon by polygon, as GL draws them: a shared vertex is drawn once per polygon
         _points(ctx, idx, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
-                texture, rect, provoking=pts_prov[first] if flat else None)
+                texture, rect, provoking=pts_prov if flat else None)
