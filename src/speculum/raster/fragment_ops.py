@@ -12,7 +12,7 @@ import numpy as np
 from ..core.jit import kernel, parallel_kernel, prange
 from ..shading.fragment import barycentric, shade_span, span_scratch
 from .clip import SUBPIXEL
-from .scan import _tri_setup
+from .scan import _tri_setup, tile_span
 
 # ops: (OPS_SIZE,) int64
 O_DEPTH_TEST = 0
@@ -209,10 +209,7 @@ def raster_gl(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
         tx0 = (k % ntx) * tile
         for q in range(tile_start[k], tile_start[k + 1]):
             t = tile_tris[q]
-            i0 = max(bb[t, 0], tx0)
-            i1 = min(bb[t, 2], tx0 + tile - 1)
-            j0 = max(bb[t, 1], ty0)
-            j1 = min(bb[t, 3], ty0 + tile - 1)
+            i0, i1, j0, j1 = tile_span(bb, t, tx0, ty0, tile)
             if i0 > i1 or j0 > j1:
                 continue
             A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, zp, t)

@@ -93,6 +93,14 @@ def _edges(sx, sy, t):
 
 
 @kernel
+def tile_span(bb, t, tx0, ty0, tile):
+    """The pixels (i0..i1, j0..j1) of triangle t's bounding box inside the tile whose
+    lower-left pixel is (tx0, ty0); empty when i0 > i1 or j0 > j1."""
+    return (max(bb[t, 0], tx0), min(bb[t, 2], tx0 + tile - 1),
+            max(bb[t, 1], ty0), min(bb[t, 3], ty0 + tile - 1))
+
+
+@kernel
 def _tri_setup(sx, sy, zp, t):
     """Edge coefficients (``_edges``) and the depth plane z = zx * x + zy * y + zc in the
     same fixed-point units (computed at setup, ``clip._emit``)."""
@@ -113,10 +121,7 @@ def raster_visibility(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, n
         tx0 = (k % ntx) * tile
         for q in range(tile_start[k], tile_start[k + 1]):
             t = tile_tris[q]
-            i0 = max(bb[t, 0], tx0)
-            i1 = min(bb[t, 2], tx0 + tile - 1)
-            j0 = max(bb[t, 1], ty0)
-            j1 = min(bb[t, 3], ty0 + tile - 1)
+            i0, i1, j0, j1 = tile_span(bb, t, tx0, ty0, tile)
             if i0 > i1 or j0 > j1:
                 continue
             A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, zp, t)
@@ -148,10 +153,7 @@ def _count_coverage(sx, sy, tile_start, tile_tris, bb, tile, ntx, nty, counts):
         tx0 = (k % ntx) * tile
         for q in range(tile_start[k], tile_start[k + 1]):
             t = tile_tris[q]
-            i0 = max(bb[t, 0], tx0)
-            i1 = min(bb[t, 2], tx0 + tile - 1)
-            j0 = max(bb[t, 1], ty0)
-            j1 = min(bb[t, 3], ty0 + tile - 1)
+            i0, i1, j0, j1 = tile_span(bb, t, tx0, ty0, tile)
             if i0 > i1 or j0 > j1:
                 continue
             A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(sx, sy, t)
