@@ -336,7 +336,7 @@ def bench_rows(scenes, resolutions, modes, repeats, threads=None):
                                      ratio=s_ms / m_ms, peak_mb=peak[m],
                                      mad=image_difference(img, mesa_imgs[m])))
                     print(f"{name:>10} {w}x{h:<5} {m:<13} {s_ms:9.1f} {m_ms:9.1f} {s_ms / m_ms:7.2f} "
-                          f"{peak[m]:8.0f} {rows[-1]['mad']:6.2f}", flush=True)
+                          f"{peak[m]:8.0f} {rows[-1]['mad']:6.3f}", flush=True)
     return rows
 
 
