@@ -327,10 +327,11 @@ def run_clipper(clip, faces, W, H):
     # setup gives each sub-triangle its depth plane z = zx x + zy y + zc (from the unsnapped
     # vertices): evaluate it at the snapped ones, which moves z by at most half a 1/256-px
     # step times the slope
-    zp = zp[:T]
-    sz = zp[:, :1] * sx[:T] + zp[:, 1:2] * sy[:T] + zp[:, 2:3]
+    used = sface[:T] >= 0                  # every face owns fixed slots; some stay unused
+    sx, sy, zp, sface = sx[:T][used], sy[:T][used], zp[:T][used], sface[:T][used]
+    sz = zp[:, :1] * sx + zp[:, 1:2] * sy + zp[:, 2:3]
     run_clipper.tolerance = 1e-9 + 0.5 * (np.abs(zp[:, :1]) + np.abs(zp[:, 1:2]))
-    return sx[:T], sy[:T], sz, sface[:T]
+    return sx, sy, sz, sface
 
 
 def check_subtriangles(sx, sy, sz, W, H):

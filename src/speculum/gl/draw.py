@@ -478,7 +478,7 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
         return
     ntx = (ctx.width + TILE - 1) // TILE
     nty = (ctx.height + TILE - 1) // TILE
-    tile_start, tile_tris, bb = bin_triangles(sx, sy, T, rect, TILE, ntx, nty)
+    tile_start, tile_tris, bb = bin_triangles(sx, sy, sface, T, rect, TILE, ntx, nty)
     ops, opsf = fragment_ops(ctx)
     if polygon_offset is None and ctx.enabled[C.GL_POLYGON_OFFSET_FILL]:
         zoff = _polygon_offset(ctx, zp, T)
@@ -495,7 +495,8 @@ def _polygon_offset(ctx, zp, T):
     """Per triangle: factor * its maximum depth slope (per pixel) + units * r, with r the
     smallest resolvable step of a 24-bit depth buffer (GL 2.1 3.5.5)."""
     factor, units = ctx.polygon_offset
-    slope = np.maximum(np.abs(zp[:T, 0]), np.abs(zp[:T, 1])) * SUBPIXEL
+    with np.errstate(invalid="ignore", over="ignore"):     # unused slots hold garbage
+        slope = np.maximum(np.abs(zp[:T, 0]), np.abs(zp[:T, 1])) * SUBPIXEL
     return factor * slope + units / float(1 << 24)
 
 

@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from ..core.jit import kernel
+from ..core.jit import kernel, parallel_kernel, prange
 
 SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
@@ -152,60 +152,82 @@ def _to_window(x, y, z, w, vp, depth_range):
 
 
 @kernel
+def _setup_face(f, clip, faces, code, vp, depth_range, gx, gy, sx, sy, zp, sface, slot,
+                poly, tmp, wx, wy, wz, fx, fy):
+    """Clip, divide and snap face f into the slots slot, slot + 1, ... (unused ones get
+    sface = -1)."""
+    if code == 0:
+        n = 3
+        for k in range(3):
+            v = faces[f, k]
+            wx[k], wy[k], wz[k], fx[k], fy[k] = _to_window(clip[v, 0], clip[v, 1], clip[v, 2],
+                                                           clip[v, 3], vp, depth_range)
+    else:
+        for k in range(3):
+            v = faces[f, k]
+            for c in range(4):
+                poly[k, c] = clip[v, c]
+        n = _clip_polygon(poly, 3, tmp, gx, gy)
+        for k in range(n):
+            wx[k], wy[k], wz[k], fx[k], fy[k] = _to_window(poly[k, 0], poly[k, 1], poly[k, 2],
+                                                           poly[k, 3], vp, depth_range)
+    # after clipping every vertex has w > 0, except a vertex exactly at the clip-space
+    # origin (0, 0, 0, 0), which no plane excludes: such a polygon is degenerate
+    degenerate = False
+    if code == 0:
+        for k in range(3):
+            if clip[faces[f, k], 3] <= 0.0:
+                degenerate = True
+    else:
+        for k in range(n):
+            if poly[k, 3] <= 0.0:
+                degenerate = True
+    t = slot
+    if not degenerate:
+        for k in range(1, n - 1):    # the clipped polygon is convex: a fan
+            t = _emit(wx[0], wy[0], wz[0], wx[k], wy[k], wz[k], wx[k + 1], wy[k + 1], wz[k + 1],
+                      fx[0], fy[0], fx[k], fy[k], fx[k + 1], fy[k + 1], f, sx, sy, zp, sface, t)
+    last = slot + (1 if code == 0 else MAX_POLY - 2)
+    for u in range(t, last):
+        sface[u] = -1
+
+
+@parallel_kernel
+def _setup_all(clip, faces, codes, slots, vp, depth_range, gx, gy, sx, sy, zp, sface):
+    F = faces.shape[0]
+    n_chunks = (F + 4095) // 4096
+    for chunk in prange(n_chunks):
+        poly = np.empty((MAX_POLY, 4))
+        tmp = np.empty((MAX_POLY, 4))
+        wx = np.empty(MAX_POLY, np.int64)
+        wy = np.empty(MAX_POLY, np.int64)
+        wz = np.empty(MAX_POLY)
+        fx = np.empty(MAX_POLY)
+        fy = np.empty(MAX_POLY)
+        for f in range(chunk * 4096, min(F, chunk * 4096 + 4096)):
+            if codes[f] != 2:
+                _setup_face(f, clip, faces, codes[f], vp, depth_range, gx, gy, sx, sy, zp,
+                            sface, slots[f], poly, tmp, wx, wy, wz, fx, fy)
+
+
 def setup_triangles(clip, faces, codes, n_partial, vp, depth_range, gx, gy):
     """Clip, divide, snap.  Returns (sx, sy, zp, sface, T):
 
     sx, sy: (T, 3) int64 window coordinates in 1/256 pixel, counter-clockwise;
     zp: (T, 3) float64 depth planes (zx, zy, zc) in those units (see ``_emit``);
-    sface: (T,) int32 the face each sub-triangle came from.
+    sface: (T,) int32 the face each sub-triangle came from, -1 for an unused slot.
+
+    Every face owns a fixed range of output slots (one if it is inside, MAX_POLY - 2 if
+    it needs clipping), so faces are set up in parallel and the sub-triangles stay in
+    submission order.
     """
-    F = faces.shape[0]
-    cap = F + (MAX_POLY - 2) * n_partial
-    sx = np.empty((cap, 3), np.int64)
-    sy = np.empty((cap, 3), np.int64)
-    zp = np.empty((cap, 3), np.float64)
-    sface = np.empty(cap, np.int32)
-    poly = np.empty((MAX_POLY, 4))
-    tmp = np.empty((MAX_POLY, 4))
-    wx = np.empty(MAX_POLY, np.int64)
-    wy = np.empty(MAX_POLY, np.int64)
-    wz = np.empty(MAX_POLY)
-    fx = np.empty(MAX_POLY)
-    fy = np.empty(MAX_POLY)
-    t = 0
-    for f in range(F):
-        code = codes[f]
-        if code == 2:
-            continue
-        if code == 0:
-            n = 3
-            for k in range(3):
-                v = faces[f, k]
-                wx[k], wy[k], wz[k], fx[k], fy[k] = _to_window(clip[v, 0], clip[v, 1], clip[v, 2],
-                                                               clip[v, 3], vp, depth_range)
-        else:
-            for k in range(3):
-                v = faces[f, k]
-                for c in range(4):
-                    poly[k, c] = clip[v, c]
-            n = _clip_polygon(poly, 3, tmp, gx, gy)
-            for k in range(n):
-                wx[k], wy[k], wz[k], fx[k], fy[k] = _to_window(poly[k, 0], poly[k, 1], poly[k, 2],
-                                                               poly[k, 3], vp, depth_range)
-        # after clipping every vertex has w > 0, except a vertex exactly at the clip-space
-        # origin (0, 0, 0, 0), which no plane excludes: such a polygon is degenerate
-        degenerate = False
-        if code == 0:
-            for k in range(3):
-                if clip[faces[f, k], 3] <= 0.0:
-                    degenerate = True
-        else:
-            for k in range(n):
-                if poly[k, 3] <= 0.0:
-                    degenerate = True
-        if degenerate:
-            continue
-        for k in range(1, n - 1):    # the clipped polygon is convex: a fan
-            t = _emit(wx[0], wy[0], wz[0], wx[k], wy[k], wz[k], wx[k + 1], wy[k + 1], wz[k + 1],
-                      fx[0], fy[0], fx[k], fy[k], fx[k + 1], fy[k + 1], f, sx, sy, zp, sface, t)
-    return sx, sy, zp, sface, t
+    need = np.where(codes == 0, 1, np.where(codes == 1, MAX_POLY - 2, 0)).astype(np.int64)
+    slots = np.zeros(len(faces) + 1, np.int64)
+    np.cumsum(need, out=slots[1:])
+    T = int(slots[-1])
+    sx = np.empty((T, 3), np.int64)
+    sy = np.empty((T, 3), np.int64)
+    zp = np.empty((T, 3), np.float64)
+    sface = np.empty(T, np.int32)
+    _setup_all(clip, faces, codes, slots, vp, depth_range, gx, gy, sx, sy, zp, sface)
+    return sx, sy, zp, sface, T

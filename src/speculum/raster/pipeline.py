@@ -145,10 +145,11 @@ def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy):
     n_partial = classify(geom.clip, faces, keep, gx, gy, codes)
     sx, sy, zp, sface, T = setup_triangles(geom.clip, faces, codes, n_partial, vp,
                                            np.array([0.0, 1.0]), gx, gy)
-    sface = sface[:T] if order is None else order[sface[:T]].astype(np.int32)
     ntx = (width + TILE - 1) // TILE
     nty = (height + TILE - 1) // TILE
-    tile_start, tile_tris, bb = bin_triangles(sx, sy, T, rect, TILE, ntx, nty)
+    tile_start, tile_tris, bb = bin_triangles(sx, sy, sface, T, rect, TILE, ntx, nty)
+    if order is not None:
+        sface = np.where(sface >= 0, order[np.maximum(sface, 0)], -1).astype(np.int32)
     return sx, sy, zp, sface, tile_start, tile_tris, bb, ntx, nty
 
 

@@ -34,11 +34,11 @@ def edge_bias(xa, ya, xb, yb):
 
 
 @kernel
-def bin_triangles(sx, sy, T, rect, tile, ntx, nty):
+def bin_triangles(sx, sy, sface, T, rect, tile, ntx, nty):
     """Lists of sub-triangles per tile, in submission order.
 
     rect: (4,) int64 (x0, y0, x1, y1) pixel rectangle that may be written (viewport and
-    scissor), x1/y1 exclusive.  Returns (tile_start (ntx*nty + 1,) int64, tile_tris
+    scissor), x1/y1 exclusive.  Slots with sface < 0 are skipped.  Returns (tile_start (ntx*nty + 1,) int64, tile_tris
     (N,) int32).
     """
     n_tiles = ntx * nty
@@ -46,6 +46,9 @@ def bin_triangles(sx, sy, T, rect, tile, ntx, nty):
     bb = np.empty((T, 4), np.int64)
     half = SUBPIXEL // 2
     for t in range(T):
+        if sface[t] < 0:             # an unused setup slot
+            bb[t, 0], bb[t, 1], bb[t, 2], bb[t, 3] = 0, 0, -1, -1
+            continue
         # pixels whose centre can be inside: centre = i*256 + 128 within [min, max]
         xmin = min(sx[t, 0], sx[t, 1], sx[t, 2])
         xmax = max(sx[t, 0], sx[t, 1], sx[t, 2])
@@ -187,7 +190,7 @@ def coverage(triangles, width, height):
     ntx = (width + TILE - 1) // TILE
     nty = (height + TILE - 1) // TILE
     rect = np.array([0, 0, width, height], np.int64)
-    tile_start, tile_tris, bb = bin_triangles(sx, sy, len(sx), rect, TILE, ntx, nty)
+    tile_start, tile_tris, bb = bin_triangles(sx, sy, np.zeros(len(sx), np.int32), len(sx), rect, TILE, ntx, nty)
     counts = np.zeros((height, width), np.int32)
     _count_coverage(sx, sy, tile_start, tile_tris, bb, TILE, ntx, nty, counts)
     return counts
