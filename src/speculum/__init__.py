@@ -11,7 +11,7 @@ from .camera import Camera
 from .core.transforms import look_at, ortho, perspective, rotate, scale, translate
 from .geometry import shapes
 from .geometry.mesh import Mesh
-from .lighting.lights import DirectionalLight, PointLight, SpotLight
+from .lighting.lights import DirectionalLight, DiscLight, PointLight, RectLight, SpotLight
 from .lighting.material import Material
 from .render import Frame, render
 from .scene import Scene
@@ -21,7 +21,7 @@ from .texture import Texture
 __version__ = "0.1.0"
 
 __all__ = [
-    "Camera", "DirectionalLight", "Fog", "Frame", "Material", "Mesh", "PointLight", "Scene",
-    "SpotLight", "Texture", "look_at", "ortho", "perspective", "render", "rotate", "scale",
-    "shapes", "translate",
+    "Camera", "DirectionalLight", "DiscLight", "Fog", "Frame", "Material", "Mesh", "PointLight",
+    "RectLight", "Scene", "SpotLight", "Texture", "look_at", "ortho", "perspective", "render",
+    "rotate", "scale", "shapes", "translate",
 ]

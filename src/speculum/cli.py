@@ -126,9 +126,11 @@ def cmd_render(args):
     t0 = time.perf_counter()
     frame = sp.render(scene, cam, W, H, shading=args.shading, specular=args.specular,
                       samples=args.samples, output=args.output_encoding, threads=args.threads,
-                      backface_culling=args.cull)
+                      backface_culling=args.cull,
+                      method="raytrace" if args.raytrace else "raster", max_depth=args.max_depth)
     frame.save(args.output, alpha=args.alpha)
-    print(f"{args.output}: {W}x{H}, {mesh.n_faces} triangles, {args.shading}/{args.specular}, "
+    how = f"ray traced (depth {args.max_depth})" if args.raytrace else args.shading
+    print(f"{args.output}: {W}x{H}, {mesh.n_faces} triangles, {how}/{args.specular}, "
           f"{time.perf_counter() - t0:.2f} s")
     return 0
 
@@ -225,6 +227,11 @@ def build_parser():
                    metavar=("R", "G", "B"), help="background colour in [0, 1] (default black)")
     r.add_argument("--alpha", action="store_true", help="write an RGBA image (background transparent)")
     r.add_argument("--cull", action="store_true", help="back-face culling")
+    r.add_argument("--raytrace", action="store_true",
+                   help="Whitted ray tracing with the same lights and materials (shadows, "
+                        "reflection, refraction) instead of rasterizing")
+    r.add_argument("--max-depth", type=int, default=8,
+                   help="with --raytrace: the longest ray path (default 8)")
     common(r, (640, 480))
     r.set_defaults(func=cmd_render)
 

@@ -18,22 +18,27 @@ import numpy as np
 
 from .core.color import rgb
 from .geometry.mesh import Mesh
+from .geometry.shapes import Plane, Sphere
 from .lighting.lights import Light
 from .lighting.material import Material
 from .shading.fog import Fog
 
 
 class SceneObject:
-    """One mesh placed in the scene: ``transform`` is world_from_object (4x4)."""
+    """One mesh placed in the scene: ``transform`` is world_from_object (4x4).
 
-    __slots__ = ("mesh", "material", "back_material", "transform", "name")
+    ``analytic``: the exact shape (``shapes.Sphere`` or ``shapes.Plane``) the ray tracer
+    intersects, or None; ``mesh`` is then its tessellation, which the rasterizer draws."""
 
-    def __init__(self, mesh, material, back_material, transform, name):
+    __slots__ = ("mesh", "material", "back_material", "transform", "name", "analytic")
+
+    def __init__(self, mesh, material, back_material, transform, name, analytic=None):
         self.mesh = mesh
         self.material = material
         self.back_material = back_material
         self.transform = transform
         self.name = name
+        self.analytic = analytic
 
     def __repr__(self):
         return f"SceneObject({self.name or self.mesh!r}, {self.material!r})"
@@ -55,8 +60,10 @@ class Scene:
         self.lights = []
 
     def add(self, item, material=None, transform=None, back_material=None, name=None):
-        """Add a mesh (a :class:`Mesh`, a ``trimesh.Trimesh`` or a path to a mesh file), a
-        light or a :class:`Fog`.  Returns what was added (a :class:`SceneObject` for meshes).
+        """Add a mesh (a :class:`Mesh`, a ``trimesh.Trimesh`` or a path to a mesh file), an
+        exact ``shapes.Sphere`` or ``shapes.Plane`` (traced exactly, rasterized as its
+        tessellation), a light or a :class:`Fog`.  Returns what was added (a
+        :class:`SceneObject` for meshes and shapes).
 
         material: the front material (default: the mesh's own from its file, else
         ``Material()``); back_material: used for back faces with two-sided lighting
@@ -71,6 +78,9 @@ class Scene:
         if isinstance(item, Fog):
             self.fog = item
             return item
+        analytic = None
+        if isinstance(item, (Sphere, Plane)):
+            analytic, item = item, item.mesh()
         if isinstance(item, (str, os.PathLike)):
             item = Mesh.load(item)
         if not isinstance(item, Mesh):
@@ -94,7 +104,8 @@ class Scene:
             raise ValueError("transform must be a finite 4x4 matrix")
         if abs(np.linalg.det(m[:3, :3])) < 1e-300:
             raise ValueError("transform is singular (zero scale): normals cannot be transformed")
-        obj = SceneObject(item, material, back_material or material, m, name or item.name)
+        obj = SceneObject(item, material, back_material or material, m, name or item.name,
+                          analytic)
         self.objects.append(obj)
         return obj
 

@@ -335,8 +335,46 @@ def _material_from_visual(vis):
     if img is not None:
         from ..texture import Texture
         kw["texture"] = Texture(np.asarray(img.convert("RGBA") if img.mode not in ("RGB", "RGBA") else img))
+    kw.update(_optics_from_mtl(extra, num, kw))
     if not kw:
         return None
     if "alpha" in kw:
         kw["alpha"] = float(np.clip(kw["alpha"], 0.0, 1.0))
     return Material(name=getattr(mat, "name", None), **kw)
+
+
+def _optics_from_mtl(extra, num, kw):
+    """The ray tracer's Material fields from MTL's Ni and illum models 3-7 (the raster's
+    alpha keeps coming from d / Tr):
+
+    Ni -> ior; illum 3 (reflection, ray traced) -> reflectivity = mean(Ks);
+    4 (glass, no refraction) -> + transparency = 1 - d (or mean(Tf)), ior 1;
+    5 (Fresnel reflection) -> reflectivity, fresnel; 6 (refraction) -> reflectivity,
+    transparency, ior = Ni; 7 (refraction and Fresnel) -> the same with fresnel.
+    """
+    out = {}
+    first = lambda key: float(num(extra[key])[0])
+    if "ni" in extra:
+        ni = first("ni")
+        if np.isfinite(ni) and ni > 0:
+            out["ior"] = ni
+    illum = int(first("illum")) if "illum" in extra else 2
+    if illum < 3 or illum > 7:
+        return out
+    ks = np.asarray(kw.get("specular", (0.0, 0.0, 0.0)), dtype=np.float64)
+    refl = float(np.clip(ks.mean(), 0.0, 1.0))
+    trans = 0.0
+    if illum in (4, 6, 7):
+        if "d" in extra:
+            trans = 1.0 - first("d")
+        elif "tr" in extra:
+            trans = first("tr")
+        if trans <= 0.0 and "tf" in extra:
+            trans = float(num(extra["tf"]).mean())
+        trans = float(np.clip(trans, 0.0, 1.0))
+        if illum == 4:
+            out["ior"] = 1.0            # thin glass: transparency without refraction
+    out["reflectivity"] = min(refl, 1.0 - trans)
+    out["transparency"] = trans
+    out["fresnel"] = illum in (5, 7)
+    return out

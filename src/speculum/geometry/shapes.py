@@ -638,3 +638,80 @@ def teapot(size=1.0, subdivisions=8):
     uvs = np.tile(np.stack([uu.ravel(), vv.ravel()], -1), (P, 1))
     faces = np.concatenate([_grid_faces(n, n, k * (n + 1) ** 2) for k in range(P)])
     return Mesh(pos, faces, normals, uvs)
+
+
+# ---------------------------------------------------------------------- analytic shapes
+class Sphere:
+    """An exact sphere: the ray tracer intersects it analytically (a quadratic), the
+    rasterizer draws its tessellation :meth:`mesh` (a UV sphere of ``stacks`` x
+    ``slices``).  ``Scene.add(Sphere(...), material, transform)`` accepts it like a mesh;
+    under a non-uniform scale it is traced exactly as the ellipsoid it becomes.
+
+    uv (for textures) are those of :func:`sphere`: u the longitude fraction from -z,
+    v = polar angle / pi from the south pole.
+    """
+
+    def __init__(self, center=(0.0, 0.0, 0.0), radius=1.0, stacks=48, slices=64):
+        self.center = _point("center", center)
+        self.radius = _length("radius", radius)
+        self.stacks = _count("stacks", stacks, 2)
+        self.slices = _count("slices", slices, 3)
+
+    def mesh(self):
+        """The tessellation the rasterizer draws (:func:`sphere` at ``center``)."""
+        return sphere(self.radius, self.stacks, self.slices, self.center)
+
+    def __repr__(self):
+        return f"Sphere(center={self.center.tolist()}, radius={self.radius:g})"
+
+
+class Plane:
+    """An exact, infinite plane through ``point`` with unit ``normal`` (the front side):
+    the ray tracer intersects it analytically, the rasterizer draws :meth:`mesh`, a
+    ``size`` x ``size`` square of ``subdivisions``^2 cells centred at ``point``.
+
+    Its tangent frame is the rotation taking +y to ``normal`` by the smallest angle applied
+    to :func:`plane`'s: u runs along ``frame()[0]`` and v along ``frame()[2]`` (for the
+    normal +y: +x and -z), one texture repeat per ``size``, u = v = 0.5 at ``point``, so
+    the traced plane and the drawn square have the same uvs where they overlap.
+    """
+
+    def __init__(self, point=(0.0, 0.0, 0.0), normal=(0.0, 1.0, 0.0), size=20.0, subdivisions=16):
+        self.point = _point("point", point)
+        n = _point("normal", normal)
+        nn = float(np.linalg.norm(n))
+        if nn == 0.0:
+            raise ValueError("normal must be non-zero")
+        self.normal = n / nn
+        self.size = _length("size", size)
+        self.subdivisions = _count("subdivisions", subdivisions, 1)
+
+    def rotation(self):
+        """The 3x3 rotation taking +y to ``normal`` by the smallest angle (Rodrigues)."""
+        y = np.array([0.0, 1.0, 0.0])
+        n = self.normal
+        c = float(y @ n)
+        if c > 1.0 - 1e-12:
+            return np.eye(3)
+        if c < -1.0 + 1e-12:              # half turn about x
+            return np.diag([1.0, -1.0, -1.0])
+        k = np.cross(y, n)
+        K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+        return np.eye(3) + K + K @ K / (1.0 + c)
+
+    def frame(self):
+        """(u axis, normal, v axis): unit vectors, the images of +x, +y and -z."""
+        R = self.rotation()
+        return R[:, 0].copy(), R[:, 1].copy(), -R[:, 2]
+
+    def mesh(self):
+        """The square the rasterizer draws."""
+        m = plane(self.size, self.size, self.subdivisions)
+        R = self.rotation()
+        return Mesh(m.positions @ R.T + self.point, m.faces, m.normals @ R.T, m.uvs)
+
+    def __repr__(self):
+        return f"Plane(point={self.point.tolist()}, normal={self.normal.tolist()})"
+
+
+__all__ += ["Sphere", "Plane"]
