@@ -15,6 +15,7 @@ from .lighting.material import CM_AMBIENT_AND_DIFFUSE, CM_BOTH, CM_NONE, MATERIA
 from .lighting.models import SPECULAR_MODELS
 from .raster.pipeline import Geometry, check_size, draw
 from .shading.fog import FOG_MODES
+from .shading.vertex import transform_vertices
 from .shading.fragment import (P_AMBIENT, P_FOG_COLOR, P_FOG_DENSITY, P_FOG_END, P_FOG_MODE,
                                P_FOG_START, P_LIGHTING, P_LOCAL_VIEWER, P_N_LIGHTS,
                                P_SEPARATE_SPECULAR, P_SHADE, P_SIZE, P_SPECULAR, P_TWO_SIDED,
@@ -179,10 +180,24 @@ def lower_scene(scene, camera, width, height):
 
     textures, tex_index = [], {}
     mat_rows = []
-    parts = {k: [] for k in ("p", "n", "uv", "col", "hascol", "vmat", "faces", "fmat", "mirror", "glass")}
+    objects = scene.objects
+    V_total = sum(o.mesh.n_vertices for o in objects)
+    F_total = sum(o.mesh.n_faces for o in objects)
+    # the draw's arrays, filled object by object (no per-object temporaries to concatenate)
+    p_eye = np.empty((V_total, 3))
+    n_eye = np.empty((V_total, 3))
+    clip = np.empty((V_total, 4))
+    uv = np.zeros((V_total, 2))
+    vcolor = np.zeros((V_total, 4))
+    vcm = np.zeros(V_total, np.int8)
+    vmat = np.empty(V_total, np.int32)
+    faces = np.empty((F_total, 3), np.int32)
+    fmat = np.empty(F_total, np.int32)
+    mirrored = np.empty(F_total, np.bool_)
+    transparent = np.empty(F_total, np.bool_)
     v_off = 0
     face_offsets = [0]
-    for k, obj in enumerate(scene.objects):
+    for k, obj in enumerate(objects):
         mesh = obj.mesh
         rows = []
         for mat in (obj.material, obj.back_material):
@@ -196,36 +211,26 @@ def lower_scene(scene, camera, width, height):
             rows.append(mat.packed(ti))
         mat_rows.append(rows)
         eye_from_object = eye_from_world @ obj.transform
-        p_eye = T.transform_points(eye_from_object, mesh.positions)
-        n = mesh.normals @ T.normal_matrix(eye_from_object).T
-        nl = np.linalg.norm(n, axis=1, keepdims=True)
-        n = np.divide(n, nl, out=np.zeros_like(n), where=nl > 0)
         V, F = mesh.n_vertices, mesh.n_faces
-        parts["p"].append(p_eye)
-        parts["n"].append(n)
-        parts["uv"].append(mesh.uvs if mesh.uvs is not None else np.zeros((V, 2)))
-        parts["col"].append(mesh.colors if mesh.colors is not None else np.zeros((V, 4)))
-        parts["hascol"].append(np.full(V, CM_AMBIENT_AND_DIFFUSE | CM_BOTH if mesh.colors is not None
-                                       else CM_NONE, np.int8))
-        parts["vmat"].append(np.full(V, k, np.int32))
-        parts["faces"].append(mesh.faces + v_off)
-        parts["fmat"].append(np.full(F, k, np.int32))
-        parts["mirror"].append(np.full(F, np.linalg.det(eye_from_object[:3, :3]) < 0))
-        transparent = obj.material.transparent or obj.back_material.transparent or (
+        f_off = face_offsets[-1]
+        transform_vertices(mesh.positions, mesh.normals, eye_from_object,
+                           T.normal_matrix(eye_from_object), clip_from_eye, p_eye, n_eye, clip,
+                           v_off)
+        if mesh.uvs is not None:
+            uv[v_off:v_off + V] = mesh.uvs
+        if mesh.colors is not None:
+            vcolor[v_off:v_off + V] = mesh.colors
+            vcm[v_off:v_off + V] = CM_AMBIENT_AND_DIFFUSE | CM_BOTH
+        vmat[v_off:v_off + V] = k
+        np.add(mesh.faces, v_off, out=faces[f_off:f_off + F])
+        fmat[f_off:f_off + F] = k
+        mirrored[f_off:f_off + F] = np.linalg.det(eye_from_object[:3, :3]) < 0
+        transparent[f_off:f_off + F] = obj.material.transparent or obj.back_material.transparent or (
             mesh.colors is not None and bool((mesh.colors[:, 3] < 1).any()))
-        parts["glass"].append(np.full(F, transparent))
         v_off += V
-        face_offsets.append(face_offsets[-1] + F)
-
-    cat = lambda key, shape, dtype: (np.ascontiguousarray(np.concatenate(parts[key]), dtype=dtype)
-                                     if parts[key] else np.zeros(shape, dtype))
-    p_eye = cat("p", (0, 3), np.float64)
-    clip = np.concatenate([p_eye, np.ones((len(p_eye), 1))], axis=1) @ clip_from_eye.T
-    geom = Geometry(p_eye=p_eye, n_eye=cat("n", (0, 3), np.float64), clip=np.ascontiguousarray(clip),
-                    uv=cat("uv", (0, 2), np.float64), vcolor=cat("col", (0, 4), np.float64),
-                    vcm=cat("hascol", (0,), np.int8), vmat=cat("vmat", (0,), np.int32),
-                    faces=cat("faces", (0, 3), np.int32), fmat=cat("fmat", (0,), np.int32),
-                    mirrored=cat("mirror", (0,), np.bool_), transparent=cat("glass", (0,), np.bool_))
+        face_offsets.append(f_off + F)
+    geom = Geometry(p_eye=p_eye, n_eye=n_eye, clip=clip, uv=uv, vcolor=vcolor, vcm=vcm,
+                    vmat=vmat, faces=faces, fmat=fmat, mirrored=mirrored, transparent=transparent)
     materials = (np.array(mat_rows, dtype=np.float64) if mat_rows
                  else np.zeros((1, 2, MATERIAL_SIZE)))
     if not mat_rows:

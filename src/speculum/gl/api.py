@@ -8,6 +8,7 @@ recorded instead of (or as well as) executed while a display list is being compi
 """
 import functools
 import math
+import re
 
 import numpy as np
 
@@ -90,10 +91,8 @@ _IN_BEGIN = {
 
 # calls that leave the queued primitives' state alone: immediate-mode primitives drawn
 # between two state changes are batched into one pass of the pipeline
-_NO_FLUSH = ("glVertex", "glColor", "glSecondaryColor", "glNormal", "glTexCoord", "glEdgeFlag",
-             "glBegin", "glEnd", "glGetError", "glGetString", "glIsEnabled", "glGetBoolean",
-             "glGetInteger", "glGetFloat", "glGetDouble", "glGetLight", "glGetMaterial",
-             "glIsList", "glIsTexture", "glArrayElement")
+_NO_FLUSH = re.compile(r"gl(Vertex|Color|SecondaryColor|Normal|TexCoord)[1-4](b|s|i|f|d|ub|us|ui)v?"
+                       r"|glEdgeFlagv?|glBegin|glEnd|glArrayElement|glGet\w*|glIs\w*")
 
 
 def _flush(ctx):
@@ -131,9 +130,7 @@ def entry(fn=None, *, name=None):
     family = next((f for f in _IN_BEGIN if gl_name.startswith(f)), None)
     compiled = gl_name not in _NOT_COMPILED
 
-    flushes = not any(gl_name.startswith(p) and (len(gl_name) == len(p) or not gl_name[len(p)].isalpha()
-                                                 or gl_name[len(p):] in ("f", "d", "i", "s", "b", "ub", "us", "ui"))
-                      for p in _NO_FLUSH)
+    flushes = _NO_FLUSH.fullmatch(gl_name) is None
 
     @functools.wraps(fn)
     def call(*args):

@@ -151,49 +151,11 @@ def _to_window(x, y, z, w, vp, depth_range):
     return (np.int64(math.floor(xw + 0.5)), np.int64(math.floor(yw + 0.5)), zw, xw, yw)
 
 
-@kernel
-def _setup_face(f, clip, faces, code, vp, depth_range, gx, gy, sx, sy, zp, sface, slot,
-                poly, tmp, wx, wy, wz, fx, fy):
-    """Clip, divide and snap face f into the slots slot, slot + 1, ... (unused ones get
-    sface = -1)."""
-    if code == 0:
-        n = 3
-        for k in range(3):
-            v = faces[f, k]
-            wx[k], wy[k], wz[k], fx[k], fy[k] = _to_window(clip[v, 0], clip[v, 1], clip[v, 2],
-                                                           clip[v, 3], vp, depth_range)
-    else:
-        for k in range(3):
-            v = faces[f, k]
-            for c in range(4):
-                poly[k, c] = clip[v, c]
-        n = _clip_polygon(poly, 3, tmp, gx, gy)
-        for k in range(n):
-            wx[k], wy[k], wz[k], fx[k], fy[k] = _to_window(poly[k, 0], poly[k, 1], poly[k, 2],
-                                                           poly[k, 3], vp, depth_range)
-    # after clipping every vertex has w > 0, except a vertex exactly at the clip-space
-    # origin (0, 0, 0, 0), which no plane excludes: such a polygon is degenerate
-    degenerate = False
-    if code == 0:
-        for k in range(3):
-            if clip[faces[f, k], 3] <= 0.0:
-                degenerate = True
-    else:
-        for k in range(n):
-            if poly[k, 3] <= 0.0:
-                degenerate = True
-    t = slot
-    if not degenerate:
-        for k in range(1, n - 1):    # the clipped polygon is convex: a fan
-            t = _emit(wx[0], wy[0], wz[0], wx[k], wy[k], wz[k], wx[k + 1], wy[k + 1], wz[k + 1],
-                      fx[0], fy[0], fx[k], fy[k], fx[k + 1], fy[k + 1], f, sx, sy, zp, sface, t)
-    last = slot + (1 if code == 0 else MAX_POLY - 2)
-    for u in range(t, last):
-        sface[u] = -1
-
-
 @parallel_kernel
 def _setup_all(clip, faces, codes, slots, vp, depth_range, gx, gy, sx, sy, zp, sface):
+    """Clip, divide and snap every face f into its slots slots[f], slots[f] + 1, ...
+    (unused ones get sface = -1).  The per-face work is written out in the chunk loop: a
+    call per face with these arrays would cost more in reference counting than the work."""
     F = faces.shape[0]
     n_chunks = (F + 4095) // 4096
     for chunk in prange(n_chunks):
@@ -205,9 +167,43 @@ def _setup_all(clip, faces, codes, slots, vp, depth_range, gx, gy, sx, sy, zp, s
         fx = np.empty(MAX_POLY)
         fy = np.empty(MAX_POLY)
         for f in range(chunk * 4096, min(F, chunk * 4096 + 4096)):
-            if codes[f] != 2:
-                _setup_face(f, clip, faces, codes[f], vp, depth_range, gx, gy, sx, sy, zp,
-                            sface, slots[f], poly, tmp, wx, wy, wz, fx, fy)
+            code = codes[f]
+            if code == 2:
+                continue
+            if code == 0:
+                n = 3
+                for k in range(3):
+                    v = faces[f, k]
+                    wx[k], wy[k], wz[k], fx[k], fy[k] = _to_window(
+                        clip[v, 0], clip[v, 1], clip[v, 2], clip[v, 3], vp, depth_range)
+            else:
+                for k in range(3):
+                    v = faces[f, k]
+                    for c in range(4):
+                        poly[k, c] = clip[v, c]
+                n = _clip_polygon(poly, 3, tmp, gx, gy)
+                for k in range(n):
+                    wx[k], wy[k], wz[k], fx[k], fy[k] = _to_window(
+                        poly[k, 0], poly[k, 1], poly[k, 2], poly[k, 3], vp, depth_range)
+            # after clipping every vertex has w > 0, except a vertex exactly at the
+            # clip-space origin (0, 0, 0, 0), which no plane excludes: degenerate
+            degenerate = False
+            if code == 0:
+                for k in range(3):
+                    if clip[faces[f, k], 3] <= 0.0:
+                        degenerate = True
+            else:
+                for k in range(n):
+                    if poly[k, 3] <= 0.0:
+                        degenerate = True
+            t = slots[f]
+            if not degenerate:
+                for k in range(1, n - 1):    # the clipped polygon is convex: a fan
+                    t = _emit(wx[0], wy[0], wz[0], wx[k], wy[k], wz[k], wx[k + 1], wy[k + 1],
+                              wz[k + 1], fx[0], fy[0], fx[k], fy[k], fx[k + 1], fy[k + 1], f,
+                              sx, sy, zp, sface, t)
+            for u in range(t, slots[f + 1]):
+                sface[u] = -1
 
 
 def setup_triangles(clip, faces, codes, n_partial, vp, depth_range, gx, gy):

@@ -7,6 +7,8 @@ folded into the primary colour here; with it, it travels as the secondary colour
 added after texturing.  Index 0 of the side axis holds the front colour, 1 the back
 colour (computed only for two-sided lighting: the back material and -N).
 """
+import math
+
 import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
@@ -108,3 +110,33 @@ def light_faces(p_eye, faces, fnormal, vcolor, vcm, fmat, materials, lights, par
                 _light_point(px, py, pz, fnormal[f, 0], fnormal[f, 1], fnormal[f, 2], fmat[f],
                              side, hc, cr, cg, cb, ca, materials, lights, params, mat, lit,
                              fcol[f, side], fsec[f, side])
+
+
+@parallel_kernel
+def transform_vertices(positions, normals, eye_from_object, normal_matrix, clip_from_eye,
+                       p_eye, n_eye, clip, offset):
+    """The vertex stage's transforms for one object, written at rows offset.. of the
+    draw's arrays: p_eye = M p, n_eye = normalise(N n) (N the inverse transpose of M's
+    upper 3x3; zero stays zero), clip = P p_eye.
+
+    positions, normals: (V, 3) float64; eye_from_object, clip_from_eye: (4, 4);
+    normal_matrix: (3, 3); p_eye, n_eye: (>= offset + V, 3) out; clip: (..., 4) out.
+    """
+    V = positions.shape[0]
+    M, N, P = eye_from_object, normal_matrix, clip_from_eye
+    for v in prange(V):
+        x, y, z = positions[v, 0], positions[v, 1], positions[v, 2]
+        ex = M[0, 0] * x + M[0, 1] * y + M[0, 2] * z + M[0, 3]
+        ey = M[1, 0] * x + M[1, 1] * y + M[1, 2] * z + M[1, 3]
+        ez = M[2, 0] * x + M[2, 1] * y + M[2, 2] * z + M[2, 3]
+        o = offset + v
+        p_eye[o, 0], p_eye[o, 1], p_eye[o, 2] = ex, ey, ez
+        for r in range(4):
+            clip[o, r] = P[r, 0] * ex + P[r, 1] * ey + P[r, 2] * ez + P[r, 3]
+        a, b, c = normals[v, 0], normals[v, 1], normals[v, 2]
+        nx = N[0, 0] * a + N[0, 1] * b + N[0, 2] * c
+        ny = N[1, 0] * a + N[1, 1] * b + N[1, 2] * c
+        nz = N[2, 0] * a + N[2, 1] * b + N[2, 2] * c
+        ln = math.sqrt(nx * nx + ny * ny + nz * nz)
+        inv = 1.0 / ln if ln > 0.0 else 0.0
+        n_eye[o, 0], n_eye[o, 1], n_eye[o, 2] = nx * inv, ny * inv, nz * inv
