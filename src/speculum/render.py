@@ -120,7 +120,8 @@ class Frame:
         there.  Returns a dict; ``print(frame.explain(x, y)["text"])`` shows it."""
         from .lighting.reference import lighting_terms
         if self._context is None:
-            raise RuntimeError("explain() needs a frame rendered with samples=1")
+            raise RuntimeError("explain() needs a rasterized frame (method='raster') rendered "
+                               "with samples=1")
         ctx = self._context
         H = self.height
         row = H - 1 - int(y)

@@ -134,6 +134,32 @@ def face_setup(clip, faces, mirrored, ndc, binv, front, ok):
         binv[f, 8] = (a * e - b * d) * inv
 
 
+@parallel_kernel
+def face_normals(p_eye, faces, mirrored, out):
+    """Unit eye-space face normals (F, 3) from counter-clockwise windings (flipped for
+    mirrored transforms, zero for degenerate faces)."""
+    for f in prange(faces.shape[0]):
+        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+        ax, ay, az = p_eye[i1, 0] - p_eye[i0, 0], p_eye[i1, 1] - p_eye[i0, 1], p_eye[i1, 2] - p_eye[i0, 2]
+        bx, by, bz = p_eye[i2, 0] - p_eye[i0, 0], p_eye[i2, 1] - p_eye[i0, 1], p_eye[i2, 2] - p_eye[i0, 2]
+        nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+        ln = np.sqrt(nx * nx + ny * ny + nz * nz)
+        inv = (-1.0 if mirrored[f] else 1.0) / ln if ln > 0.0 else 0.0
+        out[f, 0], out[f, 1], out[f, 2] = nx * inv, ny * inv, nz * inv
+
+
+@parallel_kernel
+def gather_last_vertex(vcol, vsec, faces, fcol, fsec):
+    """fcol[f] = vcol[faces[f, 2]], fsec likewise: GL's provoking vertex of a triangle."""
+    for f in prange(faces.shape[0]):
+        v = faces[f, 2]
+        for side in range(fcol.shape[1]):
+            for c in range(4):
+                fcol[f, side, c] = vcol[v, side, c]
+            for c in range(3):
+                fsec[f, side, c] = vsec[v, side, c]
+
+
 def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy):
     """Clip, set up and bin the faces where keep (F,) bool, in their order, or, when order
     (K,) is given, the faces order[k] in that order; sface refers to the face ids."""
@@ -192,10 +218,8 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         shade = int(params[P_SHADE])
         fnormal = np.zeros((1, 3))
         if shade == SHADE_FLAT:         # only flat shading uses the face normals
-            fn = np.cross(p[geom.faces[:, 1]] - p[geom.faces[:, 0]], p[geom.faces[:, 2]] - p[geom.faces[:, 0]])
-            fn[geom.mirrored] *= -1.0
-            nrm = np.linalg.norm(fn, axis=1, keepdims=True)
-            fnormal = np.divide(fn, nrm, out=np.zeros_like(fn), where=nrm > 0)
+            fnormal = np.empty((F, 3))
+            face_normals(geom.p_eye, geom.faces, geom.mirrored, fnormal)
 
         sides = 2
         vcol = np.zeros((1, sides, 4))
@@ -217,8 +241,9 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         if shade == SHADE_FLAT:
             if flat_provoking:
                 # OpenGL: a flat-shaded triangle takes the colour of its last vertex
-                fcol = np.ascontiguousarray(vcol[geom.faces[:, 2]])
-                fsec = np.ascontiguousarray(vsec[geom.faces[:, 2]])
+                fcol = np.empty((F, sides, 4))
+                fsec = np.empty((F, sides, 3))
+                gather_last_vertex(vcol, vsec, geom.faces, fcol, fsec)
             else:
                 fcol = np.zeros((F, sides, 4))
                 fsec = np.zeros((F, sides, 3))
