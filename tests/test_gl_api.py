@@ -204,9 +204,10 @@ def test_install_redirects_opengl_imports():
 
 
 def test_unsupported_state_is_refused_not_ignored():
-    gl.glEnable(gl.GL_LINE_STIPPLE)
-    gl.glBegin(gl.GL_LINES)
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+    gl.glBegin(gl.GL_TRIANGLES)
     gl.glVertex2f(0, 0)
     gl.glVertex2f(1, 0)
-    with pytest.raises(gl.GLNotSupported, match="GL_LINE_STIPPLE"):
+    gl.glVertex2f(0, 1)
+    with pytest.raises(gl.GLNotSupported, match="GL_POLYGON_STIPPLE"):
         gl.glEnd()

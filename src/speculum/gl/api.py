@@ -693,8 +693,7 @@ def glEnd(ctx):
 
 def _check_supported(ctx):
     """Refuse state whose effect speculum does not render, naming it (no silent wrong image)."""
-    for cap, what in ((C.GL_LINE_STIPPLE, "GL_LINE_STIPPLE"),
-                      (C.GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"), (C.GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"),
+    for cap, what in ((C.GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"), (C.GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"),
                       (C.GL_TEXTURE_GEN_S, "GL_TEXTURE_GEN_S"), (C.GL_TEXTURE_GEN_T, "GL_TEXTURE_GEN_T"),
                       (C.GL_TEXTURE_1D, "GL_TEXTURE_1D")):
         if ctx.enabled[cap]:

@@ -25,7 +25,8 @@ from ..raster.fragment_ops import (F_ALPHA_REF, F_BLEND_COLOR, O_ALPHA_FUNC,
                                    O_DEPTH_TEST, O_DST_A, O_DST_RGB, O_MASK_R, O_SRC_A,
                                    O_SRC_RGB, O_STENCIL_FAIL, O_STENCIL_FUNC, O_STENCIL_REF,
                                    O_STENCIL_TEST, O_STENCIL_VALUE_MASK, O_STENCIL_WRITE_MASK,
-                                   O_STENCIL_ZFAIL, O_STENCIL_ZPASS, OPS_SIZE, OPSF_SIZE,
+                                   O_STENCIL_ZFAIL, O_STENCIL_ZPASS, O_STIPPLE_FACTOR,
+                                   O_STIPPLE_PATTERN, OPS_SIZE, OPSF_SIZE,
                                    raster_gl)
 from ..raster.pipeline import face_setup
 from ..raster.scan import TILE, bin_triangles
@@ -307,11 +308,18 @@ def _batched_triangles(parts, quads_13=False):
 
 
 def _batched_lines(parts):
-    segs, off = [np.zeros((0, 2), np.int64)], 0
+    """Segments of consecutive line primitives, and for each whether the stipple counter
+    restarts there (every segment of GL_LINES, the first of a strip or loop)."""
+    segs, resets, off = [np.zeros((0, 2), np.int64)], [np.zeros(0, bool)], 0
     for mode, n in parts:
-        segs.append(assemble_lines(mode, n) + off)
+        sg = assemble_lines(mode, n)
+        segs.append(sg + off)
+        r = np.full(len(sg), mode == C.GL_LINES)
+        if len(r):
+            r[0] = True
+        resets.append(r)
         off += n
-    return np.concatenate(segs)
+    return np.concatenate(segs), np.concatenate(resets)
 
 
 def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, parts=None,
@@ -415,8 +423,9 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
                    lights, params, texture, rect, cull=True, flat_colors=None,
                    fmat=vmat[prov] if len(material_states) > 1 else None)
     elif mode in LINE_MODES:
-        _lines(ctx, _batched_lines(parts), clip, p_eye, n_eye, uv, col, vcol, vsec,
-               materials, lights, params, texture, rect)
+        seg, resets = _batched_lines(parts)
+        _lines(ctx, seg, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
+               texture, rect, resets=resets)
     else:
         _points(ctx, np.arange(n), clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
                 params, texture, rect)
@@ -424,7 +433,7 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
 
 def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
                params, texture, rect, cull=True, flat_colors=None, polygon_offset=None,
-               always_front=False, fmat=None):
+               always_front=False, fmat=None, stipple=None):
     F = len(faces)
     if F == 0:
         return
@@ -487,8 +496,13 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     planes = [ctx.clip_planes[i] for i in range(len(ctx.clip_planes))
               if ctx.enabled[C.GL_CLIP_PLANE0 + i]]
     planes = np.array(planes, dtype=np.float64).reshape(-1, 4)
+    if stipple is None:
+        stipple = np.zeros((0, 4))
+    else:
+        ops[O_STIPPLE_FACTOR] = ctx.line_stipple[0]
+        ops[O_STIPPLE_PATTERN] = ctx.line_stipple[1]
     raster_gl(sx, sy, zp, sface[:T].copy(), tile_start, tile_tris, bb, TILE, ntx, nty, vp, ops,
-              opsf, zoff, planes, ctx.depth, ctx.color, ctx.stencil, S)
+              opsf, zoff, planes, stipple, ctx.depth, ctx.color, ctx.stencil, S)
 
 
 def _polygon_offset(ctx, zp, T):
@@ -519,7 +533,7 @@ def _quads_from_offsets(clip_a, clip_b, oxa, oya, oxb, oyb):
 
 
 def _draw_quads(ctx, corners, src_index, prov, p_eye, n_eye, uv, col, vcol, vsec, materials,
-                lights, params, texture, rect):
+                lights, params, texture, rect, stipple=None):
     """Rasterize screen-aligned quads (E, 4 corners) whose corners copy the attributes of
     vertices src_index (E, 4), flat-shaded from prov (E,) when the shade model is flat."""
     E = len(corners)
@@ -539,7 +553,8 @@ def _draw_quads(ctx, corners, src_index, prov, p_eye, n_eye, uv, col, vcol, vsec
                np.ascontiguousarray(n_eye[idx]), np.ascontiguousarray(uv[idx]),
                np.ascontiguousarray(col[idx]), np.ascontiguousarray(vcol[idx]),
                np.ascontiguousarray(vsec[idx]), materials, lights, params, texture, rect,
-               cull=False, flat_colors=(fcol, fsec), polygon_offset=0.0, always_front=True)
+               cull=False, flat_colors=(fcol, fsec), polygon_offset=0.0, always_front=True,
+               stipple=None if stipple is None else np.ascontiguousarray(np.repeat(stipple, 2, axis=0)))
 
 
 def _plane_distances(ctx, clip, p_eye):
@@ -554,7 +569,7 @@ def _plane_distances(ctx, clip, p_eye):
     return np.stack(d, axis=1)
 
 
-def _clip_segments(ctx, seg, provoking, arrays):
+def _clip_segments(ctx, seg, provoking, arrays, per_segment=None):
     """Clip line segments against the view volume (and user planes) before they are
     widened, as GL clips lines: returns the surviving segments, their provoking vertices
     and the vertex arrays extended with the new endpoints (attributes interpolated
@@ -563,7 +578,7 @@ def _clip_segments(ctx, seg, provoking, arrays):
     d = _plane_distances(ctx, clip, p_eye)
     da, db = d[seg[:, 0]], d[seg[:, 1]]
     if (da >= 0).all() and (db >= 0).all():
-        return seg, provoking, arrays
+        return seg, provoking, arrays, per_segment
     t0 = np.zeros(len(seg))
     t1 = np.ones(len(seg))
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -575,6 +590,8 @@ def _clip_segments(ctx, seg, provoking, arrays):
         t1 = np.where(out_a & out_b, -1.0, t1)        # wholly outside this plane
     keep = t0 <= t1
     seg, provoking, t0, t1 = seg[keep], provoking[keep], t0[keep], t1[keep]
+    if per_segment is not None:
+        per_segment = per_segment[keep]
     V = len(clip)
     new = []
     for arr in arrays:
@@ -585,19 +602,43 @@ def _clip_segments(ctx, seg, provoking, arrays):
     m = len(seg)
     seg = np.stack([V + np.arange(m), V + m + np.arange(m)], axis=1)
     # flat shading keeps the colour of the original provoking vertex
-    return seg, provoking, tuple(new)
+    return seg, provoking, tuple(new), per_segment
+
+
+def _stipple_params(ctx, seg, clip, resets):
+    """(S, 4) per segment: major axis (0 x, 1 y), window start along it, direction (+-1),
+    the stipple counter at the start (GL 2.1 3.4.2: it counts the fragments produced along
+    the major axis and restarts where ``resets``)."""
+    a, b = clip[seg[:, 0]], clip[seg[:, 1]]
+    x, y, w, h = ctx.viewport
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ax_, ay_ = x + (a[:, 0] / a[:, 3] + 1) * w / 2, y + (a[:, 1] / a[:, 3] + 1) * h / 2
+        bx_, by_ = x + (b[:, 0] / b[:, 3] + 1) * w / 2, y + (b[:, 1] / b[:, 3] + 1) * h / 2
+    xmajor = np.abs(bx_ - ax_) >= np.abs(by_ - ay_)
+    start = np.where(xmajor, ax_, ay_)
+    end = np.where(xmajor, bx_, by_)
+    count = np.abs(np.floor(end + 0.5) - np.floor(start + 0.5))
+    offset = np.zeros(len(seg))
+    run = 0.0
+    for k in range(len(seg)):          # segments of a strip continue the count
+        if resets is None or resets[k]:
+            run = 0.0
+        offset[k] = run
+        run += count[k]
+    return np.stack([np.where(xmajor, 0.0, 1.0), start, np.sign(end - start), offset], axis=1)
 
 
 def _lines(ctx, seg, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,
-           texture, rect, provoking=None):
+           texture, rect, provoking=None, resets=None):
     """Width-w lines as quads: an x-major line extends w/2 pixels up and down, a y-major one
     left and right (GL's non-antialiased wide lines), from endpoint to endpoint."""
     if len(seg) == 0:
         return
     if provoking is None:
         provoking = seg[:, 1]
-    seg, provoking, (clip, p_eye, n_eye, uv, col, vcol, vsec) = _clip_segments(
-        ctx, seg, provoking, (clip, p_eye, n_eye, uv, col, vcol, vsec))
+    stipple = _stipple_params(ctx, seg, clip, resets) if ctx.enabled[C.GL_LINE_STIPPLE] else None
+    seg, provoking, (clip, p_eye, n_eye, uv, col, vcol, vsec), stipple = _clip_segments(
+        ctx, seg, provoking, (clip, p_eye, n_eye, uv, col, vcol, vsec), stipple)
     if len(seg) == 0:
         return
     a, b = clip[seg[:, 0]], clip[seg[:, 1]]
@@ -613,7 +654,7 @@ def _lines(ctx, seg, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
     corners = _quads_from_offsets(a, b, ox, oy, ox, oy)
     src = np.stack([seg[:, 0], seg[:, 0], seg[:, 1], seg[:, 1]], axis=1)
     _draw_quads(ctx, corners, src, provoking, p_eye, n_eye, uv, col, vcol, vsec, materials,
-                lights, params, texture, rect)
+                lights, params, texture, rect, stipple=stipple)
 
 
 def _points(ctx, idx, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights, params,

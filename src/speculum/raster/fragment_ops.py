@@ -34,7 +34,9 @@ O_STENCIL_WRITE_MASK = 18
 O_STENCIL_FAIL = 19   # STENCIL_* op codes below, for stencil fail, depth fail, depth pass
 O_STENCIL_ZFAIL = 20
 O_STENCIL_ZPASS = 21
-OPS_SIZE = 22
+O_STIPPLE_FACTOR = 22  # line stipple repeat factor and 16-bit pattern
+O_STIPPLE_PATTERN = 23
+OPS_SIZE = 24
 STENCIL_KEEP, STENCIL_ZERO, STENCIL_REPLACE, STENCIL_INCR, STENCIL_DECR, STENCIL_INVERT, \
     STENCIL_INCR_WRAP, STENCIL_DECR_WRAP = range(8)
 # opsf: (OPSF_SIZE,) float64
@@ -180,11 +182,14 @@ def _inside_planes(planes, f, xn, yn, faces, binv, p_eye):
 
 @parallel_kernel
 def raster_gl(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, ops, opsf,
-              zoff, planes, depth, color, stencil, S):
+              zoff, planes, stipple, depth, color, stencil, S):
     """Scan-convert, shade and apply the per-fragment operations to every fragment.
 
     vp: (4,) viewport; zoff: (T,) per-triangle polygon offset added to window z;
     planes: (K, 4) enabled user clip planes in eye space (K may be 0);
+    stipple: (F, 4) per face of a stippled line (axis, start, direction, counter) or (0, 4):
+    a fragment s steps along the major axis from the start survives when bit
+    (s / factor) mod 16 of the pattern is set;
     depth: (H, W) float32; color: (H, W, 4) uint8; stencil: (H, W) uint8; rows bottom first.
     User clip planes are applied per fragment to the interpolated eye-space position, which
     keeps exactly the part of the (planar) primitive where plane . p_eye >= 0, as
@@ -229,6 +234,12 @@ def raster_gl(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
                         z = np.float32(min(max(zf, 0.0), 1.0))
                         # early depth rejection: a fragment that cannot survive is not shaded
                         keep = not early_z or compare(ops[O_DEPTH_FUNC], z, depth[j, i])
+                        if keep and stipple.shape[0] > 0:
+                            m = (i + 0.5) if stipple[f, 0] == 0.0 else (j + 0.5)
+                            steps = np.floor(stipple[f, 2] * (m - stipple[f, 1]))
+                            s_count = np.int64(stipple[f, 3] + max(steps, 0.0))
+                            bit = (s_count // ops[O_STIPPLE_FACTOR]) % 16
+                            keep = ((ops[O_STIPPLE_PATTERN] >> bit) & 1) != 0
                         if keep and planes.shape[0] > 0:
                             keep = _inside_planes(planes, f, (i + 0.5 - vp[0]) * dxn - 1.0, yn,
                                                   faces, binv, p_eye)
