@@ -11,9 +11,42 @@ Both call the same ``shade_fragment``, so they give the same colour for the same
 import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
-from ..shading.fragment import shade_span, span_scratch, surface_aux
+from ..shading.fragment import (FACE_FRONT, P_SHADE, P_TWO_SIDED, SHADE_FLAT, barycentric,
+                                shade_span, span_scratch, surface_aux)
 from .clip import SUBPIXEL
 from .scan import _tri_setup, tile_span
+
+
+@kernel
+def _resolve_row_interpolated(j, ids, vp, background, color, S):
+    """A row whose colours are only interpolated (Gouraud) or copied (flat): no per-pixel
+    lighting, texture, fog or secondary colour in the draw.  The same arithmetic as
+    ``shade_span`` (so the same bits), without its scratch passes."""
+    faces, binv, fflags, vcol, fcol, params = S[0], S[1], S[2], S[9], S[11], S[15]
+    W = ids.shape[1]
+    dxn = 2.0 / vp[2]
+    dyn = 2.0 / vp[3]
+    yn = (j + 0.5 - vp[1]) * dyn - 1.0
+    two_sided = params[P_TWO_SIDED] != 0.0
+    flat = int(params[P_SHADE]) == SHADE_FLAT
+    for i in range(W):
+        f = ids[j, i]
+        if f < 0:
+            for c in range(4):
+                color[j, i, c] = background[c]
+            continue
+        side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
+        if flat:
+            for c in range(4):
+                color[j, i, c] = min(fcol[f, side, c], 1.0)
+            continue
+        xn = (i + 0.5 - vp[0]) * dxn - 1.0
+        b0, b1, b2 = barycentric(binv, f, xn, yn)
+        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+        for c in range(4):
+            a = vcol[i0, side, c]
+            v = a + b1 * (vcol[i1, side, c] - a) + b2 * (vcol[i2, side, c] - a)
+            color[j, i, c] = min(v, 1.0) if c < 3 else v
 
 
 @kernel
@@ -42,14 +75,18 @@ def _resolve_row(j, ids, vp, background, color, S):
 
 
 @parallel_kernel
-def resolve_visibility(ids, vp, background, color, S):
+def resolve_visibility(ids, vp, background, color, S, interpolated_only):
     """Shade every pixel whose ids >= 0; background elsewhere.
 
     ids: (H, W) int32; vp: (4,) float64 viewport (x0, y0, w, h); background: (4,) RGBA;
-    color: (H, W, 4) float32 out.  S: the shading-input tuple.
+    color: (H, W, 4) float32 out.  S: the shading-input tuple.  interpolated_only: the
+    draw has no per-pixel lighting, texture, fog or secondary colour (a faster loop).
     """
     for j in prange(ids.shape[0]):
-        _resolve_row(j, ids, vp, background, color, S)
+        if interpolated_only:
+            _resolve_row_interpolated(j, ids, vp, background, color, S)
+        else:
+            _resolve_row(j, ids, vp, background, color, S)
 
 
 @parallel_kernel

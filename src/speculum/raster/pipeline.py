@@ -19,8 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core.jit import parallel_kernel, prange, threads
-from ..shading.fragment import (FACE_FRONT, P_LIGHTING, P_SHADE, P_SIZE, P_TWO_SIDED, SHADE_FLAT,
-                                SHADE_GOURAUD, SHADE_PHONG)
+from ..shading.fragment import (FACE_FRONT, P_FOG_MODE, P_LIGHTING, P_SEPARATE_SPECULAR, P_SHADE,
+                                P_SIZE, P_TWO_SIDED, SHADE_FLAT, SHADE_GOURAUD, SHADE_PHONG)
 from ..shading.vertex import light_faces, light_vertices
 from ..texture import pack_textures
 from .clip import GUARD_BAND_PX, classify, setup_triangles
@@ -262,7 +262,11 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         raster_visibility(sx, sy, zp, sface, tile_start, tile_tris, bb, TILE, ntx, nty, depth, ids)
 
         color = np.empty((height, width, 4), np.float32)
-        resolve_visibility(ids, vp, np.asarray(background, dtype=np.float64), color, S)
+        interpolated_only = bool((shade != SHADE_PHONG or params[P_LIGHTING] == 0.0)
+                                 and not textures and params[P_FOG_MODE] == 0.0
+                                 and params[P_SEPARATE_SPECULAR] == 0.0)
+        resolve_visibility(ids, vp, np.asarray(background, dtype=np.float64), color, S,
+                           interpolated_only)
 
         glass = np.nonzero(keep & geom.transparent)[0]
         if len(glass):
