@@ -33,51 +33,74 @@ def edge_bias(xa, ya, xb, yb):
     return 1
 
 
-@kernel
+BIN_CHUNKS = 64      # fixed, so the lists do not depend on the number of threads
+
+
+@parallel_kernel
+def _bin_count(sx, sy, sface, T, rect, tile, ntx, bb, counts):
+    """Bounding boxes, and per chunk of triangles the number of triangles per tile."""
+    half = SUBPIXEL // 2
+    size = (T + BIN_CHUNKS - 1) // BIN_CHUNKS
+    for c in prange(BIN_CHUNKS):
+        for t in range(c * size, min(T, (c + 1) * size)):
+            if sface[t] < 0:             # an unused setup slot
+                bb[t, 0], bb[t, 1], bb[t, 2], bb[t, 3] = 0, 0, -1, -1
+                continue
+            # pixels whose centre can be inside: centre = i*256 + 128 within [min, max]
+            xmin = min(sx[t, 0], sx[t, 1], sx[t, 2])
+            xmax = max(sx[t, 0], sx[t, 1], sx[t, 2])
+            ymin = min(sy[t, 0], sy[t, 1], sy[t, 2])
+            ymax = max(sy[t, 0], sy[t, 1], sy[t, 2])
+            i0 = max((xmin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[0])
+            i1 = min((xmax - half) >> SUBPIXEL_BITS, rect[2] - 1)
+            j0 = max((ymin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[1])
+            j1 = min((ymax - half) >> SUBPIXEL_BITS, rect[3] - 1)
+            bb[t, 0], bb[t, 1], bb[t, 2], bb[t, 3] = i0, j0, i1, j1
+            if i0 > i1 or j0 > j1:
+                continue
+            for ty in range(j0 // tile, j1 // tile + 1):
+                for tx in range(i0 // tile, i1 // tile + 1):
+                    counts[c, ty * ntx + tx] += 1
+
+
+@parallel_kernel
+def _bin_fill(T, tile, ntx, bb, fill, tris):
+    size = (T + BIN_CHUNKS - 1) // BIN_CHUNKS
+    for c in prange(BIN_CHUNKS):
+        for t in range(c * size, min(T, (c + 1) * size)):
+            i0, j0, i1, j1 = bb[t, 0], bb[t, 1], bb[t, 2], bb[t, 3]
+            if i0 > i1 or j0 > j1:
+                continue
+            for ty in range(j0 // tile, j1 // tile + 1):
+                for tx in range(i0 // tile, i1 // tile + 1):
+                    k = ty * ntx + tx
+                    tris[fill[c, k]] = t
+                    fill[c, k] += 1
+
+
 def bin_triangles(sx, sy, sface, T, rect, tile, ntx, nty):
     """Lists of sub-triangles per tile, in submission order.
 
     rect: (4,) int64 (x0, y0, x1, y1) pixel rectangle that may be written (viewport and
-    scissor), x1/y1 exclusive.  Slots with sface < 0 are skipped.  Returns (tile_start (ntx*nty + 1,) int64, tile_tris
-    (N,) int32).
+    scissor), x1/y1 exclusive.  Slots with sface < 0 are skipped.  Returns (tile_start
+    (ntx*nty + 1,) int64, tile_tris (N,) int32, bb (T, 4) int64 pixel bounding boxes).
+
+    Parallel in a fixed number of chunks of consecutive triangles: each chunk counts its
+    triangles per tile, a prefix sum gives every (chunk, tile) its place, and each chunk
+    writes its own triangles there in order, so each tile's list is in submission order.
     """
     n_tiles = ntx * nty
-    counts = np.zeros(n_tiles + 1, np.int64)
     bb = np.empty((T, 4), np.int64)
-    half = SUBPIXEL // 2
-    for t in range(T):
-        if sface[t] < 0:             # an unused setup slot
-            bb[t, 0], bb[t, 1], bb[t, 2], bb[t, 3] = 0, 0, -1, -1
-            continue
-        # pixels whose centre can be inside: centre = i*256 + 128 within [min, max]
-        xmin = min(sx[t, 0], sx[t, 1], sx[t, 2])
-        xmax = max(sx[t, 0], sx[t, 1], sx[t, 2])
-        ymin = min(sy[t, 0], sy[t, 1], sy[t, 2])
-        ymax = max(sy[t, 0], sy[t, 1], sy[t, 2])
-        i0 = max((xmin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[0])
-        i1 = min((xmax - half) >> SUBPIXEL_BITS, rect[2] - 1)
-        j0 = max((ymin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[1])
-        j1 = min((ymax - half) >> SUBPIXEL_BITS, rect[3] - 1)
-        bb[t, 0], bb[t, 1], bb[t, 2], bb[t, 3] = i0, j0, i1, j1
-        if i0 > i1 or j0 > j1:
-            continue
-        for ty in range(j0 // tile, j1 // tile + 1):
-            for tx in range(i0 // tile, i1 // tile + 1):
-                counts[ty * ntx + tx + 1] += 1
-    for k in range(n_tiles):
-        counts[k + 1] += counts[k]
-    fill = counts[:-1].copy()
-    tris = np.empty(counts[n_tiles], np.int32)
-    for t in range(T):
-        i0, j0, i1, j1 = bb[t, 0], bb[t, 1], bb[t, 2], bb[t, 3]
-        if i0 > i1 or j0 > j1:
-            continue
-        for ty in range(j0 // tile, j1 // tile + 1):
-            for tx in range(i0 // tile, i1 // tile + 1):
-                k = ty * ntx + tx
-                tris[fill[k]] = t
-                fill[k] += 1
-    return counts, tris, bb
+    counts = np.zeros((BIN_CHUNKS, n_tiles), np.int64)
+    _bin_count(sx, sy, sface, T, rect, tile, ntx, bb, counts)
+    per_tile = counts.sum(axis=0)
+    tile_start = np.zeros(n_tiles + 1, np.int64)
+    np.cumsum(per_tile, out=tile_start[1:])
+    # (chunk, tile) -> first slot: the tile's start plus what earlier chunks put there
+    fill = np.cumsum(counts, axis=0) - counts + tile_start[:-1][None, :]
+    tris = np.empty(tile_start[-1], np.int32)
+    _bin_fill(T, tile, ntx, bb, np.ascontiguousarray(fill), tris)
+    return tile_start, tris, bb
 
 
 @kernel
