@@ -251,8 +251,15 @@ def test_span_lighting_equals_pointwise(specular, local, shininess):
     prim, sec, work = np.zeros((3, n)), np.zeros((3, n)), np.zeros((12, n))
     model = SPECULAR_PHONG if specular == "phong" else SPECULAR_BLINN
     amb = np.array([0.2, 0.1, 0.3])
-    illuminate_span(n, P, N, mats, lt, len(lt), amb, local, model, prim, sec, work)
+    illuminate_span(n, P, N, mats, False, lt, len(lt), amb, local, model, prim, sec, work)
     for k in range(n):
         a, b = _compiled(P[:, k], N[:, k], mats[k], lt, amb, local, specular)
+        np.testing.assert_allclose(prim[:, k], a, rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(sec[:, k], b, rtol=1e-9, atol=1e-12)
+    # one material for the whole span: its products with each light formed once
+    one = mats[:1].copy()
+    illuminate_span(n, P, N, one, True, lt, len(lt), amb, local, model, prim, sec, work)
+    for k in range(n):
+        a, b = _compiled(P[:, k], N[:, k], one[0], lt, amb, local, specular)
         np.testing.assert_allclose(prim[:, k], a, rtol=1e-9, atol=1e-12)
         np.testing.assert_allclose(sec[:, k], b, rtol=1e-9, atol=1e-12)

@@ -85,11 +85,13 @@ def _power_uniform(base, r, n, exponent):
 
 
 @kernel
-def illuminate_span(n, P, N, mats, lights, n_lights, scene_ambient, local_viewer,
+def illuminate_span(n, P, N, mats, one_material, lights, n_lights, scene_ambient, local_viewer,
                     specular_model, prim, sec, work):
     """The lighting equation for n points at once, structure of arrays, light by light.
 
-    P, N: (3, >= n) eye-space points and unit normals; mats: (>= n, MATERIAL_SIZE) rows;
+    P, N: (3, >= n) eye-space points and unit normals; mats: (>= n, MATERIAL_SIZE) rows,
+    or with one_material a single row (mats[0]) for every point: the material x light
+    products are then formed once per light, as Mesa precomputes them;
     prim, sec: (3, >= n) out, unclamped, as ``illuminate``'s; work: (12, >= n) scratch.
     The per-light loops are branch-free over the span (selects), so they vectorise; the
     result equals ``illuminate`` at every point (tested).  The span must share one
@@ -102,8 +104,9 @@ def illuminate_span(n, P, N, mats, lights, n_lights, scene_ambient, local_viewer
     B = work[8]
     SP = work[9]
     for i in range(n):
+        mi = 0 if one_material else i
         for c in range(3):
-            prim[c, i] = mats[i, M_EMISSION + c] + mats[i, M_AMBIENT + c] * scene_ambient[c]
+            prim[c, i] = mats[mi, M_EMISSION + c] + mats[mi, M_AMBIENT + c] * scene_ambient[c]
             sec[c, i] = 0.0
         if local_viewer:
             vx, vy, vz = -P[0, i], -P[1, i], -P[2, i]
@@ -166,11 +169,21 @@ def illuminate_span(n, P, N, mats, lights, n_lights, scene_ambient, local_viewer
                 SP[i] = 1.0
         else:
             _power_uniform(B, SP, n, shin)
-        for i in range(n):
-            f = F[i]
-            lit = N[0, i] * L[0, i] + N[1, i] * L[1, i] + N[2, i] * L[2, i] > 0.0
-            s = SP[i] if lit else 0.0
+        if one_material:
             for c in range(3):
-                prim[c, i] += f * (mats[i, M_AMBIENT + c] * light[L_AMBIENT + c]
-                                   + mats[i, M_DIFFUSE + c] * light[L_DIFFUSE + c] * DIF[i])
-                sec[c, i] += f * mats[i, M_SPECULAR + c] * light[L_SPECULAR + c] * s
+                amb = mats[0, M_AMBIENT + c] * light[L_AMBIENT + c]
+                dif = mats[0, M_DIFFUSE + c] * light[L_DIFFUSE + c]
+                spe = mats[0, M_SPECULAR + c] * light[L_SPECULAR + c]
+                for i in range(n):
+                    lit = N[0, i] * L[0, i] + N[1, i] * L[1, i] + N[2, i] * L[2, i] > 0.0
+                    prim[c, i] += F[i] * (amb + dif * DIF[i])
+                    sec[c, i] += F[i] * spe * (SP[i] if lit else 0.0)
+        else:
+            for i in range(n):
+                f = F[i]
+                lit = N[0, i] * L[0, i] + N[1, i] * L[1, i] + N[2, i] * L[2, i] > 0.0
+                s = SP[i] if lit else 0.0
+                for c in range(3):
+                    prim[c, i] += f * (mats[i, M_AMBIENT + c] * light[L_AMBIENT + c]
+                                       + mats[i, M_DIFFUSE + c] * light[L_DIFFUSE + c] * DIF[i])
+                    sec[c, i] += f * mats[i, M_SPECULAR + c] * light[L_SPECULAR + c] * s

@@ -147,6 +147,7 @@ def shade_span(n, fids, xs, j, vp, scr, S):
 
     # pass 1: interpolation; the colour for flat / Gouraud, the geometry for Phong
     uniform_shininess = True
+    one_material = True          # every fragment so far has MATS[0]'s material
     for k in range(n):
         f = fids[k]
         xn = (xs[k] + 0.5 - vp[0]) * dxn - 1.0
@@ -165,16 +166,25 @@ def shade_span(n, fids, xs, j, vp, scr, S):
             P[0, k] = b0 * p_eye[i0, 0] + b1 * p_eye[i1, 0] + b2 * p_eye[i2, 0]
             P[1, k] = b0 * p_eye[i0, 1] + b1 * p_eye[i1, 1] + b2 * p_eye[i2, 1]
             P[2, k] = ZE[k]
-            for c in range(MATERIAL_SIZE):
-                MATS[k, c] = materials[m, side, c]
             cm = fflags[f] >> 8          # the face's colour-material code
+            if k == 0:
+                m0, side0 = m, side
+            if one_material and k > 0 and (cm != 0 or m != m0 or side != side0):
+                one_material = False     # rows 1..k-1 were MATS[0]'s: fill them in
+                for q in range(1, k):
+                    for c in range(MATERIAL_SIZE):
+                        MATS[q, c] = MATS[0, c]
+            if k == 0 or not one_material:
+                for c in range(MATERIAL_SIZE):
+                    MATS[k, c] = materials[m, side, c]
             if cm != 0:
+                one_material = False
                 apply_color_material(MATS[k], cm, side,
                                      b0 * vcolor[i0, 0] + b1 * vcolor[i1, 0] + b2 * vcolor[i2, 0],
                                      b0 * vcolor[i0, 1] + b1 * vcolor[i1, 1] + b2 * vcolor[i2, 1],
                                      b0 * vcolor[i0, 2] + b1 * vcolor[i1, 2] + b2 * vcolor[i2, 2],
                                      b0 * vcolor[i0, 3] + b1 * vcolor[i1, 3] + b2 * vcolor[i2, 3])
-            if MATS[k, M_SHININESS] != MATS[0, M_SHININESS]:
+            if not one_material and MATS[k, M_SHININESS] != MATS[0, M_SHININESS]:
                 uniform_shininess = False
         elif shade == SHADE_FLAT:
             for c in range(4):
@@ -194,8 +204,8 @@ def shade_span(n, fids, xs, j, vp, scr, S):
     # pass 2 (Phong): the lighting equation at every fragment of the span
     if per_pixel:
         if uniform_shininess:
-            illuminate_span(n, P, N, MATS, lights, n_lights, scene_ambient, local_viewer,
-                            specular_model, PRIM, SEC, work)
+            illuminate_span(n, P, N, MATS, one_material, lights, n_lights, scene_ambient,
+                            local_viewer, specular_model, PRIM, SEC, work)
         else:
             for k in range(n):
                 illuminate(P[0, k], P[1, k], P[2, k], N[0, k], N[1, k], N[2, k], MATS[k],
@@ -211,7 +221,7 @@ def shade_span(n, fids, xs, j, vp, scr, S):
                 else:
                     FR[c, k] = min(max(PRIM[c, k] + SEC[c, k], 0.0), 1.0)
                     SC[c, k] = 0.0
-            FR[3, k] = min(max(MATS[k, M_ALPHA], 0.0), 1.0)
+            FR[3, k] = min(max(MATS[0 if one_material else k, M_ALPHA], 0.0), 1.0)
 
     # pass 3: texturing, the colour sum, fog
     for k in range(n):
