@@ -234,7 +234,6 @@ def test_light_and_material_validation():
 def test_span_lighting_equals_pointwise(specular, local, shininess):
     """illuminate_span (structure of arrays, light by light) == illuminate at every point."""
     from speculum.lighting.equation import illuminate_span
-    from speculum.lighting.material import MATERIAL_SIZE
     rng = np.random.default_rng(11)
     lt = lights(sp.DirectionalLight(rng.normal(size=3), ambient=rng.random(3)),
                 sp.PointLight(rng.normal(size=3) * 3, attenuation=(1, 0.2, 0.05), ambient=rng.random(3)),

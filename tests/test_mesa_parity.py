@@ -7,13 +7,12 @@ Blinn's specular, so the speculum side uses shading="gouraud" (glShadeModel(GL_S
 or shading="flat", flat="provoking" (GL_FLAT), specular="blinn".  The images must agree
 under the conformance policy of ``tests/mesa.py`` (2/255, 1-px edge slack, <= 0.2 %).
 """
-import math
 
 import numpy as np
 import pytest
 
 import speculum as sp
-from speculum.lighting.lights import DirectionalLight, PointLight, SpotLight
+from speculum.lighting.lights import DirectionalLight, SpotLight
 
 import mesa
 

@@ -14,7 +14,6 @@ is an ``eye_from_world`` matrix plus a rule that builds the projection for an im
 ``near`` and ``far`` may be left out: they are then fitted to the scene's bounding
 sphere at render time (near never below 1/10000 of far, to keep depth precision).
 """
-import math
 
 import numpy as np
 

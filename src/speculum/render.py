@@ -11,7 +11,7 @@ import numpy as np
 from .core import transforms as T
 from .core.color import srgb_encode, to_u8
 from .lighting.lights import pack_lights
-from .lighting.material import CM_AMBIENT_AND_DIFFUSE, CM_BOTH, CM_NONE, MATERIAL_SIZE, M_TEXTURE
+from .lighting.material import CM_AMBIENT_AND_DIFFUSE, CM_BOTH, MATERIAL_SIZE, M_TEXTURE
 from .lighting.models import SPECULAR_MODELS
 from .raster.pipeline import Geometry, check_size, draw
 from .shading.fog import FOG_MODES

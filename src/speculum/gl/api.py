@@ -7,7 +7,6 @@ raising off), refuses to run between glBegin and glEnd unless the spec allows it
 recorded instead of (or as well as) executed while a display list is being compiled.
 """
 import functools
-import math
 import re
 
 import numpy as np
