@@ -75,10 +75,18 @@ def _label(img, text):
     d.text((4, 2), text, fill=(255, 255, 255))
 
 
+def _warn_first_run():
+    from .core.jit import compiled_cache_exists
+    if not compiled_cache_exists():
+        print("speculum: first run: compiling the renderer's kernels (once; about half a minute "
+              "to a minute on two cores)...", file=sys.stderr, flush=True)
+
+
 def cmd_demo(args):
     import speculum as sp
     from PIL import Image
 
+    _warn_first_run()
     W, H = args.size
     pw = max(1, W // 3)
     scene, cam = demo_scene()
@@ -109,6 +117,7 @@ def default_view(scene, fovy=40.0, yaw=25.0, pitch=15.0):
 def cmd_render(args):
     import speculum as sp
 
+    _warn_first_run()
     try:
         mesh = sp.Mesh.load(args.model)
     except (OSError, ValueError) as exc:

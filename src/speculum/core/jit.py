@@ -42,3 +42,15 @@ def threads(n):
         yield
     finally:
         numba.set_num_threads(old)
+
+
+def compiled_cache_exists():
+    """Whether compiled kernels of the pipeline are in Numba's on-disk cache (a first run
+    compiles them: tens of seconds, once)."""
+    import glob
+    import os
+    root = os.environ.get("NUMBA_CACHE_DIR")
+    pkg = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    pattern = (os.path.join(root, "**", "passes.resolve_visibility*.nbi") if root else
+               os.path.join(pkg, "raster", "__pycache__", "passes.resolve_visibility*.nbi"))
+    return bool(glob.glob(pattern, recursive=True))
