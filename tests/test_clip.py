@@ -9,8 +9,8 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import speculum as sp
-from speculum.raster.clip import GUARD_BAND_PX, SUBPIXEL, classify, setup_triangles
-from speculum.raster.scan import coverage
+from speculum.raster.clip import GUARD_BAND_PX, SUBPIXEL, prepare_triangles
+from speculum.raster.scan import coverage, triangle_table
 
 HYP = dict(deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 
@@ -320,15 +320,13 @@ def run_clipper(clip, faces, W, H):
     F = len(faces)
     gx = 1.0 + 2.0 * GUARD_BAND_PX / W
     gy = 1.0 + 2.0 * GUARD_BAND_PX / H
-    codes = np.empty(F, np.int8)
-    n_partial = classify(clip, faces, np.ones(F, np.bool_), gx, gy, codes)
     vp = np.array([0.0, 0.0, float(W), float(H)])
-    sx, sy, zp, sface, T = setup_triangles(clip, faces, codes, n_partial, vp, np.array([0.0, 1.0]), gx, gy)
+    R = prepare_triangles(clip, faces, np.ones(F, np.bool_), vp, np.array([0.0, 1.0]), gx, gy,
+                          np.array([0, 0, W, H]))
     # setup gives each sub-triangle its depth plane z = zx x + zy y + zc (from the unsnapped
     # vertices): evaluate it at the snapped ones, which moves z by at most half a 1/256-px
     # step times the slope
-    used = sface[:T] >= 0                  # every face owns fixed slots; some stay unused
-    sx, sy, zp, sface = sx[:T][used], sy[:T][used], zp[:T][used], sface[:T][used]
+    sx, sy, zp, sface = triangle_table(R)
     sz = zp[:, :1] * sx + zp[:, 1:2] * sy + zp[:, 2:3]
     run_clipper.tolerance = 1e-9 + 0.5 * (np.abs(zp[:, :1]) + np.abs(zp[:, 1:2]))
     return sx, sy, sz, sface

@@ -9,6 +9,7 @@ import io
 import numpy as np
 
 from .core import transforms as T
+from .core import workspace as ws
 from .core.color import srgb_encode, to_u8
 from .lighting.lights import pack_lights
 from .lighting.material import CM_AMBIENT_AND_DIFFUSE, CM_BOTH, MATERIAL_SIZE, M_TEXTURE
@@ -175,8 +176,10 @@ def lower_scene(scene, camera, width, height):
     """Scene -> (Geometry, materials, textures, lights, n_lights, eye_from_world, clip_from_eye,
     face offsets per object)."""
     eye_from_world = camera.eye_from_world
-    center, radius = scene.bounds()
-    near, far = camera.clip_range(center, radius)
+    if camera.near is not None and camera.far is not None:
+        near, far = camera.near, camera.far      # no need to bound the scene
+    else:
+        near, far = camera.clip_range(*scene.bounds())
     clip_from_eye = camera.projection(width, height, near, far)
 
     textures, tex_index = [], {}
@@ -185,17 +188,18 @@ def lower_scene(scene, camera, width, height):
     V_total = sum(o.mesh.n_vertices for o in objects)
     F_total = sum(o.mesh.n_faces for o in objects)
     # the draw's arrays, filled object by object (no per-object temporaries to concatenate)
-    p_eye = np.empty((V_total, 3))
-    n_eye = np.empty((V_total, 3))
-    clip = np.empty((V_total, 4))
-    uv = np.zeros((V_total, 2))
-    vcolor = np.zeros((V_total, 4))
-    vcm = np.zeros(V_total, np.int8)
-    vmat = np.empty(V_total, np.int32)
-    faces = np.empty((F_total, 3), np.int32)
-    fmat = np.empty(F_total, np.int32)
-    mirrored = np.empty(F_total, np.bool_)
-    transparent = np.empty(F_total, np.bool_)
+    # (from the workspace pool: memory of earlier frames, not fresh pages)
+    p_eye = ws.empty("scene.p_eye", (V_total, 3))
+    n_eye = ws.empty("scene.n_eye", (V_total, 3))
+    clip = ws.empty("scene.clip", (V_total, 4))
+    uv = ws.zeros("scene.uv", (V_total, 2))
+    vcolor = ws.zeros("scene.vcolor", (V_total, 4))
+    vcm = ws.zeros("scene.vcm", V_total, np.int8)
+    vmat = ws.empty("scene.vmat", V_total, np.int32)
+    faces = ws.empty("scene.faces", (F_total, 3), np.int32)
+    fmat = ws.empty("scene.fmat", F_total, np.int32)
+    mirrored = ws.empty("scene.mirrored", F_total, np.bool_)
+    transparent = ws.empty("scene.transparent", F_total, np.bool_)
     v_off = 0
     face_offsets = [0]
     for k, obj in enumerate(objects):
@@ -331,7 +335,7 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
 
     context = None
     if k == 1:
-        context = dict(ids=buf.ids, geom=geom, binv=_face_binv(geom), materials=materials,
+        context = dict(ids=buf.ids, geom=geom, binv=_FaceInverse(geom), materials=materials,
                        lights=lights, n_lights=n_lights, ambient=scene.ambient,
                        local_viewer=scene.local_viewer, specular=specular, shading=shading)
     # a bottom-up view, not a copy: the 8-bit image is made from it on access
@@ -339,11 +343,15 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
                  camera.eye_from_world[:3, :3].T, output, context)
 
 
-def _face_binv(geom):
-    """Lazy M^-1 per face for Frame.explain (computed on demand, not at render time)."""
-    class _Lazy:
-        def __getitem__(self, f):
-            vi = geom.faces[f]
-            M = geom.clip[vi][:, [0, 1, 3]].T
-            return np.linalg.inv(M).reshape(-1)
-    return _Lazy()
+class _FaceInverse:
+    """Lazy M^-1 per face for Frame.explain (computed on demand, not at render time).
+    A module-level class: one defined per call would form a reference cycle that keeps
+    the frame's arrays alive until the garbage collector runs."""
+
+    def __init__(self, geom):
+        self.geom = geom
+
+    def __getitem__(self, f):
+        vi = self.geom.faces[f]
+        M = self.geom.clip[vi][:, [0, 1, 3]].T
+        return np.linalg.inv(M).reshape(-1)

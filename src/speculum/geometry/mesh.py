@@ -22,6 +22,8 @@ import os
 
 import numpy as np
 
+from ..core.jit import parallel_kernel, prange
+
 _WEIGHTINGS = ("area", "angle", "uniform")
 
 
@@ -95,6 +97,29 @@ def vertex_normals(positions, faces, weighting="area"):
             np.add.at(acc, faces[:, k], unit * w[:, None])
     out, _ = _normalize_rows(acc)
     return out
+
+
+@parallel_kernel
+def _min_max(p, lo, hi):
+    """Per-column minimum and maximum of p (V, 3), V >= 1, in one parallel pass (chunks
+    reduced in a fixed order: the same result for any thread count)."""
+    n_chunks = 64
+    V = p.shape[0]
+    size = (V + n_chunks - 1) // n_chunks
+    part = np.empty((n_chunks, 2, 3))
+    for c in prange(n_chunks):
+        for k in range(3):
+            part[c, 0, k] = np.inf
+            part[c, 1, k] = -np.inf
+        for v in range(c * size, min(V, (c + 1) * size)):
+            for k in range(3):
+                part[c, 0, k] = min(part[c, 0, k], p[v, k])
+                part[c, 1, k] = max(part[c, 1, k], p[v, k])
+    for k in range(3):
+        lo[k], hi[k] = part[0, 0, k], part[0, 1, k]
+        for c in range(1, n_chunks):
+            lo[k] = min(lo[k], part[c, 0, k])
+            hi[k] = max(hi[k], part[c, 1, k])
 
 
 class Mesh:
@@ -196,7 +221,10 @@ class Mesh:
         """(2, 3): min and max corner (zeros for an empty mesh)."""
         if len(self.positions) == 0:
             return np.zeros((2, 3))
-        return np.stack([self.positions.min(0), self.positions.max(0)])
+        lo = np.empty(3)
+        hi = np.empty(3)
+        _min_max(self.positions, lo, hi)
+        return np.stack([lo, hi])
 
     def degenerate_faces(self):
         """(F,) bool: faces with zero area (repeated indices or collinear vertices)."""

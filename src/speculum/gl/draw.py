@@ -19,7 +19,7 @@ from ..lighting.material import (CM_AMBIENT, CM_AMBIENT_AND_DIFFUSE, CM_BACK, CM
                                  M_DIFFUSE, M_EMISSION, M_SHININESS, M_SPECULAR, M_TEXTURE,
                                  MATERIAL_SIZE)
 from ..lighting.models import SPECULAR_BLINN
-from ..raster.clip import GUARD_BAND_PX, SUBPIXEL, classify, setup_triangles
+from ..raster.clip import GUARD_BAND_PX, prepare_triangles
 from ..raster.fragment_ops import (F_ALPHA_REF, F_BLEND_COLOR, O_ALPHA_FUNC,
                                    O_ALPHA_TEST, O_BLEND, O_DEPTH_FUNC, O_DEPTH_MASK,
                                    O_DEPTH_TEST, O_DST_A, O_DST_RGB, O_MASK_R, O_SRC_A,
@@ -381,10 +381,7 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     vcol = np.zeros((n, 2, 4))
     vsec = np.zeros((n, 2, 3))
     light_vertices(np.ascontiguousarray(p_eye), np.ascontiguousarray(n_eye), col, vcm, vmat,
-                   materials, lights, params, vcol, vsec)
-    if not params[P_TWO_SIDED]:
-        vcol[:, 1] = vcol[:, 0]
-        vsec[:, 1] = vsec[:, 0]
+                   materials, lights, params, vcol, vsec, np.zeros(0, np.bool_))
     if (not lighting or not params[P_SEPARATE_SPECULAR]) and ctx.enabled[C.GL_COLOR_SUM]:
         vsec[:] = np.clip(sec[:, None, :3], 0.0, 1.0)     # glSecondaryColor
     tq = tex @ ctx.stacks[C.GL_TEXTURE][-1].T
@@ -442,7 +439,7 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     front = np.empty(F, np.bool_)
     ok = np.empty(F, np.bool_)
     mirrored = np.full(F, ctx.front_face == C.GL_CW)
-    face_setup(clip, faces, mirrored, np.zeros((0, 2)), binv, front, ok)
+    face_setup(clip, faces, mirrored, np.zeros((0, 2)), np.zeros(0, np.bool_), binv, front, ok)
     keep = ok.copy()
     if cull and ctx.enabled[C.GL_CULL_FACE]:
         if ctx.cull_face == C.GL_BACK:
@@ -479,20 +476,18 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     vp = np.array([float(x), float(y), float(w), float(h)])
     gx = 1.0 + 2.0 * GUARD_BAND_PX / max(w, 1)
     gy = 1.0 + 2.0 * GUARD_BAND_PX / max(h, 1)
-    codes = np.empty(F, np.int8)
-    n_partial = classify(clip, faces, keep, gx, gy, codes)
-    sx, sy, zp, sface, T = setup_triangles(clip, faces, codes, n_partial, vp,
-                                           np.array(ctx.depth_range, dtype=np.float64), gx, gy)
-    if T == 0:
-        return
+    R = prepare_triangles(clip, faces, keep, vp, np.array(ctx.depth_range, dtype=np.float64),
+                          gx, gy, rect)
     ntx = (ctx.width + TILE - 1) // TILE
     nty = (ctx.height + TILE - 1) // TILE
-    tile_start, tile_tris, bb = bin_triangles(sx, sy, sface, T, rect, TILE, ntx, nty)
+    tile_start, tile_tris = bin_triangles(R, ntx, nty)
+    if len(tile_tris) == 0:
+        return
     ops, opsf = fragment_ops(ctx)
     if polygon_offset is None and ctx.enabled[C.GL_POLYGON_OFFSET_FILL]:
-        zoff = _polygon_offset(ctx, zp, T)
+        offset = np.array(ctx.polygon_offset, dtype=np.float64)
     else:
-        zoff = np.zeros(T)
+        offset = np.zeros(2)
     planes = [ctx.clip_planes[i] for i in range(len(ctx.clip_planes))
               if ctx.enabled[C.GL_CLIP_PLANE0 + i]]
     planes = np.array(planes, dtype=np.float64).reshape(-1, 4)
@@ -501,17 +496,8 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     else:
         ops[O_STIPPLE_FACTOR] = ctx.line_stipple[0]
         ops[O_STIPPLE_PATTERN] = ctx.line_stipple[1]
-    raster_gl(sx, sy, zp, sface[:T].copy(), tile_start, tile_tris, bb, TILE, ntx, nty, vp, ops,
-              opsf, zoff, planes, stipple, ctx.depth, ctx.color, ctx.stencil, S)
-
-
-def _polygon_offset(ctx, zp, T):
-    """Per triangle: factor * its maximum depth slope (per pixel) + units * r, with r the
-    smallest resolvable step of a 24-bit depth buffer (GL 2.1 3.5.5)."""
-    factor, units = ctx.polygon_offset
-    with np.errstate(invalid="ignore", over="ignore"):     # unused slots hold garbage
-        slope = np.maximum(np.abs(zp[:T, 0]), np.abs(zp[:T, 1])) * SUBPIXEL
-    return factor * slope + units / float(1 << 24)
+    raster_gl(R, tile_start, tile_tris, TILE, ntx, nty, vp, ops, opsf, offset, planes, stipple,
+              ctx.depth, ctx.color, ctx.stencil, S)
 
 
 def _quads_from_offsets(clip_a, clip_b, oxa, oya, oxb, oyb):
@@ -695,7 +681,8 @@ def _polygon_modes(ctx, faces, prov, edge_mask, clip, p_eye, n_eye, uv, col, vco
     front = np.empty(F, np.bool_)
     ok = np.empty(F, np.bool_)
     face_setup(clip, np.ascontiguousarray(faces, dtype=np.int32),
-               np.full(F, ctx.front_face == C.GL_CW), np.zeros((0, 2)), binv, front, ok)
+               np.full(F, ctx.front_face == C.GL_CW), np.zeros((0, 2)), np.zeros(0, np.bool_), binv,
+               front, ok)
     keep = np.ones(F, bool)
     if ctx.enabled[C.GL_CULL_FACE]:
         keep = front if ctx.cull_face == C.GL_BACK else (~front if ctx.cull_face == C.GL_FRONT else ~keep)

@@ -17,6 +17,7 @@ import math
 
 import numpy as np
 
+from ..core import workspace as ws
 from ..core.jit import kernel, parallel_kernel, prange
 
 SUBPIXEL_BITS = 8
@@ -48,33 +49,6 @@ def _outcode(x, y, z, w, gx, gy):
         if _plane_distance(k, x, y, z, w, gx, gy) < 0.0:
             c |= 1 << k
     return c
-
-
-@kernel
-def classify(clip, faces, keep, gx, gy, codes):
-    """Per face: 0 = inside, 1 = needs clipping, 2 = outside or not kept.
-
-    clip: (V, 4) float64; faces: (F, 3) int32; keep: (F,) bool; codes: (F,) int8 out.
-    Returns the number of faces that need clipping.
-    """
-    V = clip.shape[0]
-    vcode = np.empty(V, np.int32)
-    for i in range(V):
-        vcode[i] = _outcode(clip[i, 0], clip[i, 1], clip[i, 2], clip[i, 3], gx, gy)
-    n_partial = 0
-    for f in range(faces.shape[0]):
-        if not keep[f]:
-            codes[f] = 2
-            continue
-        a, b, c = vcode[faces[f, 0]], vcode[faces[f, 1]], vcode[faces[f, 2]]
-        if (a | b | c) == 0:
-            codes[f] = 0
-        elif (a & b & c) != 0:
-            codes[f] = 2
-        else:
-            codes[f] = 1
-            n_partial += 1
-    return n_partial
 
 
 @kernel
@@ -114,116 +88,184 @@ def _clip_polygon(poly, n, tmp, gx, gy):
 
 
 @kernel
-def _emit(x0, y0, z0, x1, y1, z1, x2, y2, z2, f0x, f0y, f1x, f1y, f2x, f2y, face, sx, sy, zp,
-          sface, t):
-    """Store one window-space sub-triangle, counter-clockwise; skip zero area.
-
-    Coverage uses the snapped integer coordinates; the depth plane zp[t] = (zx, zy, zc),
-    z = zx x + zy y + zc in the same fixed-point units, comes from the unsnapped ones, so
-    that coplanar polygons get the same depths (glPolygonOffset decals, multi-pass)."""
-    area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
-    if area == 0:
-        return t
-    if area < 0:
-        x1, y1, z1, x2, y2, z2 = x2, y2, z2, x1, y1, z1
-        f1x, f1y, f2x, f2y = f2x, f2y, f1x, f1y
-    sx[t, 0], sx[t, 1], sx[t, 2] = x0, x1, x2
-    sy[t, 0], sy[t, 1], sy[t, 2] = y0, y1, y2
+def depth_plane(z0, z1, z2, f0x, f0y, f1x, f1y, f2x, f2y, x0, y0, x1, y1, x2, y2, area):
+    """The depth plane z = zx x + zy y + zc of a counter-clockwise window triangle, in
+    1/256-pixel units, from its unsnapped coordinates f (so that coplanar polygons get the
+    same depths: glPolygonOffset decals, multi-pass); from the snapped ones x, y (area:
+    their doubled area, > 0) when it was degenerate before snapping.  -> (zx, zy, zc)"""
     fa = (f1x - f0x) * (f2y - f0y) - (f1y - f0y) * (f2x - f0x)
-    if fa == 0.0:           # degenerate before snapping: fall back to the snapped plane
+    if fa == 0.0:
         f0x, f0y, f1x, f1y, f2x, f2y = float(x0), float(y0), float(x1), float(y1), float(x2), float(y2)
-        fa = float(area) if area > 0 else -float(area)
+        fa = float(area)
     zx = ((z1 - z0) * (f2y - f0y) - (z2 - z0) * (f1y - f0y)) / fa
     zy = ((z2 - z0) * (f1x - f0x) - (z1 - z0) * (f2x - f0x)) / fa
-    zp[t, 0], zp[t, 1], zp[t, 2] = zx, zy, z0 - zx * f0x - zy * f0y
-    sface[t] = face
-    return t + 1
+    return zx, zy, z0 - zx * f0x - zy * f0y
+
+
+@kernel
+def snap(c):
+    """A window coordinate in 1/256 pixel, rounded to the fixed-point grid (int64)."""
+    return np.int64(math.floor(c + 0.5))
+
+
+@kernel
+def _window(x, y, z, w, vp, depth_range):
+    """Divide and viewport-transform: -> (x, y, z) window coordinates, x and y unsnapped
+    in 1/256 pixel."""
+    xn, yn, zn = x / w, y / w, z / w
+    xw = (vp[0] + (xn + 1.0) * 0.5 * vp[2]) * SUBPIXEL
+    yw = (vp[1] + (yn + 1.0) * 0.5 * vp[3]) * SUBPIXEL
+    zw = depth_range[0] + (zn + 1.0) * 0.5 * (depth_range[1] - depth_range[0])
+    return xw, yw, zw
 
 
 @kernel
 def _to_window(x, y, z, w, vp, depth_range):
     """Divide, viewport-transform, snap: -> (x_fixed, y_fixed, z_window, x, y) with x, y the
     unsnapped window coordinates in the same 1/256-pixel units."""
-    xn, yn, zn = x / w, y / w, z / w
-    xw = (vp[0] + (xn + 1.0) * 0.5 * vp[2]) * SUBPIXEL
-    yw = (vp[1] + (yn + 1.0) * 0.5 * vp[3]) * SUBPIXEL
-    zw = depth_range[0] + (zn + 1.0) * 0.5 * (depth_range[1] - depth_range[0])
-    return (np.int64(math.floor(xw + 0.5)), np.int64(math.floor(yw + 0.5)), zw, xw, yw)
+    xw, yw, zw = _window(x, y, z, w, vp, depth_range)
+    return snap(xw), snap(yw), zw, xw, yw
+
+
+ORIGIN = 1 << 6          # vertex code of the clip-space origin (0, 0, 0, 0): inside every
+                         # plane, but it has no window position (no plane excludes it)
+N_CHUNKS = 64            # faces are walked in this many fixed chunks of consecutive faces,
+                         # so per-chunk results do not depend on the number of threads
+SUB_SLOTS = MAX_POLY - 2  # sub-triangles a clipped face may become (a fan of MAX_POLY)
 
 
 @parallel_kernel
-def _setup_all(clip, faces, codes, slots, vp, depth_range, gx, gy, sx, sy, zp, sface):
-    """Clip, divide and snap every face f into its slots slots[f], slots[f] + 1, ...
-    (unused ones get sface = -1).  The per-face work is written out in the chunk loop: a
-    call per face with these arrays would cost more in reference counting than the work."""
-    F = faces.shape[0]
-    n_chunks = (F + 4095) // 4096
-    for chunk in prange(n_chunks):
+def project_vertices(clip, vp, depth_range, gx, gy, vcode, wxy, win):
+    """The per-vertex half of setup: each vertex is divided and mapped once, however many
+    faces share it.
+
+    clip: (V, 4) float64.  vcode: (V,) int8 out, bit k set when the vertex is outside clip
+    plane k (ORIGIN for the clip-space origin); for vcode == 0: wxy[v] (2,) int32 the
+    window x, y in 1/256 pixel snapped (what coverage and binning read: 8 bytes per
+    vertex) and win[v] = (x, y, z, 0) float64 the unsnapped window coordinates (what the
+    depth plane is made of: one 32-byte row); rows of other vertices are left unwritten.
+    """
+    for v in prange(clip.shape[0]):
+        x, y, z, w = clip[v, 0], clip[v, 1], clip[v, 2], clip[v, 3]
+        c = _outcode(x, y, z, w, gx, gy)
+        if c == 0 and w <= 0.0:
+            c = ORIGIN
+        vcode[v] = c
+        if c == 0:
+            xw, yw, zw = _window(x, y, z, w, vp, depth_range)
+            wxy[v, 0], wxy[v, 1] = snap(xw), snap(yw)
+            win[v, 0], win[v, 1], win[v, 2], win[v, 3] = xw, yw, zw, 0.0
+
+
+@kernel
+def chunk_range(c, K):
+    """Faces [start, stop) of chunk c of K faces."""
+    size = (K + N_CHUNKS - 1) // N_CHUNKS
+    return min(K, c * size), min(K, (c + 1) * size)
+
+
+@parallel_kernel
+def _classify(vcode, faces, keep, codes, partial):
+    """codes[f]: 0 = inside the guard band, 1 = needs clipping, 2 = outside or not kept;
+    partial[c]: the number of faces of chunk c that need clipping."""
+    K = faces.shape[0]
+    for c in prange(N_CHUNKS):
+        n = 0
+        start, stop = chunk_range(c, K)
+        for f in range(start, stop):
+            if not keep[f]:
+                codes[f] = 2
+                continue
+            a, b, d = vcode[faces[f, 0]], vcode[faces[f, 1]], vcode[faces[f, 2]]
+            if (a | b | d) == 0:
+                codes[f] = 0
+            elif (a & b & d) != 0 and (a | b | d) & ORIGIN == 0:
+                codes[f] = 2
+            else:
+                codes[f] = 1
+                n += 1
+        partial[c] = n
+
+
+@parallel_kernel
+def _setup_clipped(clip, faces, todo, vp, depth_range, gx, gy, sx, sy, zp, sface):
+    """Clip, divide and snap the faces todo (P,) into slots SUB_SLOTS * p ... of the
+    sub-triangle table (unused slots get sface = -1; sface holds the face position)."""
+    for p in prange(todo.shape[0]):
         poly = np.empty((MAX_POLY, 4))
         tmp = np.empty((MAX_POLY, 4))
-        wx = np.empty(MAX_POLY, np.int64)
-        wy = np.empty(MAX_POLY, np.int64)
-        wz = np.empty(MAX_POLY)
-        fx = np.empty(MAX_POLY)
-        fy = np.empty(MAX_POLY)
-        for f in range(chunk * 4096, min(F, chunk * 4096 + 4096)):
-            code = codes[f]
-            if code == 2:
-                continue
-            if code == 0:
-                n = 3
-                for k in range(3):
-                    v = faces[f, k]
-                    wx[k], wy[k], wz[k], fx[k], fy[k] = _to_window(
-                        clip[v, 0], clip[v, 1], clip[v, 2], clip[v, 3], vp, depth_range)
-            else:
-                for k in range(3):
-                    v = faces[f, k]
-                    for c in range(4):
-                        poly[k, c] = clip[v, c]
-                n = _clip_polygon(poly, 3, tmp, gx, gy)
-                for k in range(n):
-                    wx[k], wy[k], wz[k], fx[k], fy[k] = _to_window(
-                        poly[k, 0], poly[k, 1], poly[k, 2], poly[k, 3], vp, depth_range)
-            # after clipping every vertex has w > 0, except a vertex exactly at the
-            # clip-space origin (0, 0, 0, 0), which no plane excludes: degenerate
-            degenerate = False
-            if code == 0:
-                for k in range(3):
-                    if clip[faces[f, k], 3] <= 0.0:
-                        degenerate = True
-            else:
-                for k in range(n):
-                    if poly[k, 3] <= 0.0:
-                        degenerate = True
-            t = slots[f]
-            if not degenerate:
-                for k in range(1, n - 1):    # the clipped polygon is convex: a fan
-                    t = _emit(wx[0], wy[0], wz[0], wx[k], wy[k], wz[k], wx[k + 1], wy[k + 1],
-                              wz[k + 1], fx[0], fy[0], fx[k], fy[k], fx[k + 1], fy[k + 1], f,
-                              sx, sy, zp, sface, t)
-            for u in range(t, slots[f + 1]):
-                sface[u] = -1
+        f = todo[p]
+        for k in range(3):
+            v = faces[f, k]
+            for c in range(4):
+                poly[k, c] = clip[v, c]
+        n = _clip_polygon(poly, 3, tmp, gx, gy)
+        # after clipping every vertex has w > 0, except a vertex exactly at the clip-space
+        # origin, which no plane excludes: the face is then degenerate
+        for k in range(n):
+            if poly[k, 3] <= 0.0:
+                n = 0
+        t = p * SUB_SLOTS
+        if n >= 3:
+            x0, y0, z0, f0x, f0y = _to_window(poly[0, 0], poly[0, 1], poly[0, 2], poly[0, 3], vp,
+                                              depth_range)
+            x1, y1, z1, f1x, f1y = _to_window(poly[1, 0], poly[1, 1], poly[1, 2], poly[1, 3], vp,
+                                              depth_range)
+            for k in range(2, n):          # the clipped polygon is convex: a fan
+                x2, y2, z2, f2x, f2y = _to_window(poly[k, 0], poly[k, 1], poly[k, 2], poly[k, 3],
+                                                  vp, depth_range)
+                area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
+                if area != 0:
+                    a1, b1, c1, g1, h1 = x1, y1, z1, f1x, f1y
+                    a2, b2, c2, g2, h2 = x2, y2, z2, f2x, f2y
+                    if area < 0:           # counter-clockwise
+                        a1, b1, c1, g1, h1, a2, b2, c2, g2, h2 = a2, b2, c2, g2, h2, a1, b1, c1, g1, h1
+                    sx[t, 0], sx[t, 1], sx[t, 2] = x0, a1, a2
+                    sy[t, 0], sy[t, 1], sy[t, 2] = y0, b1, b2
+                    zp[t, 0], zp[t, 1], zp[t, 2] = depth_plane(z0, c1, c2, f0x, f0y, g1, h1, g2, h2,
+                                                               x0, y0, a1, b1, a2, b2, abs(area))
+                    sface[t] = f
+                    t += 1
+                x1, y1, z1, f1x, f1y = x2, y2, z2, f2x, f2y
+        for u in range(t, (p + 1) * SUB_SLOTS):
+            sface[u] = -1
 
 
-def setup_triangles(clip, faces, codes, n_partial, vp, depth_range, gx, gy):
-    """Clip, divide, snap.  Returns (sx, sy, zp, sface, T):
+def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None):
+    """Clipping and the per-vertex part of setup for one draw.  Returns the triangle
+    source R that binning and scan conversion read (``scan.fetch_triangle``):
 
-    sx, sy: (T, 3) int64 window coordinates in 1/256 pixel, counter-clockwise;
-    zp: (T, 3) float64 depth planes (zx, zy, zc) in those units (see ``_emit``);
-    sface: (T,) int32 the face each sub-triangle came from, -1 for an unused slot.
+    R = (faces, fid, codes, partial, wxy, win, sx, sy, zp, sface, rect)
 
-    Every face owns a fixed range of output slots (one if it is inside, MAX_POLY - 2 if
-    it needs clipping), so faces are set up in parallel and the sub-triangles stay in
-    submission order.
+    A face inside the guard band (codes 0) is read straight from its vertices' window
+    coordinates wxy, win (``project_vertices``): no per-face table is written.  A face that
+    needs clipping (codes 1; few) is cut into sub-triangles stored in sx, sy (S, 3) int64
+    (counter-clockwise, 1/256 pixel), zp (S, 3) depth planes and sface (S,) (its face
+    position, -1 for an unused slot), SUB_SLOTS slots per clipped face in face order.
+    partial (N_CHUNKS + 1,) int64: clipped faces before each chunk.  fid (K,) int32: the
+    id written for the face at each position (None: the position itself).
+    clip: (V, 4) float64; faces: (K, 3) int32; keep: (K,) bool; rect: (4,) int64 pixel
+    rectangle that may be written (x0, y0, x1, y1), x1/y1 exclusive.
     """
-    need = np.where(codes == 0, 1, np.where(codes == 1, MAX_POLY - 2, 0)).astype(np.int64)
-    slots = np.zeros(len(faces) + 1, np.int64)
-    np.cumsum(need, out=slots[1:])
-    T = int(slots[-1])
-    sx = np.empty((T, 3), np.int64)
-    sy = np.empty((T, 3), np.int64)
-    zp = np.empty((T, 3), np.float64)
-    sface = np.empty(T, np.int32)
-    _setup_all(clip, faces, codes, slots, vp, depth_range, gx, gy, sx, sy, zp, sface)
-    return sx, sy, zp, sface, T
+    V, K = len(clip), len(faces)
+    vcode = ws.empty("setup.vcode", V, np.int8)
+    wxy = ws.empty("setup.wxy", (V, 2), np.int32)
+    win = ws.empty("setup.win", (V, 4))        # rows of 32 bytes from a 64-byte boundary
+    project_vertices(clip, vp, depth_range, gx, gy, vcode, wxy, win)
+    codes = ws.empty("setup.codes", K, np.int8)
+    counts = np.zeros(N_CHUNKS, np.int64)
+    _classify(vcode, faces, keep, codes, counts)
+    partial = np.zeros(N_CHUNKS + 1, np.int64)
+    np.cumsum(counts, out=partial[1:])
+    P = int(partial[-1])
+    sx = np.empty((P * SUB_SLOTS, 3), np.int64)
+    sy = np.empty((P * SUB_SLOTS, 3), np.int64)
+    zp = np.empty((P * SUB_SLOTS, 3))
+    sface = np.empty(P * SUB_SLOTS, np.int32)
+    if P:
+        todo = np.nonzero(codes == 1)[0].astype(np.int64)
+        _setup_clipped(clip, faces, todo, vp, depth_range, gx, gy, sx, sy, zp, sface)
+    fid = np.zeros(0, np.int32) if fid is None else np.ascontiguousarray(fid, dtype=np.int32)
+    return (faces, fid, codes, partial, wxy, win, sx, sy, zp, sface,
+            np.ascontiguousarray(rect, dtype=np.int64))
+

@@ -12,7 +12,7 @@ import numpy as np
 from ..core.jit import kernel, parallel_kernel, prange
 from ..shading.fragment import barycentric, shade_span, span_scratch
 from .clip import SUBPIXEL
-from .scan import _tri_setup, tile_span
+from .scan import fetch_triangle
 
 # ops: (OPS_SIZE,) int64
 O_DEPTH_TEST = 0
@@ -181,11 +181,13 @@ def _inside_planes(planes, f, xn, yn, faces, binv, p_eye):
 
 
 @parallel_kernel
-def raster_gl(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, ops, opsf,
-              zoff, planes, stipple, depth, color, stencil, S):
+def raster_gl(R, tile_start, tile_tris, tile, ntx, nty, vp, ops, opsf, offset, planes,
+              stipple, depth, color, stencil, S):
     """Scan-convert, shade and apply the per-fragment operations to every fragment.
 
-    vp: (4,) viewport; zoff: (T,) per-triangle polygon offset added to window z;
+    vp: (4,) viewport; offset: (2,) glPolygonOffset (factor, units) added to window z
+    as factor * the triangle's maximum depth slope (per pixel) + units * r, with r the
+    smallest resolvable step of a 24-bit depth buffer (GL 2.1 3.5.5);
     planes: (K, 4) enabled user clip planes in eye space (K may be 0);
     stipple: (F, 4) per face of a stippled line (axis, start, direction, counter) or (0, 4):
     a fragment s steps along the major axis from the start survives when bit
@@ -213,13 +215,11 @@ def raster_gl(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
         ty0 = (k // ntx) * tile
         tx0 = (k % ntx) * tile
         for q in range(tile_start[k], tile_start[k + 1]):
-            t = tile_tris[q]
-            i0, i1, j0, j1 = tile_span(bb, t, tx0, ty0, tile)
+            i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc, f = fetch_triangle(
+                R, tile_tris[q], tx0, ty0, tile)
             if i0 > i1 or j0 > j1:
                 continue
-            A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, zp, t)
-            f = sface[t]
-            offset = zoff[t]
+            zoff = offset[0] * (max(abs(zx), abs(zy)) * SUBPIXEL) + offset[1] / float(1 << 24)
             px0 = i0 * SUBPIXEL + SUBPIXEL // 2
             for j in range(j0, j1 + 1):
                 py = j * SUBPIXEL + SUBPIXEL // 2
@@ -230,7 +230,7 @@ def raster_gl(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp, 
                 n = 0
                 for i in range(i0, i1 + 1):
                     if (e0 | e1 | e2) >= 0:
-                        zf = zx * (px0 + (i - i0) * SUBPIXEL) + zy * py + zc + offset
+                        zf = zx * (px0 + (i - i0) * SUBPIXEL) + zy * py + zc + zoff
                         z = np.float32(min(max(zf, 0.0), 1.0))
                         # early depth rejection: a fragment that cannot survive is not shaded
                         keep = not early_z or compare(ops[O_DEPTH_FUNC], z, depth[j, i])

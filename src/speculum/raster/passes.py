@@ -14,7 +14,7 @@ from ..core.jit import kernel, parallel_kernel, prange
 from ..shading.fragment import (FACE_FRONT, P_SHADE, P_TWO_SIDED, SHADE_FLAT, barycentric,
                                 shade_span, span_scratch, surface_aux)
 from .clip import SUBPIXEL
-from .scan import _tri_setup, tile_span
+from .scan import fetch_triangle
 
 
 @kernel
@@ -112,8 +112,7 @@ def resolve_aux(ids, vp, normal, z_eye, S):
 
 
 @parallel_kernel
-def raster_forward(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, nty, vp,
-                   depth, depth_write, color, S):
+def raster_forward(R, tile_start, tile_tris, tile, ntx, nty, vp, depth, depth_write, color, S):
     """Scan-convert, shade, depth-test (LESS) and blend (source alpha, one minus source
     alpha) every fragment, in submission order within each tile.
 
@@ -129,12 +128,10 @@ def raster_forward(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, nty,
         ty0 = (k // ntx) * tile
         tx0 = (k % ntx) * tile
         for q in range(tile_start[k], tile_start[k + 1]):
-            t = tile_tris[q]
-            i0, i1, j0, j1 = tile_span(bb, t, tx0, ty0, tile)
+            i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc, f = fetch_triangle(
+                R, tile_tris[q], tx0, ty0, tile)
             if i0 > i1 or j0 > j1:
                 continue
-            A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, zp, t)
-            f = sface[t]
             px0 = i0 * SUBPIXEL + SUBPIXEL // 2
             for j in range(j0, j1 + 1):
                 py = j * SUBPIXEL + SUBPIXEL // 2

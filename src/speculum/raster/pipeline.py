@@ -18,12 +18,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core import workspace as ws
 from ..core.jit import parallel_kernel, prange, threads
 from ..shading.fragment import (FACE_FRONT, P_FOG_MODE, P_LIGHTING, P_SEPARATE_SPECULAR, P_SHADE,
-                                P_SIZE, P_TWO_SIDED, SHADE_FLAT, SHADE_GOURAUD, SHADE_PHONG)
+                                P_SIZE, SHADE_FLAT, SHADE_GOURAUD, SHADE_PHONG)
 from ..shading.vertex import light_faces, light_vertices
 from ..texture import pack_textures
-from .clip import GUARD_BAND_PX, classify, setup_triangles
+from .clip import GUARD_BAND_PX, prepare_triangles
 from .passes import raster_forward, resolve_aux, resolve_visibility
 from .scan import TILE, bin_triangles, raster_visibility
 
@@ -92,16 +93,22 @@ class Buffers:
 
 
 @parallel_kernel
-def face_setup(clip, faces, mirrored, ndc, binv, front, ok):
-    """Per face: M^-1 (perspective-correct) or the screen-space inverse, facing, validity.
+def face_setup(clip, faces, mirrored, ndc, need, binv, front, ok):
+    """Per face: facing, validity, and M^-1 (perspective-correct) or the screen-space
+    inverse.
 
     ndc: (V, 2) float64 projected vertices (used when binv is to be screen-linear and
     all three w > 0; pass an empty (0, 2) array for perspective-correct).
-    binv: (F, 9) out; front: (F,) bool out; ok: (F,) bool out (False: degenerate).
+    front: (F,) bool out; ok: (F,) bool out (False: degenerate); binv: (F, 9) out, written
+    only where ok and need (F,) bool (an empty binv: facing and validity only; an empty
+    need: every face).
     """
     F = faces.shape[0]
     affine = ndc.shape[0] > 0
+    inverses = binv.shape[0] > 0
     for f in prange(F):
+        if inverses and need.shape[0] > 0 and not need[f]:
+            continue
         i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
         # columns = vertices: rows X, Y, W
         a, b, c = clip[i0, 0], clip[i1, 0], clip[i2, 0]
@@ -109,7 +116,7 @@ def face_setup(clip, faces, mirrored, ndc, binv, front, ok):
         h, k, m = clip[i0, 3], clip[i1, 3], clip[i2, 3]
         det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
         scale = (abs(a) + abs(b) + abs(c)) * (abs(d) + abs(e) + abs(g)) * (abs(h) + abs(k) + abs(m))
-        ok[f] = det != 0.0 and abs(det) > 1e-14 * scale
+        valid = det != 0.0 and abs(det) > 1e-14 * scale
         front[f] = (det > 0.0) != mirrored[f]
         if affine and h > 0.0 and k > 0.0 and m > 0.0:
             # screen-linear interpolation: rows x, y, 1 of the projected vertices
@@ -118,9 +125,9 @@ def face_setup(clip, faces, mirrored, ndc, binv, front, ok):
             h, k, m = 1.0, 1.0, 1.0
             det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
             if det == 0.0:
-                ok[f] = False
-                continue
-        if not ok[f]:
+                valid = False
+        ok[f] = valid
+        if not valid or not inverses:
             continue
         inv = 1.0 / det
         binv[f, 0] = (e * m - g * k) * inv
@@ -135,10 +142,41 @@ def face_setup(clip, faces, mirrored, ndc, binv, front, ok):
 
 
 @parallel_kernel
-def face_normals(p_eye, faces, mirrored, out):
-    """Unit eye-space face normals (F, 3) from counter-clockwise windings (flipped for
-    mirrored transforms, zero for degenerate faces)."""
+def face_flags(front, vcm, faces, fflags):
+    """fflags[f] = FACE_FRONT if front[f], | the colour-material code of the face's first
+    vertex << 8 (the shading pass reads both)."""
     for f in prange(faces.shape[0]):
+        fflags[f] = (FACE_FRONT if front[f] else 0) | (np.int32(vcm[faces[f, 0]]) << 8)
+
+
+@parallel_kernel
+def mark_needed(ids, faces, extra, face_need, vert_need):
+    """The faces whose attributes shading will read: those seen in ids (H, W) int32, and
+    those where extra (F,) bool (the transparent ones, drawn after); and their vertices.
+    face_need (F,) bool, vert_need (V,) bool: out, cleared by the caller.  (Threads may
+    store the same True to the same byte: the result does not depend on the order.)"""
+    for j in prange(ids.shape[0]):
+        for i in range(ids.shape[1]):
+            f = ids[j, i]
+            if f >= 0:
+                face_need[f] = True
+    for f in prange(faces.shape[0]):
+        if extra[f]:
+            face_need[f] = True
+        if face_need[f]:
+            vert_need[faces[f, 0]] = True
+            vert_need[faces[f, 1]] = True
+            vert_need[faces[f, 2]] = True
+
+
+@parallel_kernel
+def face_normals(p_eye, faces, mirrored, need, out):
+    """Unit eye-space face normals (F, 3) from counter-clockwise windings (flipped for
+    mirrored transforms, zero for degenerate faces), where need (F,) bool (empty: all)."""
+    every = need.shape[0] == 0
+    for f in prange(faces.shape[0]):
+        if not every and not need[f]:
+            continue
         i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
         ax, ay, az = p_eye[i1, 0] - p_eye[i0, 0], p_eye[i1, 1] - p_eye[i0, 1], p_eye[i1, 2] - p_eye[i0, 2]
         bx, by, bz = p_eye[i2, 0] - p_eye[i0, 0], p_eye[i2, 1] - p_eye[i0, 1], p_eye[i2, 2] - p_eye[i0, 2]
@@ -149,9 +187,13 @@ def face_normals(p_eye, faces, mirrored, out):
 
 
 @parallel_kernel
-def gather_last_vertex(vcol, vsec, faces, fcol, fsec):
-    """fcol[f] = vcol[faces[f, 2]], fsec likewise: GL's provoking vertex of a triangle."""
+def gather_last_vertex(vcol, vsec, faces, need, fcol, fsec):
+    """fcol[f] = vcol[faces[f, 2]], fsec likewise: GL's provoking vertex of a triangle;
+    where need (F,) bool (empty: all)."""
+    every = need.shape[0] == 0
     for f in prange(faces.shape[0]):
+        if not every and not need[f]:
+            continue
         v = faces[f, 2]
         for side in range(fcol.shape[1]):
             for c in range(4):
@@ -162,21 +204,18 @@ def gather_last_vertex(vcol, vsec, faces, fcol, fsec):
 
 def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy):
     """Clip, set up and bin the faces where keep (F,) bool, in their order, or, when order
-    (K,) is given, the faces order[k] in that order; sface refers to the face ids."""
+    (K,) is given, the faces order[k] in that order.  -> (R, tile_start, tile_tris, ntx,
+    nty); the triangles write their face ids."""
     faces = geom.faces
     if order is not None:
         faces = np.ascontiguousarray(faces[order])
         keep = np.ones(len(order), np.bool_)
-    codes = np.empty(len(faces), np.int8)
-    n_partial = classify(geom.clip, faces, keep, gx, gy, codes)
-    sx, sy, zp, sface, T = setup_triangles(geom.clip, faces, codes, n_partial, vp,
-                                           np.array([0.0, 1.0]), gx, gy)
+    R = prepare_triangles(geom.clip, faces, keep, vp, np.array([0.0, 1.0]), gx, gy, rect,
+                          fid=order)
     ntx = (width + TILE - 1) // TILE
     nty = (height + TILE - 1) // TILE
-    tile_start, tile_tris, bb = bin_triangles(sx, sy, sface, T, rect, TILE, ntx, nty)
-    if order is not None:
-        sface = np.where(sface >= 0, order[np.maximum(sface, 0)], -1).astype(np.int32)
-    return sx, sy, zp, sface, tile_start, tile_tris, bb, ntx, nty
+    tile_start, tile_tris = bin_triangles(R, ntx, nty)
+    return R, tile_start, tile_tris, ntx, nty
 
 
 def draw(geom, materials, textures, lights, n_lights, params, width, height,
@@ -199,27 +238,43 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
     F = len(geom.faces)
     V = len(geom.p_eye)
     with threads(n_threads):
-        binv = np.zeros((F, 9))
-        front = np.empty(F, np.bool_)
-        ok = np.empty(F, np.bool_)
+        front = ws.empty("draw.front", F, np.bool_)
+        ok = ws.empty("draw.ok", F, np.bool_)
         if perspective_correct:
             ndc = np.zeros((0, 2))
         else:
             w = geom.clip[:, 3:4]
             ndc = np.divide(geom.clip[:, :2], w, out=np.zeros((V, 2)), where=w > 0)
-        face_setup(geom.clip, geom.faces, geom.mirrored, ndc, binv, front, ok)
-        fflags = np.where(front, FACE_FRONT, 0).astype(np.int32)
-        if geom.vcm.any():
-            fflags |= geom.vcm[geom.faces[:, 0]].astype(np.int32) << 8
-        keep = ok if not cull_back else ok & front
+        no_mask = np.zeros(0, np.bool_)
+        face_setup(geom.clip, geom.faces, geom.mirrored, ndc, no_mask, np.zeros((0, 9)), front, ok)
+        keep = ok if not cull_back else np.logical_and(ok, front, out=ws.empty("draw.keep", F, np.bool_))
+        any_glass = bool(geom.transparent.any())
+
+        # visibility first: what shading needs is then computed only for the faces that
+        # are seen (and the transparent ones, drawn after), and their vertices
+        depth = ws.full("draw.depth", (height, width), 1.0, np.float32)
+        ids = ws.full("draw.ids", (height, width), -1, np.int32)
+        r = _rasterize(geom, keep & ~geom.transparent if any_glass else keep, None,
+                       vp, rect, width, height, gx, gy)
+        R, tile_start, tile_tris, ntx, nty = r
+        raster_visibility(R, tile_start, tile_tris, TILE, ntx, nty, depth, ids)
+        face_need = ws.zeros("draw.face_need", F, np.bool_)
+        vert_need = ws.zeros("draw.vert_need", V, np.bool_)
+        glass = keep & geom.transparent if any_glass else np.zeros(F, np.bool_)
+        mark_needed(ids, geom.faces, glass, face_need, vert_need)
+
+        binv = ws.empty("draw.binv", (F, 9))
+        face_setup(geom.clip, geom.faces, geom.mirrored, ndc, face_need, binv, front, ok)
+        fflags = ws.empty("draw.fflags", F, np.int32)
+        face_flags(front, geom.vcm, geom.faces, fflags)
 
         # face normals in eye space (flat shading, and the aux normal buffer for flat)
         p = geom.p_eye
         shade = int(params[P_SHADE])
         fnormal = np.zeros((1, 3))
         if shade == SHADE_FLAT:         # only flat shading uses the face normals
-            fnormal = np.empty((F, 3))
-            face_normals(geom.p_eye, geom.faces, geom.mirrored, fnormal)
+            fnormal = ws.empty("draw.fnormal", (F, 3))
+            face_normals(geom.p_eye, geom.faces, geom.mirrored, face_need, fnormal)
 
         sides = 2
         vcol = np.zeros((1, sides, 4))
@@ -231,50 +286,39 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         # (which then just interpolates the unlit colours)
         if shade == SHADE_GOURAUD or (shade == SHADE_FLAT and flat_provoking) or \
                 (shade == SHADE_PHONG and unlit):
-            vcol = np.zeros((V, sides, 4))
-            vsec = np.zeros((V, sides, 3))
+            vcol = ws.empty("draw.vcol", (V, sides, 4))
+            vsec = ws.empty("draw.vsec", (V, sides, 3))
             light_vertices(geom.p_eye, geom.n_eye, geom.vcolor, geom.vcm, geom.vmat,
-                           materials, lights, params, vcol, vsec)
-            if params[P_TWO_SIDED] == 0.0:
-                vcol[:, 1] = vcol[:, 0]
-                vsec[:, 1] = vsec[:, 0]
+                           materials, lights, params, vcol, vsec, vert_need)
         if shade == SHADE_FLAT:
             if flat_provoking:
                 # OpenGL: a flat-shaded triangle takes the colour of its last vertex
-                fcol = np.empty((F, sides, 4))
-                fsec = np.empty((F, sides, 3))
-                gather_last_vertex(vcol, vsec, geom.faces, fcol, fsec)
+                fcol = ws.empty("draw.fcol", (F, sides, 4))
+                fsec = ws.empty("draw.fsec", (F, sides, 3))
+                gather_last_vertex(vcol, vsec, geom.faces, face_need, fcol, fsec)
             else:
-                fcol = np.zeros((F, sides, 4))
-                fsec = np.zeros((F, sides, 3))
+                fcol = ws.empty("draw.fcol", (F, sides, 4))
+                fsec = ws.empty("draw.fsec", (F, sides, 3))
                 light_faces(geom.p_eye, geom.faces, fnormal, geom.vcolor, geom.vcm,
-                            geom.fmat, materials, lights, params, fcol, fsec)
+                            geom.fmat, materials, lights, params, fcol, fsec, face_need)
         texels, levels, tinfo, tparams = pack_textures(list(textures))
         S = (geom.faces, binv, fflags, geom.fmat, fnormal, geom.p_eye, geom.n_eye, geom.uv,
              geom.vcolor, vcol, vsec, fcol, fsec, materials, lights, params,
              texels, levels, tinfo, tparams)
 
-        depth = np.ones((height, width), np.float32)
-        ids = np.full((height, width), -1, np.int32)
-        r = _rasterize(geom, keep & ~geom.transparent if geom.transparent.any() else keep, None,
-                       vp, rect, width, height, gx, gy)
-        sx, sy, zp, sface, tile_start, tile_tris, bb, ntx, nty = r
-        raster_visibility(sx, sy, zp, sface, tile_start, tile_tris, bb, TILE, ntx, nty, depth, ids)
-
-        color = np.empty((height, width, 4), np.float32)
+        color = ws.empty("draw.color", (height, width, 4), np.float32)
         interpolated_only = bool((shade != SHADE_PHONG or params[P_LIGHTING] == 0.0)
                                  and not textures and params[P_FOG_MODE] == 0.0
                                  and params[P_SEPARATE_SPECULAR] == 0.0)
         resolve_visibility(ids, vp, np.asarray(background, dtype=np.float64), color, S,
                            interpolated_only)
 
-        glass = np.nonzero(keep & geom.transparent)[0]
+        glass = np.nonzero(glass)[0]
         if len(glass):
             # back to front by the centroid's eye depth (most negative z_eye first)
             zc = p[geom.faces[glass], 2].mean(axis=1)
             glass = glass[np.argsort(zc, kind="stable")].astype(np.int64)
             r = _rasterize(geom, None, glass, vp, rect, width, height, gx, gy)
-            sx, sy, zp, sface, tile_start, tile_tris, bb, ntx, nty = r
-            raster_forward(sx, sy, zp, sface, tile_start, tile_tris, bb, TILE, ntx, nty, vp,
-                           depth, False, color, S)
+            R, tile_start, tile_tris, ntx, nty = r
+            raster_forward(R, tile_start, tile_tris, TILE, ntx, nty, vp, depth, False, color, S)
     return Buffers(color, depth, ids, vp, S)

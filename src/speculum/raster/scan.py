@@ -18,8 +18,9 @@ number of threads.
 """
 import numpy as np
 
+from ..core import workspace as ws
 from ..core.jit import kernel, parallel_kernel, prange
-from .clip import SUBPIXEL, SUBPIXEL_BITS
+from .clip import N_CHUNKS, SUB_SLOTS, SUBPIXEL, SUBPIXEL_BITS, chunk_range, depth_plane
 
 TILE = 64
 
@@ -33,82 +34,119 @@ def edge_bias(xa, ya, xb, yb):
     return 1
 
 
-BIN_CHUNKS = 64      # fixed, so the lists do not depend on the number of threads
-
-
-@parallel_kernel
-def _bin_count(sx, sy, sface, T, rect, tile, ntx, bb, counts):
-    """Bounding boxes, and per chunk of triangles the number of triangles per tile."""
+@kernel
+def _bbox(x0, y0, x1, y1, x2, y2, rect):
+    """Pixels (i0, j0, i1, j1) whose centre i*256 + 128 can be inside, within rect."""
     half = SUBPIXEL // 2
-    size = (T + BIN_CHUNKS - 1) // BIN_CHUNKS
-    for c in prange(BIN_CHUNKS):
-        for t in range(c * size, min(T, (c + 1) * size)):
-            if sface[t] < 0:             # an unused setup slot
-                bb[t, 0], bb[t, 1], bb[t, 2], bb[t, 3] = 0, 0, -1, -1
-                continue
-            # pixels whose centre can be inside: centre = i*256 + 128 within [min, max]
-            xmin = min(sx[t, 0], sx[t, 1], sx[t, 2])
-            xmax = max(sx[t, 0], sx[t, 1], sx[t, 2])
-            ymin = min(sy[t, 0], sy[t, 1], sy[t, 2])
-            ymax = max(sy[t, 0], sy[t, 1], sy[t, 2])
-            i0 = max((xmin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[0])
-            i1 = min((xmax - half) >> SUBPIXEL_BITS, rect[2] - 1)
-            j0 = max((ymin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[1])
-            j1 = min((ymax - half) >> SUBPIXEL_BITS, rect[3] - 1)
-            bb[t, 0], bb[t, 1], bb[t, 2], bb[t, 3] = i0, j0, i1, j1
-            if i0 > i1 or j0 > j1:
-                continue
-            for ty in range(j0 // tile, j1 // tile + 1):
-                for tx in range(i0 // tile, i1 // tile + 1):
-                    counts[c, ty * ntx + tx] += 1
+    xmin, xmax = min(x0, x1, x2), max(x0, x1, x2)
+    ymin, ymax = min(y0, y1, y2), max(y0, y1, y2)
+    return (max((xmin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[0]),
+            max((ymin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[1]),
+            min((xmax - half) >> SUBPIXEL_BITS, rect[2] - 1),
+            min((ymax - half) >> SUBPIXEL_BITS, rect[3] - 1))
+
+
+@kernel
+def _direct(R, f):
+    """Snapped window coordinates of face position f (read from its vertices) and their
+    doubled signed area."""
+    faces, wxy = R[0], R[4]
+    a, b, c = faces[f, 0], faces[f, 1], faces[f, 2]
+    x0, y0 = np.int64(wxy[a, 0]), np.int64(wxy[a, 1])
+    x1, y1 = np.int64(wxy[b, 0]), np.int64(wxy[b, 1])
+    x2, y2 = np.int64(wxy[c, 0]), np.int64(wxy[c, 1])
+    return x0, y0, x1, y1, x2, y2, (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
+
+
+@kernel
+def _ref_bbox(R, f, s):
+    """The bounding box (i0, j0, i1, j1) of the triangle behind a reference: face
+    position f itself when s < 0, else sub-triangle slot s of the clipped table
+    (empty, i0 > i1, for zero area and unused slots)."""
+    rect = R[10]
+    if s < 0:
+        x0, y0, x1, y1, x2, y2, area = _direct(R, f)
+        if area == 0:
+            return 0, 0, -1, -1
+        return _bbox(x0, y0, x1, y1, x2, y2, rect)
+    sx, sy, sface = R[6], R[7], R[9]
+    if sface[s] < 0:
+        return 0, 0, -1, -1
+    return _bbox(sx[s, 0], sy[s, 0], sx[s, 1], sy[s, 1], sx[s, 2], sy[s, 2], rect)
+
+
+@kernel
+def _bin_ref(i0, j0, i1, j1, ref, c, ntx, counts, fill, tris):
+    """Count (fill empty) or write (counts empty) reference ref in the tiles its
+    bounding box touches.  TILE is a compile-time constant: the divisions are shifts."""
+    for ty in range(j0 // TILE, j1 // TILE + 1):
+        for tx in range(i0 // TILE, i1 // TILE + 1):
+            k = ty * ntx + tx
+            if fill.shape[0] > 0:
+                tris[fill[c, k]] = ref
+                fill[c, k] += 1
+            else:
+                counts[c, k] += 1
 
 
 @parallel_kernel
-def _bin_fill(T, tile, ntx, bb, fill, tris):
-    size = (T + BIN_CHUNKS - 1) // BIN_CHUNKS
-    for c in prange(BIN_CHUNKS):
-        for t in range(c * size, min(T, (c + 1) * size)):
-            i0, j0, i1, j1 = bb[t, 0], bb[t, 1], bb[t, 2], bb[t, 3]
-            if i0 > i1 or j0 > j1:
-                continue
-            for ty in range(j0 // tile, j1 // tile + 1):
-                for tx in range(i0 // tile, i1 // tile + 1):
-                    k = ty * ntx + tx
-                    tris[fill[c, k]] = t
-                    fill[c, k] += 1
+def _bin(R, ntx, counts, fill, tris):
+    """Walk every chunk's triangles in order: count them per tile (fill empty) or write
+    their references at fill[chunk, tile] (counts empty)."""
+    faces, codes, partial, sface, rect = R[0], R[2], R[3], R[9], R[10]
+    K = faces.shape[0]
+    for c in prange(N_CHUNKS):
+        p = partial[c]
+        start, stop = chunk_range(c, K)
+        for f in range(start, stop):
+            code = codes[f]
+            if code == 0:
+                x0, y0, x1, y1, x2, y2, area = _direct(R, f)
+                if area == 0:
+                    continue
+                i0, j0, i1, j1 = _bbox(x0, y0, x1, y1, x2, y2, rect)
+                if i0 <= i1 and j0 <= j1:
+                    _bin_ref(i0, j0, i1, j1, f, c, ntx, counts, fill, tris)
+            elif code == 1:
+                for s in range(p * SUB_SLOTS, (p + 1) * SUB_SLOTS):
+                    if sface[s] >= 0:
+                        i0, j0, i1, j1 = _ref_bbox(R, f, s)
+                        if i0 <= i1 and j0 <= j1:
+                            _bin_ref(i0, j0, i1, j1, K + s, c, ntx, counts, fill, tris)
+                p += 1
 
 
-def bin_triangles(sx, sy, sface, T, rect, tile, ntx, nty):
-    """Lists of sub-triangles per tile, in submission order.
+def bin_triangles(R, ntx, nty):
+    """Lists of triangle references per tile, in submission order.
 
-    rect: (4,) int64 (x0, y0, x1, y1) pixel rectangle that may be written (viewport and
-    scissor), x1/y1 exclusive.  Slots with sface < 0 are skipped.  Returns (tile_start
-    (ntx*nty + 1,) int64, tile_tris (N,) int32, bb (T, 4) int64 pixel bounding boxes).
+    R: the triangle source (``clip.prepare_triangles``).  A reference t < K (K faces)
+    is the face at position t, read from its vertices; t >= K is slot t - K of the clipped
+    table.  Returns (tile_start (ntx*nty + 1,) int64, tile_tris (N,) int32).
 
-    Parallel in a fixed number of chunks of consecutive triangles: each chunk counts its
+    Parallel in a fixed number of chunks of consecutive faces: each chunk counts its
     triangles per tile, a prefix sum gives every (chunk, tile) its place, and each chunk
-    writes its own triangles there in order, so each tile's list is in submission order.
+    writes its own triangles there in order, so each tile's list is in submission order
+    for any number of threads.
     """
     n_tiles = ntx * nty
-    bb = np.empty((T, 4), np.int64)
-    counts = np.zeros((BIN_CHUNKS, n_tiles), np.int64)
-    _bin_count(sx, sy, sface, T, rect, tile, ntx, bb, counts)
+    counts = np.zeros((N_CHUNKS, n_tiles), np.int64)
+    none = np.zeros((0, n_tiles), np.int64)
+    _bin(R, ntx, counts, none, np.zeros(0, np.int32))
     per_tile = counts.sum(axis=0)
     tile_start = np.zeros(n_tiles + 1, np.int64)
     np.cumsum(per_tile, out=tile_start[1:])
     # (chunk, tile) -> first slot: the tile's start plus what earlier chunks put there
     fill = np.cumsum(counts, axis=0) - counts + tile_start[:-1][None, :]
-    tris = np.empty(tile_start[-1], np.int32)
-    _bin_fill(T, tile, ntx, bb, np.ascontiguousarray(fill), tris)
-    return tile_start, tris, bb
+    tris = ws.empty("bin.tris", tile_start[-1], np.int32)
+    _bin(R, ntx, none, np.ascontiguousarray(fill), tris)
+    return tile_start, tris
 
 
 @kernel
-def _edges(sx, sy, t):
-    """Edge coefficients E_k = A_k * x + B_k * y + C_k (k: edge opposite vertex k), with
-    the fill-rule bias folded into C_k: a sample is covered when all three are >= 0."""
-    x0, x1, x2 = sx[t, 0], sx[t, 1], sx[t, 2]
-    y0, y1, y2 = sy[t, 0], sy[t, 1], sy[t, 2]
+def _edges(x0, y0, x1, y1, x2, y2):
+    """Edge coefficients E_k = A_k * x + B_k * y + C_k (k: edge opposite vertex k) of a
+    counter-clockwise triangle, with the fill-rule bias folded into C_k: a sample is
+    covered when all three are >= 0."""
     A0, B0 = -(y2 - y1), x2 - x1
     A1, B1 = -(y0 - y2), x0 - x2
     A2, B2 = -(y1 - y0), x1 - x0
@@ -119,39 +157,63 @@ def _edges(sx, sy, t):
 
 
 @kernel
-def tile_span(bb, t, tx0, ty0, tile):
-    """The pixels (i0..i1, j0..j1) of triangle t's bounding box inside the tile whose
-    lower-left pixel is (tx0, ty0); empty when i0 > i1 or j0 > j1."""
-    return (max(bb[t, 0], tx0), min(bb[t, 2], tx0 + tile - 1),
-            max(bb[t, 1], ty0), min(bb[t, 3], ty0 + tile - 1))
-
-
-@kernel
-def _tri_setup(sx, sy, zp, t):
-    """Edge coefficients (``_edges``) and the depth plane z = zx * x + zy * y + zc in the
-    same fixed-point units (computed at setup, ``clip._emit``)."""
-    A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(sx, sy, t)
-    return A0, B0, C0, A1, B1, C1, A2, B2, C2, zp[t, 0], zp[t, 1], zp[t, 2]
+def fetch_triangle(R, t, tx0, ty0, tile):
+    """Set up the triangle behind reference t for the tile whose lower-left pixel is
+    (tx0, ty0).  Returns (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc,
+    face): the pixels of its bounding box inside the tile (empty: i0 > i1 or j0 > j1,
+    the rest then unset), the edge coefficients (``_edges``), the depth plane
+    z = zx * x + zy * y + zc in 1/256-pixel units (``clip.depth_plane``) and the face id.
+    """
+    faces, fid, rect = R[0], R[1], R[10]
+    K = faces.shape[0]
+    if t < K:
+        x0, y0, x1, y1, x2, y2, area = _direct(R, t)
+        pos = t
+    else:
+        s = t - K
+        sx, sy = R[6], R[7]
+        x0, y0, x1, y1, x2, y2 = sx[s, 0], sy[s, 0], sx[s, 1], sy[s, 1], sx[s, 2], sy[s, 2]
+        area = np.int64(1)
+        pos = R[9][s]
+    bi0, bj0, bi1, bj1 = _bbox(x0, y0, x1, y1, x2, y2, rect)
+    i0, i1 = max(bi0, tx0), min(bi1, tx0 + tile - 1)
+    j0, j1 = max(bj0, ty0), min(bj1, ty0 + tile - 1)
+    if i0 > i1 or j0 > j1:
+        return (i0, i1, j0, j1, np.int64(0), np.int64(0), np.int64(0), np.int64(0), np.int64(0),
+                np.int64(0), np.int64(0), np.int64(0), np.int64(0), 0.0, 0.0, 0.0, np.int32(0))
+    if t < K:
+        win = R[5]
+        a, b, c = faces[t, 0], faces[t, 1], faces[t, 2]
+        if area < 0:                     # counter-clockwise
+            b, c = c, b
+            x1, y1, x2, y2 = x2, y2, x1, y1
+        zx, zy, zc = depth_plane(win[a, 2], win[b, 2], win[c, 2], win[a, 0], win[a, 1], win[b, 0],
+                                 win[b, 1], win[c, 0], win[c, 1], x0, y0, x1, y1, x2, y2,
+                                 abs(area))
+    else:
+        zp = R[8]
+        zx, zy, zc = zp[s, 0], zp[s, 1], zp[s, 2]
+    A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(x0, y0, x1, y1, x2, y2)
+    face = np.int32(fid[pos]) if fid.shape[0] > 0 else np.int32(pos)
+    return i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc, face
 
 
 @parallel_kernel
-def raster_visibility(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, nty,
-                      depth, ids):
-    """The visibility pass: nearest sub-triangle per pixel (depth test LESS, depth written).
+def raster_visibility(R, tile_start, tile_tris, tile, ntx, nty, depth, ids):
+    """The visibility pass: nearest triangle per pixel (depth test LESS, depth written).
 
+    R, tile_start, tile_tris: from ``clip.prepare_triangles`` and ``bin_triangles``.
     depth: (H, W) float32 window depth, cleared by the caller; ids: (H, W) int32 face
-    index (-1 = nothing), rows bottom first (GL window y).
+    id (-1 = nothing), rows bottom first (GL window y).
     """
     for k in prange(ntx * nty):
         ty0 = (k // ntx) * tile
         tx0 = (k % ntx) * tile
         for q in range(tile_start[k], tile_start[k + 1]):
-            t = tile_tris[q]
-            i0, i1, j0, j1 = tile_span(bb, t, tx0, ty0, tile)
+            i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc, f = fetch_triangle(
+                R, tile_tris[q], tx0, ty0, tile)
             if i0 > i1 or j0 > j1:
                 continue
-            A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc = _tri_setup(sx, sy, zp, t)
-            f = sface[t]
             px0 = i0 * SUBPIXEL + SUBPIXEL // 2
             step0, step1, step2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL
             for j in range(j0, j1 + 1):
@@ -173,16 +235,13 @@ def raster_visibility(sx, sy, zp, sface, tile_start, tile_tris, bb, tile, ntx, n
 
 
 @parallel_kernel
-def _count_coverage(sx, sy, tile_start, tile_tris, bb, tile, ntx, nty, counts):
+def _count_coverage(R, tile_start, tile_tris, tile, ntx, nty, counts):
     for k in prange(ntx * nty):
         ty0 = (k // ntx) * tile
         tx0 = (k % ntx) * tile
         for q in range(tile_start[k], tile_start[k + 1]):
-            t = tile_tris[q]
-            i0, i1, j0, j1 = tile_span(bb, t, tx0, ty0, tile)
-            if i0 > i1 or j0 > j1:
-                continue
-            A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(sx, sy, t)
+            i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc, f = fetch_triangle(
+                R, tile_tris[q], tx0, ty0, tile)
             for j in range(j0, j1 + 1):
                 py = j * SUBPIXEL + SUBPIXEL // 2
                 for i in range(i0, i1 + 1):
@@ -197,23 +256,72 @@ def coverage(triangles, width, height):
 
     triangles: (T, 3, 2) window coordinates in pixels (GL: y up, row 0 at the bottom);
     snapped to 1/256 pixel like every rasterized vertex.  Returns (height, width) int32,
-    row 0 = window row 0.  For teaching and for testing the fill rule.
+    row 0 = window row 0.  For teaching and for testing the fill rule: the triangles go
+    through the same binning and setup as a draw's (as faces read from their vertices).
     """
     tri = np.asarray(triangles, dtype=np.float64).reshape(-1, 3, 2)
     if not np.all(np.isfinite(tri)):
         raise ValueError("triangle coordinates must be finite")
-    sx = np.floor(tri[:, :, 0] * SUBPIXEL + 0.5).astype(np.int64)
-    sy = np.floor(tri[:, :, 1] * SUBPIXEL + 0.5).astype(np.int64)
-    area = (sx[:, 1] - sx[:, 0]) * (sy[:, 2] - sy[:, 0]) - (sy[:, 1] - sy[:, 0]) * (sx[:, 2] - sx[:, 0])
-    cw = area < 0
-    sx[cw, 1], sx[cw, 2] = sx[cw, 2].copy(), sx[cw, 1].copy()
-    sy[cw, 1], sy[cw, 2] = sy[cw, 2].copy(), sy[cw, 1].copy()
-    keep = area != 0
-    sx, sy = np.ascontiguousarray(sx[keep]), np.ascontiguousarray(sy[keep])
+    if np.abs(tri).max(initial=0.0) > 2.0 ** 22:
+        raise ValueError("triangle coordinates must be within 2**22 pixels")
+    T = len(tri)
+    wxy = np.floor(tri.reshape(-1, 2) * SUBPIXEL + 0.5).astype(np.int32)
+    faces = np.arange(3 * T, dtype=np.int32).reshape(T, 3)
+    none = np.zeros((0, 3), np.int64)
+    R = (faces, np.zeros(0, np.int32), np.zeros(T, np.int8), np.zeros(N_CHUNKS + 1, np.int64),
+         wxy, np.zeros((3 * T, 4)), none, none, np.zeros((0, 3)), np.zeros(0, np.int32),
+         np.array([0, 0, width, height], np.int64))
     ntx = (width + TILE - 1) // TILE
     nty = (height + TILE - 1) // TILE
-    rect = np.array([0, 0, width, height], np.int64)
-    tile_start, tile_tris, bb = bin_triangles(sx, sy, np.zeros(len(sx), np.int32), len(sx), rect, TILE, ntx, nty)
+    tile_start, tile_tris = bin_triangles(R, ntx, nty)
     counts = np.zeros((height, width), np.int32)
-    _count_coverage(sx, sy, tile_start, tile_tris, bb, TILE, ntx, nty, counts)
+    _count_coverage(R, tile_start, tile_tris, TILE, ntx, nty, counts)
     return counts
+
+
+@kernel
+def _table(R, sx, sy, zp, sface):
+    faces, fid, codes = R[0], R[1], R[2]
+    csx, csy, czp, csface = R[6], R[7], R[8], R[9]
+    win = R[5]
+    n = 0
+    p = 0
+    for f in range(faces.shape[0]):
+        if codes[f] == 0:
+            x0, y0, x1, y1, x2, y2, area = _direct(R, f)
+            if area == 0:
+                continue
+            a, b, c = faces[f, 0], faces[f, 1], faces[f, 2]
+            if area < 0:
+                b, c = c, b
+                x1, y1, x2, y2 = x2, y2, x1, y1
+            sx[n, 0], sx[n, 1], sx[n, 2] = x0, x1, x2
+            sy[n, 0], sy[n, 1], sy[n, 2] = y0, y1, y2
+            zp[n, 0], zp[n, 1], zp[n, 2] = depth_plane(win[a, 2], win[b, 2], win[c, 2], win[a, 0],
+                                                       win[a, 1], win[b, 0], win[b, 1], win[c, 0],
+                                                       win[c, 1], x0, y0, x1, y1, x2, y2, abs(area))
+            sface[n] = fid[f] if fid.shape[0] > 0 else f
+            n += 1
+        elif codes[f] == 1:
+            for s in range(p * SUB_SLOTS, (p + 1) * SUB_SLOTS):
+                if csface[s] >= 0:
+                    for k in range(3):
+                        sx[n, k], sy[n, k], zp[n, k] = csx[s, k], csy[s, k], czp[s, k]
+                    sface[n] = fid[csface[s]] if fid.shape[0] > 0 else csface[s]
+                    n += 1
+            p += 1
+    return n
+
+
+def triangle_table(R):
+    """Every window-space triangle of a triangle source, in submission order, as a table:
+    (sx, sy (T, 3) int64 counter-clockwise in 1/256 pixel, zp (T, 3) depth planes,
+    sface (T,) int32 face ids).  What setup produced, for inspection and tests (the
+    pipeline itself never writes it)."""
+    n_max = len(R[0]) + len(R[9])
+    sx = np.empty((n_max, 3), np.int64)
+    sy = np.empty((n_max, 3), np.int64)
+    zp = np.empty((n_max, 3))
+    sface = np.empty(n_max, np.int32)
+    n = _table(R, sx, sy, zp, sface)
+    return sx[:n], sy[:n], zp[:n], sface[:n]

@@ -58,38 +58,49 @@ def _light_point(px, py, pz, nx, ny, nz, m, side, cm, cr, cg, cb, ca,
 
 @parallel_kernel
 def light_vertices(p_eye, n_eye, vcolor, vcm, vmat, materials, lights, params,
-                   vcol, vsec):
+                   vcol, vsec, need):
     """Gouraud: the lighting equation at every vertex.
 
     p_eye, n_eye: (V, 3) float64 (n as the caller wants it: unit for the scene API, as GL
     leaves it without GL_NORMALIZE); vcolor: (V, 4) vertex colours, applied as the
     colour-material code vcm (V,) int8 says; vmat: (V,) int32 material index;
     materials: (M, 2, MATERIAL_SIZE).
-    vcol: (V, 2, 4) out, vsec: (V, 2, 3) out.
+    vcol: (V, 2, 4) out, vsec: (V, 2, 3) out (side 1 = side 0 unless two-sided), written
+    where need (V,) bool (empty: all): a vertex that no visible face uses is not lit.
     """
     V = p_eye.shape[0]
+    every = need.shape[0] == 0
     sides = 2 if params[P_TWO_SIDED] != 0.0 else 1
     n_chunks = (V + 1023) // 1024
     for chunk in prange(n_chunks):
         mat = np.empty(MATERIAL_SIZE)
         lit = np.empty(6)
         for v in range(chunk * 1024, min(V, chunk * 1024 + 1024)):
+            if not every and not need[v]:
+                continue
             for side in range(sides):
                 _light_point(p_eye[v, 0], p_eye[v, 1], p_eye[v, 2],
                              n_eye[v, 0], n_eye[v, 1], n_eye[v, 2], vmat[v], side, vcm[v],
                              vcolor[v, 0], vcolor[v, 1], vcolor[v, 2], vcolor[v, 3],
                              materials, lights, params, mat, lit, vcol[v, side], vsec[v, side])
+            if sides == 1:                 # one-sided: the back colour is the front one
+                for c in range(4):
+                    vcol[v, 1, c] = vcol[v, 0, c]
+                for c in range(3):
+                    vsec[v, 1, c] = vsec[v, 0, c]
 
 
 @parallel_kernel
 def light_faces(p_eye, faces, fnormal, vcolor, vcm, fmat, materials, lights, params,
-                fcol, fsec):
+                fcol, fsec, need):
     """Flat: the lighting equation once per face, at its centroid with its face normal.
 
     fnormal: (F, 3) unit eye-space face normals; fmat: (F,) int32.
-    fcol: (F, 2, 4) out, fsec: (F, 2, 3) out.  Vertex colours are averaged.
+    fcol: (F, 2, 4) out, fsec: (F, 2, 3) out, written where need (F,) bool (empty: all).
+    Vertex colours are averaged.
     """
     F = faces.shape[0]
+    every = need.shape[0] == 0
     sides = 2 if params[P_TWO_SIDED] != 0.0 else 1
     n_chunks = (F + 1023) // 1024
     third = 1.0 / 3.0
@@ -97,6 +108,8 @@ def light_faces(p_eye, faces, fnormal, vcolor, vcm, fmat, materials, lights, par
         mat = np.empty(MATERIAL_SIZE)
         lit = np.empty(6)
         for f in range(chunk * 1024, min(F, chunk * 1024 + 1024)):
+            if not every and not need[f]:
+                continue
             i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
             px = (p_eye[i0, 0] + p_eye[i1, 0] + p_eye[i2, 0]) * third
             py = (p_eye[i0, 1] + p_eye[i1, 1] + p_eye[i2, 1]) * third

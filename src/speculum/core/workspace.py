@@ -1,0 +1,96 @@
+"""Reusable memory for the per-frame arrays of the pipeline.
+
+A frame of a 1.6M-triangle mesh goes through a few hundred megabytes of per-vertex,
+per-face and per-pixel arrays.  Fresh memory is expensive to touch the first time (the
+kernel maps and zeroes every page; in a virtual machine that returns freed memory to its
+host, much more so): on such a machine, writing a freshly allocated 50 MB array took
+~15x as long as writing one already in use.  So the pipeline takes its arrays from
+this pool, which hands back memory of earlier frames once nothing refers to it.
+
+Safety comes from reference counts, not from a protocol: a pooled buffer is handed out
+only while the pool's own references are the only ones.  Every array given out is a
+view of its buffer and keeps it alive, so a Frame that still holds its arrays (for
+lazy depth or normals) keeps its memory out of reuse for as long as the Frame lives.
+
+``release()`` (``speculum.release_memory()``) frees the pooled buffers; ``held_bytes()``
+says how much the pool keeps between frames.
+"""
+import sys
+import threading
+
+import numpy as np
+
+MAX_PER_KEY = 3          # buffers kept per call site: the frame being drawn, the frame a
+                         # caller still holds, and one spare
+MIN_BYTES = 1 << 16      # smaller arrays come from NumPy directly
+
+_lock = threading.Lock()
+_pool = {}               # key -> list of 1-D uint8 buffers
+
+
+def _baseline():
+    """The reference count that sys.getrefcount reports, inside a loop over a pool
+    list, for a buffer that only the list holds (the list, the loop variable and
+    getrefcount's argument)."""
+    bufs = [np.empty(1, np.uint8)]
+    for buf in bufs:
+        return sys.getrefcount(buf)
+
+
+_BASE = _baseline()
+
+
+def empty(key, shape, dtype=np.float64):
+    """An uninitialised array of the given shape and dtype, from the pool entry key
+    (a name per call site, e.g. "draw.binv")."""
+    dtype = np.dtype(dtype)
+    shape = (shape,) if isinstance(shape, (int, np.integer)) else tuple(int(s) for s in shape)
+    n = dtype.itemsize
+    for s in shape:
+        n *= s
+    if n < MIN_BYTES:
+        return np.empty(shape, dtype)
+    with _lock:
+        bufs = _pool.setdefault(key, [])
+        pick = None
+        for buf in bufs:
+            if sys.getrefcount(buf) <= _BASE and buf.size >= n and (pick is None or buf.size < pick.size):
+                pick = buf
+        if pick is None:
+            pick = np.empty(n + 64, np.uint8)
+            # replace a free buffer that is too small, else grow the entry up to its limit
+            for k in range(len(bufs)):
+                buf = bufs[k]
+                if sys.getrefcount(buf) <= _BASE:
+                    bufs[k] = pick
+                    break
+            else:
+                if len(bufs) < MAX_PER_KEY:
+                    bufs.append(pick)
+        skip = (-pick.ctypes.data) % 64          # rows start on cache lines
+        view = pick[skip:skip + n].view(dtype).reshape(shape)
+    return view
+
+
+def zeros(key, shape, dtype=np.float64):
+    a = empty(key, shape, dtype)
+    a.fill(0)
+    return a
+
+
+def full(key, shape, value, dtype=np.float64):
+    a = empty(key, shape, dtype)
+    a.fill(value)
+    return a
+
+
+def held_bytes():
+    """Bytes the pool holds (in use or free)."""
+    with _lock:
+        return sum(buf.size for bufs in _pool.values() for buf in bufs)
+
+
+def release():
+    """Forget every pooled buffer (those still in use stay alive with their users)."""
+    with _lock:
+        _pool.clear()
