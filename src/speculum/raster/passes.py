@@ -49,29 +49,32 @@ def _resolve_row_interpolated(j, ids, vp, background, color, S):
             color[j, i, c] = min(v, 1.0) if c < 3 else v
 
 
+SPAN = 128     # fragments shaded per shade_span call: its SoA scratch planes stay in L1
+
+
 @kernel
-def _resolve_row(j, ids, vp, background, color, S):
-    """One row of ``resolve_visibility``: the covered pixels are shaded as one span."""
+def _resolve_row(j, ids, vp, background, color, S, fids, xs, scr):
+    """One row of ``resolve_visibility``: the covered pixels are shaded in spans of at
+    most SPAN fragments (fids, xs: (SPAN,) scratch; scr: ``span_scratch(SPAN)``)."""
     W = ids.shape[1]
-    fids = np.empty(W, np.int32)
-    xs = np.empty(W, np.int64)
-    scr = span_scratch(W)
     out = scr[0]
     n = 0
-    for i in range(W):
-        f = ids[j, i]
-        if f < 0:
-            for c in range(4):
-                color[j, i, c] = background[c]
-        else:
-            fids[n] = f
-            xs[n] = i
-            n += 1
-    if n:
-        shade_span(n, fids, xs, j, vp, scr, S)
-        for k in range(n):
-            for c in range(4):
-                color[j, xs[k], c] = out[k, c]
+    for i in range(W + 1):
+        if i < W:
+            f = ids[j, i]
+            if f < 0:
+                for c in range(4):
+                    color[j, i, c] = background[c]
+            else:
+                fids[n] = f
+                xs[n] = i
+                n += 1
+        if n == SPAN or (i == W and n > 0):
+            shade_span(n, fids, xs, j, vp, scr, S)
+            for k in range(n):
+                for c in range(4):
+                    color[j, xs[k], c] = out[k, c]
+            n = 0
 
 
 @parallel_kernel
@@ -81,12 +84,19 @@ def resolve_visibility(ids, vp, background, color, S, interpolated_only):
     ids: (H, W) int32; vp: (4,) float64 viewport (x0, y0, w, h); background: (4,) RGBA;
     color: (H, W, 4) float32 out.  S: the shading-input tuple.  interpolated_only: the
     draw has no per-pixel lighting, texture, fog or secondary colour (a faster loop).
+    Rows are processed in a fixed number of bands, each with its scratch allocated once.
     """
-    for j in prange(ids.shape[0]):
-        if interpolated_only:
-            _resolve_row_interpolated(j, ids, vp, background, color, S)
-        else:
-            _resolve_row(j, ids, vp, background, color, S)
+    H = ids.shape[0]
+    n_bands = min(H, 64)
+    for band in prange(n_bands):
+        fids = np.empty(SPAN, np.int32)
+        xs = np.empty(SPAN, np.int64)
+        scr = span_scratch(SPAN)
+        for j in range(band * H // n_bands, (band + 1) * H // n_bands):
+            if interpolated_only:
+                _resolve_row_interpolated(j, ids, vp, background, color, S)
+            else:
+                _resolve_row(j, ids, vp, background, color, S, fids, xs, scr)
 
 
 @parallel_kernel

@@ -20,7 +20,7 @@ from ..core.jit import kernel
 from ..lighting.equation import illuminate, illuminate_span
 from ..lighting.material import M_ALPHA, M_SHININESS, M_TEXTURE, MATERIAL_SIZE, apply_color_material
 from ..texture.env import apply_env
-from ..texture.sampler import sample_texture
+from ..texture.sampler import INFO_NLEVELS, sample_texture
 from .fog import fog_factor
 
 # shading models
@@ -74,6 +74,39 @@ def _shading_normal(b0, b1, b2, i0, i1, i2, n_eye):
     if nn > 0.0:
         return nx / nn, ny / nn, nz / nn
     return nx, ny, nz
+
+
+@kernel
+def _interpolate_run(k0, k1, xs, vp, dxn, yn, m, pa, pb, pc, na, nb, nc, sgn, BARY, ZE, P, N):
+    """Fragments k0..k1-1 of one face (M^-1 m (9,), vertex points pa, pb, pc and normals
+    na, nb, nc (3,) in eye space): barycentrics, z_eye, P and the renormalised shading
+    normal N (times sgn), with the arithmetic of ``barycentric`` and ``_shading_normal``."""
+    m0, m1, m2, m3, m4, m5, m6, m7, m8 = m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]
+    pax, pay, paz, pbx, pby, pbz, pcx, pcy, pcz = pa[0], pa[1], pa[2], pb[0], pb[1], pb[2], pc[0], pc[1], pc[2]
+    nax, nay, naz, nbx, nby, nbz, ncx, ncy, ncz = na[0], na[1], na[2], nb[0], nb[1], nb[2], nc[0], nc[1], nc[2]
+    for k in range(k0, k1):
+        x = (xs[k] + 0.5 - vp[0]) * dxn - 1.0
+        b0 = m0 * x + m1 * yn + m2
+        b1 = m3 * x + m4 * yn + m5
+        b2 = m6 * x + m7 * yn + m8
+        s = b0 + b1 + b2
+        if s != 0.0:
+            b0 /= s
+            b1 /= s
+            b2 /= s
+        BARY[0, k], BARY[1, k], BARY[2, k] = b0, b1, b2
+        ze = b0 * paz + b1 * pbz + b2 * pcz
+        ZE[k] = ze
+        P[0, k] = b0 * pax + b1 * pbx + b2 * pcx
+        P[1, k] = b0 * pay + b1 * pby + b2 * pcy
+        P[2, k] = ze
+        nx = b0 * nax + b1 * nbx + b2 * ncx
+        ny = b0 * nay + b1 * nby + b2 * ncy
+        nz = b0 * naz + b1 * nbz + b2 * ncz
+        nn = math.sqrt(nx * nx + ny * ny + nz * nz)
+        if nn > 0.0:
+            nx, ny, nz = nx / nn, ny / nn, nz / nn
+        N[0, k], N[1, k], N[2, k] = sgn * nx, sgn * ny, sgn * nz
 
 
 @kernel
@@ -145,10 +178,55 @@ def shade_span(n, fids, xs, j, vp, scr, S):
     fog_mode = int(params[P_FOG_MODE])
     fog_start, fog_end, fog_density = params[P_FOG_START], params[P_FOG_END], params[P_FOG_DENSITY]
 
-    # pass 1: interpolation; the colour for flat / Gouraud, the geometry for Phong
+    # pass 1: interpolation; the geometry for Phong, the colour for flat / Gouraud
     uniform_shininess = True
     one_material = True          # every fragment so far has MATS[0]'s material
-    for k in range(n):
+    if per_pixel:
+        # run by run of fragments of one face: the face's data is read once per run and
+        # the loop over the run's fragments has no gathers, so the compiler vectorises it
+        # (a full-screen quad is one run per row, a small triangle a few pixels)
+        k = 0
+        m0, side0 = 0, 0
+        while k < n:
+            f = fids[k]
+            k1 = k + 1
+            while k1 < n and fids[k1] == f:
+                k1 += 1
+            i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+            front = (fflags[f] & FACE_FRONT) != 0
+            side = 0 if (front or not two_sided) else 1
+            sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
+            m = fmat[f]
+            cm = fflags[f] >> 8                  # the face's colour-material code
+            _interpolate_run(k, k1, xs, vp, dxn, yn, binv[f], p_eye[i0], p_eye[i1], p_eye[i2],
+                             n_eye[i0], n_eye[i1], n_eye[i2], sgn, BARY, ZE, P, N)
+            for q in range(k, k1):
+                SIDE[q] = side
+            if k == 0:
+                m0, side0 = m, side
+                for c in range(MATERIAL_SIZE):
+                    MATS[0, c] = materials[m, side, c]
+            if one_material and (cm != 0 or m != m0 or side != side0):
+                one_material = False     # rows 1..k-1 were MATS[0]'s: fill them in
+                for q in range(1, k):
+                    for c in range(MATERIAL_SIZE):
+                        MATS[q, c] = MATS[0, c]
+            if not one_material:
+                for q in range(max(k, 1), k1):
+                    for c in range(MATERIAL_SIZE):
+                        MATS[q, c] = materials[m, side, c]
+                if materials[m, side, M_SHININESS] != MATS[0, M_SHININESS]:
+                    uniform_shininess = False
+            if cm != 0:
+                for q in range(k, k1):
+                    b0, b1, b2 = BARY[0, q], BARY[1, q], BARY[2, q]
+                    apply_color_material(MATS[q], cm, side,
+                                         b0 * vcolor[i0, 0] + b1 * vcolor[i1, 0] + b2 * vcolor[i2, 0],
+                                         b0 * vcolor[i0, 1] + b1 * vcolor[i1, 1] + b2 * vcolor[i2, 1],
+                                         b0 * vcolor[i0, 2] + b1 * vcolor[i1, 2] + b2 * vcolor[i2, 2],
+                                         b0 * vcolor[i0, 3] + b1 * vcolor[i1, 3] + b2 * vcolor[i2, 3])
+            k = k1
+    for k in range(n if not per_pixel else 0):
         f = fids[k]
         xn = (xs[k] + 0.5 - vp[0]) * dxn - 1.0
         i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
@@ -158,35 +236,7 @@ def shade_span(n, fids, xs, j, vp, scr, S):
         side = 0 if (front or not two_sided) else 1
         SIDE[k] = side
         ZE[k] = b0 * p_eye[i0, 2] + b1 * p_eye[i1, 2] + b2 * p_eye[i2, 2]
-        if per_pixel:
-            m = fmat[f]
-            nx, ny, nz = _shading_normal(b0, b1, b2, i0, i1, i2, n_eye)
-            sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
-            N[0, k], N[1, k], N[2, k] = sgn * nx, sgn * ny, sgn * nz
-            P[0, k] = b0 * p_eye[i0, 0] + b1 * p_eye[i1, 0] + b2 * p_eye[i2, 0]
-            P[1, k] = b0 * p_eye[i0, 1] + b1 * p_eye[i1, 1] + b2 * p_eye[i2, 1]
-            P[2, k] = ZE[k]
-            cm = fflags[f] >> 8          # the face's colour-material code
-            if k == 0:
-                m0, side0 = m, side
-            if one_material and k > 0 and (cm != 0 or m != m0 or side != side0):
-                one_material = False     # rows 1..k-1 were MATS[0]'s: fill them in
-                for q in range(1, k):
-                    for c in range(MATERIAL_SIZE):
-                        MATS[q, c] = MATS[0, c]
-            if k == 0 or not one_material:
-                for c in range(MATERIAL_SIZE):
-                    MATS[k, c] = materials[m, side, c]
-            if cm != 0:
-                one_material = False
-                apply_color_material(MATS[k], cm, side,
-                                     b0 * vcolor[i0, 0] + b1 * vcolor[i1, 0] + b2 * vcolor[i2, 0],
-                                     b0 * vcolor[i0, 1] + b1 * vcolor[i1, 1] + b2 * vcolor[i2, 1],
-                                     b0 * vcolor[i0, 2] + b1 * vcolor[i1, 2] + b2 * vcolor[i2, 2],
-                                     b0 * vcolor[i0, 3] + b1 * vcolor[i1, 3] + b2 * vcolor[i2, 3])
-            if not one_material and MATS[k, M_SHININESS] != MATS[0, M_SHININESS]:
-                uniform_shininess = False
-        elif shade == SHADE_FLAT:
+        if shade == SHADE_FLAT:
             for c in range(4):
                 FR[c, k] = fcol[f, side, c]
             for c in range(3):
@@ -224,6 +274,23 @@ def shade_span(n, fids, xs, j, vp, scr, S):
             FR[3, k] = min(max(MATS[0 if one_material else k, M_ALPHA], 0.0), 1.0)
 
     # pass 3: texturing, the colour sum, fog
+    textured = False
+    for t in range(tinfo.shape[0]):
+        textured = textured or tinfo[t, INFO_NLEVELS] > 0
+    if not textured:
+        # no texture in the draw: the colour sum and fog as loops over the span
+        for c in range(3):
+            for k in range(n):
+                FR[c, k] = min(FR[c, k] + SC[c, k], 1.0)
+        if fog_mode != 0:
+            for k in range(n):
+                g = fog_factor(fog_mode, abs(ZE[k]), fog_start, fog_end, fog_density)
+                for c in range(3):
+                    FR[c, k] = g * FR[c, k] + (1.0 - g) * params[P_FOG_COLOR + c]
+        for k in range(n):
+            for c in range(4):
+                out[k, c] = FR[c, k]
+        return
     for k in range(n):
         f = fids[k]
         side = SIDE[k]
