@@ -300,6 +300,7 @@ def image_difference(a, b):
 # --------------------------------------------------------------------------- the table
 def bench_rows(scenes, resolutions, modes, repeats, threads=None):
     import tracemalloc
+    from speculum import release_memory
     rows = []
     with tempfile.TemporaryDirectory() as workdir:
         for name in scenes:
@@ -326,6 +327,9 @@ def bench_rows(scenes, resolutions, modes, repeats, threads=None):
                             ts.append(time.perf_counter() - t0)
                         spec_times[m].append(statistics.median(ts))
                 for m in row_modes:
+                    # the frame's whole footprint: with the workspace pool emptied first,
+                    # every array the frame uses is allocated (and counted) again
+                    release_memory()
                     tracemalloc.start()
                     img = fns[m]().rgba
                     peak[m] = tracemalloc.get_traced_memory()[1] / 2 ** 20

@@ -8,6 +8,7 @@
     frame.save("out.png")
 """
 from .camera import Camera
+from .core.workspace import held_bytes as memory_held, release as release_memory
 from .core.transforms import look_at, ortho, perspective, rotate, scale, translate
 from .geometry import shapes
 from .geometry.mesh import Mesh
@@ -22,6 +23,6 @@ __version__ = "0.1.0"
 
 __all__ = [
     "Camera", "DirectionalLight", "DiscLight", "Fog", "Frame", "Material", "Mesh", "PointLight",
-    "RectLight", "Scene", "SpotLight", "Texture", "look_at", "ortho", "perspective", "render",
-    "rotate", "scale", "shapes", "translate",
+    "RectLight", "Scene", "SpotLight", "Texture", "look_at", "memory_held", "ortho", "perspective",
+    "release_memory", "render", "rotate", "scale", "shapes", "translate",
 ]

@@ -11,7 +11,7 @@ Both call the same ``shade_fragment``, so they give the same colour for the same
 import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
-from ..shading.fragment import (FACE_FRONT, P_SHADE, P_TWO_SIDED, SHADE_FLAT, barycentric,
+from ..shading.fragment import (FACE_FRONT, P_SHADE, P_TWO_SIDED, SHADE_FLAT,
                                 shade_span, span_scratch, surface_aux)
 from .clip import SUBPIXEL
 from .scan import fetch_triangle
@@ -29,24 +29,47 @@ def _resolve_row_interpolated(j, ids, vp, background, color, S):
     yn = (j + 0.5 - vp[1]) * dyn - 1.0
     two_sided = params[P_TWO_SIDED] != 0.0
     flat = int(params[P_SHADE]) == SHADE_FLAT
-    for i in range(W):
+    i = 0
+    while i < W:
         f = ids[j, i]
         if f < 0:
             for c in range(4):
                 color[j, i, c] = background[c]
+            i += 1
             continue
+        # a run of pixels of one face: its data is read once, the loop has no gathers
+        i_end = i + 1
+        while i_end < W and ids[j, i_end] == f:
+            i_end += 1
         side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
         if flat:
-            for c in range(4):
-                color[j, i, c] = min(fcol[f, side, c], 1.0)
+            for x in range(i, i_end):
+                for c in range(4):
+                    color[j, x, c] = min(fcol[f, side, c], 1.0)
+            i = i_end
             continue
-        xn = (i + 0.5 - vp[0]) * dxn - 1.0
-        b0, b1, b2 = barycentric(binv, f, xn, yn)
+        m0, m1, m2 = binv[f, 0], binv[f, 1], binv[f, 2]
+        m3, m4, m5 = binv[f, 3], binv[f, 4], binv[f, 5]
+        m6, m7, m8 = binv[f, 6], binv[f, 7], binv[f, 8]
         i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-        for c in range(4):
-            a = vcol[i0, side, c]
-            v = a + b1 * (vcol[i1, side, c] - a) + b2 * (vcol[i2, side, c] - a)
-            color[j, i, c] = min(v, 1.0) if c < 3 else v
+        r0, g0, u0, a0 = vcol[i0, side, 0], vcol[i0, side, 1], vcol[i0, side, 2], vcol[i0, side, 3]
+        r1, g1, u1, a1 = vcol[i1, side, 0], vcol[i1, side, 1], vcol[i1, side, 2], vcol[i1, side, 3]
+        r2, g2, u2, a2 = vcol[i2, side, 0], vcol[i2, side, 1], vcol[i2, side, 2], vcol[i2, side, 3]
+        for x in range(i, i_end):
+            # ``barycentric`` and v0 + b1 (v1 - v0) + b2 (v2 - v0), as shade_span has them
+            xn = (x + 0.5 - vp[0]) * dxn - 1.0
+            b0 = m0 * xn + m1 * yn + m2
+            b1 = m3 * xn + m4 * yn + m5
+            b2 = m6 * xn + m7 * yn + m8
+            s = b0 + b1 + b2
+            if s != 0.0:
+                b1 /= s
+                b2 /= s
+            color[j, x, 0] = min(r0 + b1 * (r1 - r0) + b2 * (r2 - r0), 1.0)
+            color[j, x, 1] = min(g0 + b1 * (g1 - g0) + b2 * (g2 - g0), 1.0)
+            color[j, x, 2] = min(u0 + b1 * (u1 - u0) + b2 * (u2 - u0), 1.0)
+            color[j, x, 3] = a0 + b1 * (a1 - a0) + b2 * (a2 - a0)
+        i = i_end
 
 
 SPAN = 128     # fragments shaded per shade_span call: its SoA scratch planes stay in L1

@@ -1,0 +1,63 @@
+"""The workspace pool: frame memory is reused, never while something still refers to it."""
+import gc
+
+import numpy as np
+
+import speculum as sp
+from speculum.core import workspace as ws
+
+
+def test_pool_never_hands_out_memory_in_use():
+    a = ws.empty("test.a", (300, 100))
+    b = ws.empty("test.a", (300, 100))
+    assert not np.shares_memory(a, b)
+    view = a[::-1, 3:]                    # a view keeps the buffer busy
+    del a
+    c = ws.empty("test.a", (300, 100))
+    assert not np.shares_memory(c, view) and not np.shares_memory(c, b)
+
+
+def test_pool_reuses_memory_once_free():
+    a = ws.empty("test.b", (256, 256))
+    address = a.ctypes.data
+    assert address % 64 == 0
+    del a
+    assert ws.empty("test.b", (256, 256)).ctypes.data == address
+    # a larger request takes a larger buffer; small arrays bypass the pool
+    assert ws.empty("test.b", (512, 256)).shape == (512, 256)
+    assert ws.zeros("test.b", 10).sum() == 0
+    assert (ws.full("test.b", (300, 300), 7, np.int32) == 7).all()
+
+
+def _scene(color):
+    scene = sp.Scene(ambient=0.1)
+    scene.add(sp.shapes.sphere(), sp.Material(diffuse=color, specular=0.5, shininess=20))
+    scene.add(sp.PointLight(position=(2, 2, 3)))
+    return scene
+
+
+def test_a_kept_frame_is_not_overwritten_by_later_renders():
+    cam = sp.Camera.look_at(eye=(0, 0, 4), fovy=40)
+    first = sp.render(_scene((0.9, 0.2, 0.1)), cam, 96, 80, shading="gouraud")
+    image = first.linear.copy()
+    for color in ((0.1, 0.9, 0.2), (0.2, 0.1, 0.9)):
+        other = sp.render(_scene(color), cam, 96, 80, shading="phong")
+        assert not np.array_equal(other.linear, image)
+    assert np.array_equal(first.linear, image)
+    # its lazily computed buffers still come from its own arrays
+    depth = first.depth
+    assert np.isfinite(depth[40, 48]) and 2.9 < depth[40, 48] < 3.1
+    assert np.isinf(depth[0, 0])
+
+
+def test_repeated_renders_do_not_grow_the_pool():
+    cam = sp.Camera.look_at(eye=(0, 0, 4), fovy=40)
+    scene = _scene((0.5, 0.5, 0.5))
+    sp.render(scene, cam, 200, 150)
+    gc.collect()
+    held = sp.memory_held()
+    for _ in range(4):
+        sp.render(scene, cam, 200, 150)
+    assert sp.memory_held() == held
+    sp.release_memory()
+    assert sp.memory_held() == 0
