@@ -10,8 +10,11 @@ window coordinates stay far inside int64.
 
 Setup then divides, maps to window coordinates (GL: y up, pixel (i, j) covers
 [i, i+1) x [j, j+1), its centre at (i + 0.5, j + 0.5)), snaps x and y to 1/256 pixel
-(SUBPIXEL_BITS = 8, as llvmpipe does) for coverage, orders each sub-triangle
-counter-clockwise, and gives it its depth plane from the unsnapped coordinates.
+(SUBPIXEL_BITS = 8, as llvmpipe does) for coverage, orders each triangle
+counter-clockwise, and gives it its depth plane from the unsnapped coordinates.  The
+divide and the snap are done once per vertex (``project_vertices``): a face that needs
+no clipping is read from its vertices where it is binned and scanned
+(``scan.fetch_triangle``), so nothing per face is stored but its code.
 """
 import math
 

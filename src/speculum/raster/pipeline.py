@@ -5,14 +5,19 @@ state machine.  Stages, in the course's order:
 
 1. face setup (``face_setup``): facing from the sign of det M (M = the face's clip-space
    (X, Y, W) columns; the lecture's N.V test, valid behind the eye too), back-face
-   culling, and M^-1 for perspective-correct interpolation;
-2. the shading model's lighting stage (``shading.vertex``): per vertex (Gouraud) or per
-   face (flat); per pixel (Phong) happens in the fragment pass;
-3. clipping and setup (``clip``), binning and scan conversion with a z-buffer
-   (``scan``) into a visibility buffer for opaque faces;
+   culling and degenerate faces;
+2. clipping and the per-vertex part of setup (``clip.prepare_triangles``), binning and
+   scan conversion with a z-buffer (``scan``) into a visibility buffer for opaque faces;
+3. what shading needs, for the faces seen (``mark_needed``) and the transparent ones
+   only, and their vertices: M^-1 for perspective-correct interpolation, and the shading
+   model's lighting stage (``shading.vertex``): per vertex (Gouraud) or per face (flat);
+   per pixel (Phong) happens in the fragment pass;
 4. ``passes.resolve_visibility`` shades each visible pixel once;
 5. transparent faces, sorted back to front, go through ``passes.raster_forward``
    (blended over the opaque image, depth-tested, no depth writes).
+
+Per-frame arrays come from ``core.workspace`` (memory of earlier frames, reused once
+nothing refers to it).
 """
 from dataclasses import dataclass
 
