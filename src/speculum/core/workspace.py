@@ -20,8 +20,10 @@ import threading
 
 import numpy as np
 
-MAX_PER_KEY = 3          # buffers kept per call site: the frame being drawn, the frame a
-                         # caller still holds, and one spare
+MAX_PER_KEY = 2          # buffers kept per call site: the frame being drawn and the one a
+                         # caller still holds (`frame = render(...)` in a loop); more frames
+                         # kept at once get plain NumPy memory, so the pool never holds
+                         # more than two frames' worth
 MIN_BYTES = 1 << 16      # smaller arrays come from NumPy directly
 
 _lock = threading.Lock()
@@ -54,7 +56,8 @@ def empty(key, shape, dtype=np.float64):
         bufs = _pool.setdefault(key, [])
         pick = None
         for buf in bufs:
-            if sys.getrefcount(buf) <= _BASE and buf.size >= n and (pick is None or buf.size < pick.size):
+            if (sys.getrefcount(buf) <= _BASE and buf.size >= n
+                    and (pick is None or buf.size < pick.size)):
                 pick = buf
         if pick is None:
             pick = np.empty(n + 64, np.uint8)
