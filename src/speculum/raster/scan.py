@@ -59,20 +59,29 @@ def _direct(R, f):
 
 
 @kernel
-def _ref_bbox(R, f, s):
-    """The bounding box (i0, j0, i1, j1) of the triangle behind a reference: face
-    position f itself when s < 0, else sub-triangle slot s of the clipped table
-    (empty, i0 > i1, for zero area and unused slots)."""
-    rect = R[10]
-    if s < 0:
-        x0, y0, x1, y1, x2, y2, area = _direct(R, f)
-        if area == 0:
-            return 0, 0, -1, -1
-        return _bbox(x0, y0, x1, y1, x2, y2, rect)
-    sx, sy, sface = R[6], R[7], R[9]
+def _clipped_bbox(R, s):
+    """The bounding box (i0, j0, i1, j1) of slot s of the clipped table (empty, i0 > i1,
+    for an unused slot)."""
+    sx, sy, sface, rect = R[6], R[7], R[9], R[10]
     if sface[s] < 0:
         return 0, 0, -1, -1
     return _bbox(sx[s, 0], sy[s, 0], sx[s, 1], sy[s, 1], sx[s, 2], sy[s, 2], rect)
+
+
+@kernel
+def _direct_plane(R, f, x1, y1, x2, y2, area):
+    """Face position f (area: its snapped doubled signed area, != 0) made counter-clockwise
+    and its depth plane: -> (x1, y1, x2, y2, zx, zy, zc), vertices 1 and 2 swapped when it
+    was clockwise."""
+    faces, wxy, win = R[0], R[4], R[5]
+    a, b, c = faces[f, 0], faces[f, 1], faces[f, 2]
+    if area < 0:
+        b, c = c, b
+        x1, y1, x2, y2 = x2, y2, x1, y1
+    zx, zy, zc = depth_plane(win[a, 2], win[b, 2], win[c, 2], win[a, 0], win[a, 1], win[b, 0],
+                             win[b, 1], win[c, 0], win[c, 1], np.int64(wxy[a, 0]),
+                             np.int64(wxy[a, 1]), x1, y1, x2, y2, abs(area))
+    return x1, y1, x2, y2, zx, zy, zc
 
 
 @kernel
@@ -110,7 +119,7 @@ def _bin(R, ntx, counts, fill, tris):
             elif code == 1:
                 for s in range(p * SUB_SLOTS, (p + 1) * SUB_SLOTS):
                     if sface[s] >= 0:
-                        i0, j0, i1, j1 = _ref_bbox(R, f, s)
+                        i0, j0, i1, j1 = _clipped_bbox(R, s)
                         if i0 <= i1 and j0 <= j1:
                             _bin_ref(i0, j0, i1, j1, K + s, c, ntx, counts, fill, tris)
                 p += 1
@@ -182,14 +191,7 @@ def fetch_triangle(R, t, tx0, ty0, tile):
         return (i0, i1, j0, j1, np.int64(0), np.int64(0), np.int64(0), np.int64(0), np.int64(0),
                 np.int64(0), np.int64(0), np.int64(0), np.int64(0), 0.0, 0.0, 0.0, np.int32(0))
     if t < K:
-        win = R[5]
-        a, b, c = faces[t, 0], faces[t, 1], faces[t, 2]
-        if area < 0:                     # counter-clockwise
-            b, c = c, b
-            x1, y1, x2, y2 = x2, y2, x1, y1
-        zx, zy, zc = depth_plane(win[a, 2], win[b, 2], win[c, 2], win[a, 0], win[a, 1], win[b, 0],
-                                 win[b, 1], win[c, 0], win[c, 1], x0, y0, x1, y1, x2, y2,
-                                 abs(area))
+        x1, y1, x2, y2, zx, zy, zc = _direct_plane(R, t, x1, y1, x2, y2, area)
     else:
         zp = R[8]
         zx, zy, zc = zp[s, 0], zp[s, 1], zp[s, 2]
@@ -283,7 +285,6 @@ def coverage(triangles, width, height):
 def _table(R, sx, sy, zp, sface):
     faces, fid, codes = R[0], R[1], R[2]
     csx, csy, czp, csface = R[6], R[7], R[8], R[9]
-    win = R[5]
     n = 0
     p = 0
     for f in range(faces.shape[0]):
@@ -291,15 +292,10 @@ def _table(R, sx, sy, zp, sface):
             x0, y0, x1, y1, x2, y2, area = _direct(R, f)
             if area == 0:
                 continue
-            a, b, c = faces[f, 0], faces[f, 1], faces[f, 2]
-            if area < 0:
-                b, c = c, b
-                x1, y1, x2, y2 = x2, y2, x1, y1
+            x1, y1, x2, y2, zx, zy, zc = _direct_plane(R, f, x1, y1, x2, y2, area)
             sx[n, 0], sx[n, 1], sx[n, 2] = x0, x1, x2
             sy[n, 0], sy[n, 1], sy[n, 2] = y0, y1, y2
-            zp[n, 0], zp[n, 1], zp[n, 2] = depth_plane(win[a, 2], win[b, 2], win[c, 2], win[a, 0],
-                                                       win[a, 1], win[b, 0], win[b, 1], win[c, 0],
-                                                       win[c, 1], x0, y0, x1, y1, x2, y2, abs(area))
+            zp[n, 0], zp[n, 1], zp[n, 2] = zx, zy, zc
             sface[n] = fid[f] if fid.shape[0] > 0 else f
             n += 1
         elif codes[f] == 1:
