@@ -18,34 +18,44 @@ from .scan import fetch_triangle
 
 
 @kernel
-def _resolve_row_interpolated(j, ids, vp, background, color, S):
+def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
     """A row whose colours are only interpolated (Gouraud) or copied (flat): no per-pixel
     lighting, texture, fog or secondary colour in the draw.  The same arithmetic as
-    ``shade_span`` (so the same bits), without its scratch passes."""
+    ``shade_span`` (so the same bits), without its scratch passes.  planes: (4, >= W)
+    rgba: the colour buffer (H, W, 4) float32 as one flat array.  planes: 4 separate
+    (>= W,) float32 scratch arrays: a run's colours are computed into channel planes, a
+    loop the compiler vectorises (it does not with interleaved RGBA stores), then
+    interleaved through flat indices (which vectorise; 2-d indexing does not)."""
     faces, binv, fflags, vcol, fcol, params = S[0], S[1], S[2], S[9], S[11], S[15]
     W = ids.shape[1]
     dxn = 2.0 / vp[2]
     dyn = 2.0 / vp[3]
+    vp0 = vp[0]
     yn = (j + 0.5 - vp[1]) * dyn - 1.0
     two_sided = params[P_TWO_SIDED] != 0.0
     flat = int(params[P_SHADE]) == SHADE_FLAT
+    row = ids[j]
+    base = j * W * 4
+    pr, pg, pb, pa = planes
     i = 0
     while i < W:
-        f = ids[j, i]
+        f = row[i]
         if f < 0:
             for c in range(4):
-                color[j, i, c] = background[c]
+                rgba[base + 4 * i + c] = background[c]
             i += 1
             continue
         # a run of pixels of one face: its data is read once, the loop has no gathers
         i_end = i + 1
-        while i_end < W and ids[j, i_end] == f:
+        while i_end < W and row[i_end] == f:
             i_end += 1
         side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
         if flat:
+            cr, cg, cb, ca = (min(fcol[f, side, 0], 1.0), min(fcol[f, side, 1], 1.0),
+                              min(fcol[f, side, 2], 1.0), min(fcol[f, side, 3], 1.0))
             for x in range(i, i_end):
-                for c in range(4):
-                    color[j, x, c] = min(fcol[f, side, c], 1.0)
+                q = base + 4 * x
+                rgba[q], rgba[q + 1], rgba[q + 2], rgba[q + 3] = cr, cg, cb, ca
             i = i_end
             continue
         m0, m1, m2 = binv[f, 0], binv[f, 1], binv[f, 2]
@@ -57,18 +67,20 @@ def _resolve_row_interpolated(j, ids, vp, background, color, S):
         r2, g2, u2, a2 = vcol[i2, side, 0], vcol[i2, side, 1], vcol[i2, side, 2], vcol[i2, side, 3]
         for x in range(i, i_end):
             # ``barycentric`` and v0 + b1 (v1 - v0) + b2 (v2 - v0), as shade_span has them
-            xn = (x + 0.5 - vp[0]) * dxn - 1.0
+            xn = (x + 0.5 - vp0) * dxn - 1.0
             b0 = m0 * xn + m1 * yn + m2
             b1 = m3 * xn + m4 * yn + m5
             b2 = m6 * xn + m7 * yn + m8
             s = b0 + b1 + b2
-            if s != 0.0:
-                b1 /= s
-                b2 /= s
-            color[j, x, 0] = min(r0 + b1 * (r1 - r0) + b2 * (r2 - r0), 1.0)
-            color[j, x, 1] = min(g0 + b1 * (g1 - g0) + b2 * (g2 - g0), 1.0)
-            color[j, x, 2] = min(u0 + b1 * (u1 - u0) + b2 * (u2 - u0), 1.0)
-            color[j, x, 3] = a0 + b1 * (a1 - a0) + b2 * (a2 - a0)
+            b1 = b1 / s if s != 0.0 else b1
+            b2 = b2 / s if s != 0.0 else b2
+            pr[x] = min(r0 + b1 * (r1 - r0) + b2 * (r2 - r0), 1.0)
+            pg[x] = min(g0 + b1 * (g1 - g0) + b2 * (g2 - g0), 1.0)
+            pb[x] = min(u0 + b1 * (u1 - u0) + b2 * (u2 - u0), 1.0)
+            pa[x] = a0 + b1 * (a1 - a0) + b2 * (a2 - a0)
+        for x in range(i, i_end):
+            q = base + 4 * x
+            rgba[q], rgba[q + 1], rgba[q + 2], rgba[q + 3] = pr[x], pg[x], pb[x], pa[x]
         i = i_end
 
 
@@ -111,13 +123,17 @@ def resolve_visibility(ids, vp, background, color, S, interpolated_only):
     """
     H = ids.shape[0]
     n_bands = min(H, 64)
+    rgba = color.reshape(-1)
     for band in prange(n_bands):
         fids = np.empty(SPAN, np.int32)
         xs = np.empty(SPAN, np.int64)
         scr = span_scratch(SPAN)
+        W = ids.shape[1]
+        planes = (np.empty(W, np.float32), np.empty(W, np.float32), np.empty(W, np.float32),
+                  np.empty(W, np.float32))
         for j in range(band * H // n_bands, (band + 1) * H // n_bands):
             if interpolated_only:
-                _resolve_row_interpolated(j, ids, vp, background, color, S)
+                _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes)
             else:
                 _resolve_row(j, ids, vp, background, color, S, fids, xs, scr)
 

@@ -27,11 +27,16 @@ from ..core import workspace as ws
 from ..core.jit import parallel_kernel, prange, threads
 from ..shading.fragment import (FACE_FRONT, P_FOG_MODE, P_LIGHTING, P_SEPARATE_SPECULAR, P_SHADE,
                                 P_SIZE, SHADE_FLAT, SHADE_GOURAUD, SHADE_PHONG)
+from ..shading import vectorized
 from ..shading.vertex import light_faces, light_vertices
 from ..texture import pack_textures
 from .clip import GUARD_BAND_PX, prepare_triangles
 from .passes import raster_forward, resolve_aux, resolve_visibility
 from .scan import TILE, bin_triangles, raster_visibility
+
+# per-pixel lighting through the vectorised pass where it applies (tests compare it with
+# the reference path by turning this off)
+VECTORIZED_PHONG = True
 
 MAX_SIZE = 16384                 # pixels per side
 MAX_PIXELS = 64 * 1024 * 1024    # 64 Mpixel per framebuffer (about 1.5 GB of buffers)
@@ -315,8 +320,16 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         interpolated_only = bool((shade != SHADE_PHONG or params[P_LIGHTING] == 0.0)
                                  and not textures and params[P_FOG_MODE] == 0.0
                                  and params[P_SEPARATE_SPECULAR] == 0.0)
-        resolve_visibility(ids, vp, np.asarray(background, dtype=np.float64), color, S,
-                           interpolated_only)
+        background = np.asarray(background, dtype=np.float64)
+        fast = None
+        if VECTORIZED_PHONG and vectorized.eligible(params, len(textures), bool(geom.vcm.any())):
+            fast = vectorized.tables(params, lights, materials)
+        if fast is not None:
+            # per-pixel lighting in the pass written to vectorise (``shading.vectorized``)
+            vectorized.resolve_phong(ids, vp, background, color, geom.faces, binv, fflags,
+                                     geom.fmat, geom.p_eye, geom.n_eye, params, *fast)
+        else:
+            resolve_visibility(ids, vp, background, color, S, interpolated_only)
 
         glass = np.nonzero(glass)[0]
         if len(glass):

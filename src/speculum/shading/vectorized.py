@@ -1,0 +1,374 @@
+"""The per-pixel (Phong) shading pass written to vectorise: the fast path of
+``raster.passes.resolve_visibility`` for the common per-pixel draw.
+
+The reference (``shading.fragment.shade_span`` + ``lighting.equation.illuminate_span``)
+evaluates the same equation light by light over spans of fragments, but its loops read
+and write a dozen separate scratch arrays, which the compiler cannot prove apart, so
+they stay scalar.  Here every per-fragment quantity lives in *one* flat float32 scratch
+array, row r of the span at offset r * SPAN: the accesses of a loop differ by constant
+distances, which the compiler proves independent, and the loops vectorise.
+
+The pass, per row of the visibility buffer:
+
+1. fragments are gathered into a span (up to SPAN of them, of one material and side);
+   each run of pixels of one face is interpolated (perspective-correct barycentrics from
+   M^-1, the eye-space point P and the renormalised normal N, in float64 as the
+   reference does, stored as float32) together with the view vector V;
+2. the lighting equation runs light by light over the span, in float32 (OpenGL's
+   precision): direction L and attenuation F per light kind, the spot cone, then
+   Lambert and the specular term (Phong's R.V or Blinn's N.H) raised to the integer
+   shininess by squaring (branch-free: one select per bit), accumulated into primary and
+   secondary planes;
+3. the colour sum, clamping and alpha, interleaved into the RGBA buffer.
+
+The light loop is a run-time loop: each light's loop over the span is what vectorises,
+so no code is generated per light configuration (an unrolled kernel for 8 lights took
+70 s to compile and ran no faster).  Powers are cut to zero below 1e-30 before they
+are formed, so the squarings never reach float32 denormals (which cost microcode
+assists on x86).  ``eligible`` says which draws this pass covers; the others take the
+reference path.  Tests compare the two on every light kind.
+"""
+import math
+
+import numpy as np
+
+from ..core.jit import kernel, parallel_kernel, prange
+from ..lighting.lights import (L_AMBIENT, L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT,
+                               L_POSITION, L_SPECULAR, L_SPOT_DIR)
+from ..lighting.material import (M_ALPHA, M_AMBIENT, M_DIFFUSE, M_EMISSION, M_SHININESS,
+                                 M_SPECULAR)
+from ..lighting.models import SPECULAR_BLINN
+from .fragment import (FACE_FRONT, P_AMBIENT, P_FOG_MODE, P_LIGHTING, P_LOCAL_VIEWER,
+                       P_N_LIGHTS, P_SEPARATE_SPECULAR, P_SHADE, P_SPECULAR, P_TWO_SIDED,
+                       SHADE_PHONG)
+
+SPAN = 128              # fragments per span: the scratch (16 rows) stays in L1
+MAX_EXPONENT = 128      # GL's range of GL_SHININESS and GL_SPOT_EXPONENT (8 bits)
+POWER_FLOOR = 1e-30     # powers below this are 0 (far from float32's denormals, 1e-38)
+
+# rows of the span scratch
+R_PX, R_PY, R_PZ, R_NX, R_NY, R_NZ, R_VX, R_VY, R_VZ = 0, 1, 2, 3, 4, 5, 6, 7, 8
+R_PR, R_PG, R_PB, R_SR, R_SG, R_SB = 9, 10, 11, 12, 13, 14       # primary, secondary
+R_LX, R_LY, R_LZ, R_F = 15, 16, 17, 18                           # one light's L and F
+N_ROWS = 19
+
+# light table (per draw, float32 rows)
+T_POSITIONAL = 0        # 1: point / spot (P - p, attenuated), 0: directional
+T_X = 1                 # 3: position (w divided out), or the unit direction to the light
+T_ATTEN = 4             # 3: kc, kl, kq
+T_SPOT = 7              # 1: 1 if a spot (cut-off != 180)
+T_SPOT_DIR = 8          # 3
+T_COS_CUTOFF = 11
+T_SPOT_EXP = 12         # integer exponent
+T_SPOT_FLOOR = 13       # cos below which cos^e < POWER_FLOOR
+T_SIZE = 14
+
+# material table (per draw, per material and side, float32 rows)
+U_BASE = 0              # 3: emission + ambient * scene ambient
+U_ALPHA = 3
+U_SHININESS = 4         # integer exponent
+U_FLOOR = 5             # base below which base^shininess < POWER_FLOOR
+U_SIZE = 6
+# products (per material, side and light): ka Ia, kd Id, ks Is (3 each)
+X_AMB, X_DIF, X_SPE, X_SIZE = 0, 3, 6, 9
+
+
+def _int_exponent(e):
+    """e as an int when it is an integer in [0, MAX_EXPONENT], else None."""
+    if not math.isfinite(e) or e != int(e) or not 0 <= e <= MAX_EXPONENT:
+        return None
+    return int(e)
+
+
+def _floor(e):
+    """The base below which base ** e < POWER_FLOOR (0 for e = 0: x^0 = 1)."""
+    return 0.0 if e == 0 else POWER_FLOOR ** (1.0 / e)
+
+
+def eligible(params, n_textures, color_material):
+    """Whether the draw is per-pixel lighting this pass covers (no texture, no fog, no
+    colour material); exponents are checked by ``tables``."""
+    return (int(params[P_SHADE]) == SHADE_PHONG and params[P_LIGHTING] != 0.0
+            and n_textures == 0 and params[P_FOG_MODE] == 0.0 and not color_material)
+
+
+def tables(params, lights, materials):
+    """The per-draw tables of the pass, or None where an exponent is not an integer in
+    [0, 128] (the reference path then evaluates the power).
+
+    params: (P_SIZE,); lights: (L, LIGHT_SIZE) eye-space rows; materials: (M, 2,
+    MATERIAL_SIZE).  -> (light table (L, T_SIZE), material table (M, 2, U_SIZE),
+    products (M, 2, L, X_SIZE)), float32, the products formed in float64 first.
+    """
+    n = int(params[P_N_LIGHTS])
+    lights = lights[:n]
+    lt = np.zeros((n, T_SIZE))
+    for li, light in enumerate(lights):
+        w = light[L_POSITION + 3]
+        if w != 0.0:
+            lt[li, T_POSITIONAL] = 1.0
+            lt[li, T_X:T_X + 3] = light[L_POSITION:L_POSITION + 3] / w
+        else:
+            lt[li, T_X:T_X + 3] = light[L_POSITION:L_POSITION + 3]
+        lt[li, T_ATTEN:T_ATTEN + 3] = light[L_ATTEN:L_ATTEN + 3]
+        if light[L_COS_CUTOFF] > -1.5:
+            e = _int_exponent(light[L_EXPONENT])
+            if e is None:
+                return None
+            lt[li, T_SPOT] = 1.0
+            lt[li, T_SPOT_DIR:T_SPOT_DIR + 3] = light[L_SPOT_DIR:L_SPOT_DIR + 3]
+            lt[li, T_COS_CUTOFF] = light[L_COS_CUTOFF]
+            lt[li, T_SPOT_EXP] = e
+            lt[li, T_SPOT_FLOOR] = _floor(e)
+    M = materials.shape[0]
+    mt = np.zeros((M, 2, U_SIZE))
+    for m in range(M):
+        for side in range(2):
+            row = materials[m, side]
+            e = _int_exponent(row[M_SHININESS])
+            if e is None:
+                return None
+            mt[m, side, U_BASE:U_BASE + 3] = (row[M_EMISSION:M_EMISSION + 3]
+                                              + row[M_AMBIENT:M_AMBIENT + 3] * params[P_AMBIENT:P_AMBIENT + 3])
+            mt[m, side, U_ALPHA] = min(max(row[M_ALPHA], 0.0), 1.0)
+            mt[m, side, U_SHININESS] = e
+            mt[m, side, U_FLOOR] = _floor(e)
+    prod = np.zeros((M, 2, n, X_SIZE))
+    prod[..., X_AMB:X_AMB + 3] = materials[:, :, None, M_AMBIENT:M_AMBIENT + 3] * lights[None, None, :, L_AMBIENT:L_AMBIENT + 3]
+    prod[..., X_DIF:X_DIF + 3] = materials[:, :, None, M_DIFFUSE:M_DIFFUSE + 3] * lights[None, None, :, L_DIFFUSE:L_DIFFUSE + 3]
+    prod[..., X_SPE:X_SPE + 3] = materials[:, :, None, M_SPECULAR:M_SPECULAR + 3] * lights[None, None, :, L_SPECULAR:L_SPECULAR + 3]
+    return lt.astype(np.float32), mt.astype(np.float32), prod.astype(np.float32)
+
+
+@kernel
+def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye, sgn,
+                     local_viewer, base):
+    """Span slots n0..n0+cnt-1 <- the fragments at columns x0..x0+cnt-1 of face f: P, N
+    (renormalised, times sgn), V, and the primary / secondary accumulators (base (3,),
+    0).  Interpolation in float64, as ``fragment._interpolate_run``."""
+    m0, m1, m2 = binv[f, 0], binv[f, 1], binv[f, 2]
+    m3, m4, m5 = binv[f, 3], binv[f, 4], binv[f, 5]
+    m6, m7, m8 = binv[f, 6], binv[f, 7], binv[f, 8]
+    i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+    pax, pay, paz = p_eye[i0, 0], p_eye[i0, 1], p_eye[i0, 2]
+    pbx, pby, pbz = p_eye[i1, 0], p_eye[i1, 1], p_eye[i1, 2]
+    pcx, pcy, pcz = p_eye[i2, 0], p_eye[i2, 1], p_eye[i2, 2]
+    nax, nay, naz = n_eye[i0, 0], n_eye[i0, 1], n_eye[i0, 2]
+    nbx, nby, nbz = n_eye[i1, 0], n_eye[i1, 1], n_eye[i1, 2]
+    ncx, ncy, ncz = n_eye[i2, 0], n_eye[i2, 1], n_eye[i2, 2]
+    e0, e1, e2 = base[0], base[1], base[2]
+    zero = np.float32(0.0)
+    sc = sc[n0:]        # slot k of the view: indices provably >= 0, the loop vectorises
+    for k in range(cnt):
+        xn = (x0 + k + 0.5 - vp0) * dxn - 1.0
+        b0 = m0 * xn + m1 * yn + m2
+        b1 = m3 * xn + m4 * yn + m5
+        b2 = m6 * xn + m7 * yn + m8
+        s = b0 + b1 + b2
+        inv = 1.0 / s if s != 0.0 else 1.0
+        b0, b1, b2 = b0 * inv, b1 * inv, b2 * inv
+        px = b0 * pax + b1 * pbx + b2 * pcx
+        py = b0 * pay + b1 * pby + b2 * pcy
+        pz = b0 * paz + b1 * pbz + b2 * pcz
+        nx = b0 * nax + b1 * nbx + b2 * ncx
+        ny = b0 * nay + b1 * nby + b2 * ncy
+        nz = b0 * naz + b1 * nbz + b2 * ncz
+        nn = math.sqrt(nx * nx + ny * ny + nz * nz)
+        q = sgn / nn if nn > 0.0 else sgn
+        if local_viewer:
+            vn = math.sqrt(px * px + py * py + pz * pz)
+            iv = -1.0 / vn if vn > 0.0 else 0.0
+            vx, vy, vz = px * iv, py * iv, pz * iv
+        else:
+            vx, vy, vz = 0.0, 0.0, 1.0
+        k1 = k
+        sc[R_PX * SPAN + k1] = px
+        sc[R_PY * SPAN + k1] = py
+        sc[R_PZ * SPAN + k1] = pz
+        sc[R_NX * SPAN + k1] = nx * q
+        sc[R_NY * SPAN + k1] = ny * q
+        sc[R_NZ * SPAN + k1] = nz * q
+        sc[R_VX * SPAN + k1] = vx
+        sc[R_VY * SPAN + k1] = vy
+        sc[R_VZ * SPAN + k1] = vz
+        sc[R_PR * SPAN + k1] = e0
+        sc[R_PG * SPAN + k1] = e1
+        sc[R_PB * SPAN + k1] = e2
+        sc[R_SR * SPAN + k1] = zero
+        sc[R_SG * SPAN + k1] = zero
+        sc[R_SB * SPAN + k1] = zero
+
+
+@kernel
+def _power(b, e, floor):
+    """b ** e for an integer exponent 0 <= e <= 128 by squaring, branch-free (a select per
+    bit, and no squaring past the top bit); b < floor gives 0 (no denormals)."""
+    one = np.float32(1.0)
+    b = b if b >= floor else np.float32(0.0)
+    r = one
+    for bit in range(8):
+        r = r * b if (e >> bit) & 1 else r
+        b = b * b if (e >> (bit + 1)) != 0 else b
+    return r
+
+
+@kernel
+def _light_span(sc, n, lt, prod, m, side, shin, floor, blinn):
+    """Every light's contribution to the n fragments of the span (one material row m,
+    side), accumulated into the primary and secondary rows: ``illuminate_span`` in
+    float32."""
+    zero = np.float32(0.0)
+    one = np.float32(1.0)
+    two = np.float32(2.0)
+    for li in range(lt.shape[0]):
+        lx0, ly0, lz0 = lt[li, T_X], lt[li, T_X + 1], lt[li, T_X + 2]
+        # direction to the light L and distance attenuation F
+        if lt[li, T_POSITIONAL] != 0.0:
+            kc, kl, kq = lt[li, T_ATTEN], lt[li, T_ATTEN + 1], lt[li, T_ATTEN + 2]
+            for k in range(n):
+                lx = lx0 - sc[R_PX * SPAN + k]
+                ly = ly0 - sc[R_PY * SPAN + k]
+                lz = lz0 - sc[R_PZ * SPAN + k]
+                d = math.sqrt(lx * lx + ly * ly + lz * lz)
+                inv = one / d if d > zero else zero
+                sc[R_LX * SPAN + k] = lx * inv
+                sc[R_LY * SPAN + k] = ly * inv
+                sc[R_LZ * SPAN + k] = lz * inv
+                sc[R_F * SPAN + k] = one / (kc + kl * d + kq * d * d)
+        else:
+            for k in range(n):
+                sc[R_LX * SPAN + k] = lx0
+                sc[R_LY * SPAN + k] = ly0
+                sc[R_LZ * SPAN + k] = lz0
+                sc[R_F * SPAN + k] = one
+        if lt[li, T_SPOT] != 0.0:
+            # inside the cone cos^e (0 outside, the ambient part too)
+            sdx, sdy, sdz = lt[li, T_SPOT_DIR], lt[li, T_SPOT_DIR + 1], lt[li, T_SPOT_DIR + 2]
+            cut = lt[li, T_COS_CUTOFF]
+            e = int(lt[li, T_SPOT_EXP])
+            sfloor = lt[li, T_SPOT_FLOOR]
+            for k in range(n):
+                c = -(sc[R_LX * SPAN + k] * sdx + sc[R_LY * SPAN + k] * sdy
+                      + sc[R_LZ * SPAN + k] * sdz)
+                inside = c >= cut
+                s = _power(c if (inside and c > zero) else zero, e, sfloor)
+                sc[R_F * SPAN + k] *= (s if inside else zero)
+        ar, ag, ab = prod[m, side, li, X_AMB], prod[m, side, li, X_AMB + 1], prod[m, side, li, X_AMB + 2]
+        dr, dg, db = prod[m, side, li, X_DIF], prod[m, side, li, X_DIF + 1], prod[m, side, li, X_DIF + 2]
+        sr, sg, sb = prod[m, side, li, X_SPE], prod[m, side, li, X_SPE + 1], prod[m, side, li, X_SPE + 2]
+        for k in range(n):
+            lx, ly, lz = sc[R_LX * SPAN + k], sc[R_LY * SPAN + k], sc[R_LZ * SPAN + k]
+            nx, ny, nz = sc[R_NX * SPAN + k], sc[R_NY * SPAN + k], sc[R_NZ * SPAN + k]
+            vx, vy, vz = sc[R_VX * SPAN + k], sc[R_VY * SPAN + k], sc[R_VZ * SPAN + k]
+            F = sc[R_F * SPAN + k]
+            ndl = nx * lx + ny * ly + nz * lz
+            dif = max(ndl, zero)
+            if blinn:
+                hx, hy, hz = lx + vx, ly + vy, lz + vz
+                hh = hx * hx + hy * hy + hz * hz
+                base = (nx * hx + ny * hy + nz * hz) / math.sqrt(hh) if hh > zero else zero
+            else:
+                rx = two * ndl * nx - lx
+                ry = two * ndl * ny - ly
+                rz = two * ndl * nz - lz
+                base = rx * vx + ry * vy + rz * vz
+            spec = _power(max(base, zero), shin, floor)
+            spec = spec if ndl > zero else zero
+            sc[R_PR * SPAN + k] += F * (ar + dr * dif)
+            sc[R_PG * SPAN + k] += F * (ag + dg * dif)
+            sc[R_PB * SPAN + k] += F * (ab + db * dif)
+            sc[R_SR * SPAN + k] += F * sr * spec
+            sc[R_SG * SPAN + k] += F * sg * spec
+            sc[R_SB * SPAN + k] += F * sb * spec
+
+
+@kernel
+def _store_span(sc, n, xs, rgba, row_q, alpha, separate):
+    """The colour sum and clamping of the span's fragments, into the RGBA row at flat
+    offset row_q (fragment k at column xs[k])."""
+    zero = np.float32(0.0)
+    one = np.float32(1.0)
+    for k in range(n):
+        pr, pg, pb = sc[R_PR * SPAN + k], sc[R_PG * SPAN + k], sc[R_PB * SPAN + k]
+        sr, sg, sb = sc[R_SR * SPAN + k], sc[R_SG * SPAN + k], sc[R_SB * SPAN + k]
+        if separate:
+            cr = min(min(max(pr, zero), one) + min(max(sr, zero), one), one)
+            cg = min(min(max(pg, zero), one) + min(max(sg, zero), one), one)
+            cb = min(min(max(pb, zero), one) + min(max(sb, zero), one), one)
+        else:
+            cr = min(max(pr + sr, zero), one)
+            cg = min(max(pg + sg, zero), one)
+            cb = min(max(pb + sb, zero), one)
+        q = row_q + 4 * xs[k]
+        rgba[q], rgba[q + 1], rgba[q + 2], rgba[q + 3] = cr, cg, cb, alpha
+
+
+@kernel
+def _flush(sc, n, xs, rgba, row_q, lt, mt, prod, m, side, blinn, separate):
+    shin = int(mt[m, side, U_SHININESS])
+    _light_span(sc, n, lt, prod, m, side, shin, mt[m, side, U_FLOOR], blinn)
+    _store_span(sc, n, xs, rgba, row_q, mt[m, side, U_ALPHA], separate)
+
+
+@parallel_kernel
+def resolve_phong(ids, vp, background, color, faces, binv, fflags, fmat, p_eye, n_eye,
+                  params, lt, mt, prod):
+    """Shade every pixel whose ids >= 0 with per-pixel lighting; background elsewhere.
+
+    ids: (H, W) int32 visibility buffer; vp: (4,) viewport; background: (4,);
+    color: (H, W, 4) float32 out (C-contiguous); faces, binv, fflags, fmat, p_eye, n_eye:
+    the draw's shading inputs (``raster.pipeline.draw``); params: (P_SIZE,);
+    lt, mt, prod: ``tables(...)``.  Rows are processed in a fixed number of bands.
+    """
+    H, W = ids.shape
+    rgba = color.reshape(-1)
+    dxn = 2.0 / vp[2]
+    dyn = 2.0 / vp[3]
+    vp0 = vp[0]
+    two_sided = params[P_TWO_SIDED] != 0.0
+    local_viewer = params[P_LOCAL_VIEWER] != 0.0
+    blinn = int(params[P_SPECULAR]) == SPECULAR_BLINN
+    separate = params[P_SEPARATE_SPECULAR] != 0.0
+    n_bands = min(H, 64)
+    for band in prange(n_bands):
+        sc = np.empty(N_ROWS * SPAN, np.float32)
+        xs = np.empty(SPAN, np.int64)
+        for j in range(band * H // n_bands, (band + 1) * H // n_bands):
+            yn = (j + 0.5 - vp[1]) * dyn - 1.0
+            row = ids[j]
+            row_q = j * W * 4
+            n = 0
+            span_m, span_side = 0, 0
+            i = 0
+            while i < W:
+                f = row[i]
+                if f < 0:
+                    for c in range(4):
+                        rgba[row_q + 4 * i + c] = background[c]
+                    i += 1
+                    continue
+                i_end = i + 1
+                while i_end < W and row[i_end] == f:
+                    i_end += 1
+                side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
+                sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
+                m = fmat[f]
+                if n > 0 and (m != span_m or side != span_side):
+                    _flush(sc, n, xs, rgba, row_q, lt, mt, prod, span_m, span_side, blinn, separate)
+                    n = 0
+                span_m, span_side = m, side
+                x = i
+                while x < i_end:
+                    cnt = min(i_end - x, SPAN - n)
+                    _interpolate_run(sc, n, cnt, x, yn, vp0, dxn, binv, f, faces, p_eye, n_eye,
+                                     sgn, local_viewer, mt[m, side, U_BASE:U_BASE + 3])
+                    for k in range(cnt):
+                        xs[n + k] = x + k
+                    n += cnt
+                    x += cnt
+                    if n == SPAN:
+                        _flush(sc, n, xs, rgba, row_q, lt, mt, prod, m, side, blinn, separate)
+                        n = 0
+                i = i_end
+            if n > 0:
+                _flush(sc, n, xs, rgba, row_q, lt, mt, prod, span_m, span_side, blinn, separate)
