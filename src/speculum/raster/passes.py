@@ -21,7 +21,7 @@ from .scan import fetch_triangle
 def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
     """A row whose colours are only interpolated (Gouraud) or copied (flat): no per-pixel
     lighting, texture, fog or secondary colour in the draw.  The same arithmetic as
-    ``shade_span`` (so the same bits), without its scratch passes.  planes: (4, >= W)
+    ``shade_span`` (so the same bits), without its scratch passes.
     rgba: the colour buffer (H, W, 4) float32 as one flat array.  planes: 4 separate
     (>= W,) float32 scratch arrays: a run's colours are computed into channel planes, a
     loop the compiler vectorises (it does not with interleaved RGBA stores), then
@@ -53,9 +53,9 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
         if flat:
             cr, cg, cb, ca = (min(fcol[f, side, 0], 1.0), min(fcol[f, side, 1], 1.0),
                               min(fcol[f, side, 2], 1.0), min(fcol[f, side, 3], 1.0))
-            for x in range(i, i_end):
-                q = base + 4 * x
-                rgba[q], rgba[q + 1], rgba[q + 2], rgba[q + 3] = cr, cg, cb, ca
+            out = rgba[base + 4 * i:base + 4 * i_end]
+            for k in range(i_end - i):
+                out[4 * k], out[4 * k + 1], out[4 * k + 2], out[4 * k + 3] = cr, cg, cb, ca
             i = i_end
             continue
         m0, m1, m2 = binv[f, 0], binv[f, 1], binv[f, 2]
@@ -65,22 +65,29 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
         r0, g0, u0, a0 = vcol[i0, side, 0], vcol[i0, side, 1], vcol[i0, side, 2], vcol[i0, side, 3]
         r1, g1, u1, a1 = vcol[i1, side, 0], vcol[i1, side, 1], vcol[i1, side, 2], vcol[i1, side, 3]
         r2, g2, u2, a2 = vcol[i2, side, 0], vcol[i2, side, 1], vcol[i2, side, 2], vcol[i2, side, 3]
-        for x in range(i, i_end):
+        # views from the run's first pixel, indexed from 0: provably in bounds, so the
+        # loops vectorise (a run-time start index would need a wraparound check)
+        n = i_end - i
+        qr, qg, qb, qa = pr[:n], pg[:n], pb[:n], pa[:n]
+        for k in range(n):
             # ``barycentric`` and v0 + b1 (v1 - v0) + b2 (v2 - v0), as shade_span has them
-            xn = (x + 0.5 - vp0) * dxn - 1.0
+            xn = (i + k + 0.5 - vp0) * dxn - 1.0
             b0 = m0 * xn + m1 * yn + m2
             b1 = m3 * xn + m4 * yn + m5
             b2 = m6 * xn + m7 * yn + m8
             s = b0 + b1 + b2
             b1 = b1 / s if s != 0.0 else b1
             b2 = b2 / s if s != 0.0 else b2
-            pr[x] = min(r0 + b1 * (r1 - r0) + b2 * (r2 - r0), 1.0)
-            pg[x] = min(g0 + b1 * (g1 - g0) + b2 * (g2 - g0), 1.0)
-            pb[x] = min(u0 + b1 * (u1 - u0) + b2 * (u2 - u0), 1.0)
-            pa[x] = a0 + b1 * (a1 - a0) + b2 * (a2 - a0)
-        for x in range(i, i_end):
-            q = base + 4 * x
-            rgba[q], rgba[q + 1], rgba[q + 2], rgba[q + 3] = pr[x], pg[x], pb[x], pa[x]
+            qr[k] = min(r0 + b1 * (r1 - r0) + b2 * (r2 - r0), 1.0)
+            qg[k] = min(g0 + b1 * (g1 - g0) + b2 * (g2 - g0), 1.0)
+            qb[k] = min(u0 + b1 * (u1 - u0) + b2 * (u2 - u0), 1.0)
+            qa[k] = a0 + b1 * (a1 - a0) + b2 * (a2 - a0)
+        out = rgba[base + 4 * i:base + 4 * i_end]
+        for k in range(n):
+            out[4 * k] = qr[k]
+            out[4 * k + 1] = qg[k]
+            out[4 * k + 2] = qb[k]
+            out[4 * k + 3] = qa[k]
         i = i_end
 
 

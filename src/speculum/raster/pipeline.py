@@ -160,16 +160,12 @@ def face_flags(front, vcm, faces, fflags):
 
 
 @parallel_kernel
-def mark_needed(ids, faces, extra, face_need, vert_need):
-    """The faces whose attributes shading will read: those seen in ids (H, W) int32, and
-    those where extra (F,) bool (the transparent ones, drawn after); and their vertices.
-    face_need (F,) bool, vert_need (V,) bool: out, cleared by the caller.  (Threads may
-    store the same True to the same byte: the result does not depend on the order.)"""
-    for j in prange(ids.shape[0]):
-        for i in range(ids.shape[1]):
-            f = ids[j, i]
-            if f >= 0:
-                face_need[f] = True
+def mark_needed(faces, extra, face_need, vert_need):
+    """The faces whose attributes shading will read: face_need (F,) bool, set by the
+    visibility pass for the faces seen, gains those where extra (F,) bool (the transparent
+    ones, drawn after); vert_need (V,) bool, out, cleared by the caller: their vertices.
+    (Threads may store the same True to the same byte: the result does not depend on the
+    order.)"""
     for f in prange(faces.shape[0]):
         if extra[f]:
             face_need[f] = True
@@ -262,16 +258,16 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
 
         # visibility first: what shading needs is then computed only for the faces that
         # are seen (and the transparent ones, drawn after), and their vertices
-        depth = ws.full("draw.depth", (height, width), 1.0, np.float32)
-        ids = ws.full("draw.ids", (height, width), -1, np.int32)
+        depth = ws.empty("draw.depth", (height, width), np.float32)
+        ids = ws.empty("draw.ids", (height, width), np.int32)
         r = _rasterize(geom, keep & ~geom.transparent if any_glass else keep, None,
                        vp, rect, width, height, gx, gy)
         R, tile_start, tile_tris, ntx, nty = r
-        raster_visibility(R, tile_start, tile_tris, TILE, ntx, nty, depth, ids)
         face_need = ws.zeros("draw.face_need", F, np.bool_)
+        raster_visibility(R, tile_start, tile_tris, ntx, nty, depth, ids, face_need)
         vert_need = ws.zeros("draw.vert_need", V, np.bool_)
         glass = keep & geom.transparent if any_glass else np.zeros(F, np.bool_)
-        mark_needed(ids, geom.faces, glass, face_need, vert_need)
+        mark_needed(geom.faces, glass, face_need, vert_need)
 
         binv = ws.empty("draw.binv", (F, 9))
         face_setup(geom.clip, geom.faces, geom.mirrored, ndc, face_need, binv, front, ok)

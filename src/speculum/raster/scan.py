@@ -23,6 +23,7 @@ from ..core.jit import kernel, parallel_kernel, prange
 from .clip import N_CHUNKS, SUB_SLOTS, SUBPIXEL, SUBPIXEL_BITS, chunk_range, depth_plane
 
 TILE = 64
+WIDE = 16      # rows of at least this many pixels take the vectorised loop
 
 
 @kernel
@@ -200,40 +201,93 @@ def fetch_triangle(R, t, tx0, ty0, tile):
     return i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc, face
 
 
-@parallel_kernel
-def raster_visibility(R, tile_start, tile_tris, tile, ntx, nty, depth, ids):
-    """The visibility pass: nearest triangle per pixel (depth test LESS, depth written).
-
-    R, tile_start, tile_tris: from ``clip.prepare_triangles`` and ``bin_triangles``.
-    depth: (H, W) float32 window depth, cleared by the caller; ids: (H, W) int32 face
-    id (-1 = nothing), rows bottom first (GL window y).
-    """
-    for k in prange(ntx * nty):
-        ty0 = (k // ntx) * tile
-        tx0 = (k % ntx) * tile
-        for q in range(tile_start[k], tile_start[k + 1]):
-            i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc, f = fetch_triangle(
-                R, tile_tris[q], tx0, ty0, tile)
-            if i0 > i1 or j0 > j1:
-                continue
-            px0 = i0 * SUBPIXEL + SUBPIXEL // 2
-            step0, step1, step2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL
-            for j in range(j0, j1 + 1):
-                py = j * SUBPIXEL + SUBPIXEL // 2
-                e0 = A0 * px0 + B0 * py + C0
-                e1 = A1 * px0 + B1 * py + C1
-                e2 = A2 * px0 + B2 * py + C2
-                zrow = zx * px0 + zy * py + zc
-                zstep = zx * SUBPIXEL
-                for i in range(i0, i1 + 1):
+@kernel
+def _visibility_tile(R, tile_start, tile_tris, k, tx0, ty0, tz, tid):
+    """Tile k's triangles, in submission order, into the tile's own depth tz and ids tid
+    (TILE * TILE, row-major from (tx0, ty0)), cleared here."""
+    tz[:] = np.float32(1.0)
+    tid[:] = np.int32(-1)
+    for q in range(tile_start[k], tile_start[k + 1]):
+        i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc, f = fetch_triangle(
+            R, tile_tris[q], tx0, ty0, TILE)
+        if i0 > i1 or j0 > j1:
+            continue
+        px0 = i0 * SUBPIXEL + SUBPIXEL // 2
+        step0, step1, step2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL
+        zstep = zx * SUBPIXEL
+        n = i1 - i0 + 1
+        f32 = np.int32(f)
+        for j in range(j0, j1 + 1):
+            py = j * SUBPIXEL + SUBPIXEL // 2
+            e0 = A0 * px0 + B0 * py + C0
+            e1 = A1 * px0 + B1 * py + C1
+            e2 = A2 * px0 + B2 * py + C2
+            zrow = zx * px0 + zy * py + zc
+            o = (j - ty0) * TILE + (i0 - tx0)
+            if n >= WIDE:
+                # a long row: branch-free selects over a view indexed from 0 (vectorises)
+                zr = tz[o:o + n]
+                ir = tid[o:o + n]
+                for i in range(n):
+                    z = np.float32(zrow + i * zstep)
+                    hit = ((e0 + i * step0) | (e1 + i * step1) | (e2 + i * step2)) >= 0
+                    hit = hit and z < zr[i]
+                    zr[i] = z if hit else zr[i]
+                    ir[i] = f32 if hit else ir[i]
+            else:
+                # a short one (small triangles): a plain loop costs less to enter
+                for i in range(n):
                     if (e0 | e1 | e2) >= 0:
-                        z = np.float32(zrow + (i - i0) * zstep)
-                        if z < depth[j, i]:
-                            depth[j, i] = z
-                            ids[j, i] = f
+                        z = np.float32(zrow + i * zstep)
+                        if z < tz[o + i]:
+                            tz[o + i] = z
+                            tid[o + i] = f32
                     e0 += step0
                     e1 += step1
                     e2 += step2
+
+
+@parallel_kernel
+def raster_visibility(R, tile_start, tile_tris, ntx, nty, depth, ids, seen):
+    """The visibility pass: nearest triangle per pixel (depth test LESS, depth written).
+
+    R, tile_start, tile_tris: from ``clip.prepare_triangles`` and ``bin_triangles``.
+    depth: (H, W) float32 window depth, out (1.0 where nothing is drawn); ids: (H, W)
+    int32 face id, out (-1 = nothing), rows bottom first (GL window y); seen: (F,) bool,
+    cleared by the caller: set for every face left in ids (threads may store the same
+    True to the same byte: the result does not depend on the order).
+
+    Each tile is drawn into a tile-sized depth and id buffer (in cache, cleared there),
+    then written out once, which also spares clearing the full-screen buffers.  Tiles are
+    split into a fixed number of groups, each with its buffers allocated once.
+    """
+    H, W = ids.shape
+    n_tiles = ntx * nty
+    n_groups = min(n_tiles, 64)
+    for g in prange(n_groups):
+        tz = np.empty(TILE * TILE, np.float32)
+        tid = np.empty(TILE * TILE, np.int32)
+        for k in range(g * n_tiles // n_groups, (g + 1) * n_tiles // n_groups):
+            ty0 = (k // ntx) * TILE
+            tx0 = (k % ntx) * TILE
+            _visibility_tile(R, tile_start, tile_tris, k, tx0, ty0, tz, tid)
+            # write the tile out and mark the faces it shows
+            nj = min(TILE, H - ty0)
+            ni = min(TILE, W - tx0)
+            last = -1
+            for jj in range(nj):
+                drow = depth[ty0 + jj, tx0:tx0 + ni]
+                irow = ids[ty0 + jj, tx0:tx0 + ni]
+                zr = tz[jj * TILE:jj * TILE + ni]
+                ir = tid[jj * TILE:jj * TILE + ni]
+                for i in range(ni):
+                    drow[i] = zr[i]
+                    irow[i] = ir[i]
+                for i in range(ni):
+                    f = ir[i]
+                    if f != last and f >= 0:
+                        seen[f] = True
+                        last = f
 
 
 @parallel_kernel
