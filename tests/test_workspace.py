@@ -61,3 +61,19 @@ def test_repeated_renders_do_not_grow_the_pool():
     assert sp.memory_held() == held
     sp.release_memory()
     assert sp.memory_held() == 0
+
+
+def test_shared_zeros_stay_zero_through_renders():
+    """Meshes without texture coordinates or colours read them from shared zeros: no
+    stage may write there."""
+    import speculum as sp
+    from speculum.core import workspace as ws
+    scene = sp.Scene()
+    scene.add(sp.shapes.sphere(1.0, 12, 16), sp.Material(diffuse=(0.8, 0.4, 0.2)))
+    scene.add(sp.PointLight(position=(1, 2, 3)))
+    cam = sp.Camera.look_at(eye=(0, 0, 4))
+    for shading in ("flat", "gouraud", "phong"):
+        sp.render(scene, cam, 48, 40, shading=shading)
+    sp.render(scene, cam, 32, 32, method="raytrace")
+    z = ws.shared_zeros(4096, np.uint8)
+    assert not ws._zeros.any() and not z.any()

@@ -192,12 +192,16 @@ def lower_scene(scene, camera, width, height):
     p_eye = ws.empty("scene.p_eye", (V_total, 3))
     n_eye = ws.empty("scene.n_eye", (V_total, 3))
     clip = ws.empty("scene.clip", (V_total, 4))
-    uv = ws.zeros("scene.uv", (V_total, 2))
-    vcolor = ws.zeros("scene.vcolor", (V_total, 4))
-    vcm = ws.zeros("scene.vcm", V_total, np.int8)
-    vmat = ws.empty("scene.vmat", V_total, np.int32)
-    faces = ws.empty("scene.faces", (F_total, 3), np.int32)
-    fmat = ws.empty("scene.fmat", F_total, np.int32)
+    # what most draws have none of is read from shared zeros, not filled per frame
+    any_uv = any(o.mesh.uvs is not None for o in objects)
+    any_color = any(o.mesh.colors is not None for o in objects)
+    uv = ws.zeros("scene.uv", (V_total, 2)) if any_uv else ws.shared_zeros((V_total, 2))
+    vcolor = ws.zeros("scene.vcolor", (V_total, 4)) if any_color else ws.shared_zeros((V_total, 4))
+    vcm = ws.zeros("scene.vcm", V_total, np.int8) if any_color else ws.shared_zeros(V_total, np.int8)
+    one = len(objects) == 1      # one object: its face array as it is, no copy
+    vmat = ws.shared_zeros(V_total, np.int32) if one else ws.empty("scene.vmat", V_total, np.int32)
+    faces = objects[0].mesh.faces if one else ws.empty("scene.faces", (F_total, 3), np.int32)
+    fmat = ws.shared_zeros(F_total, np.int32) if one else ws.empty("scene.fmat", F_total, np.int32)
     mirrored = ws.empty("scene.mirrored", F_total, np.bool_)
     transparent = ws.empty("scene.transparent", F_total, np.bool_)
     v_off = 0
@@ -226,9 +230,10 @@ def lower_scene(scene, camera, width, height):
         if mesh.colors is not None:
             vcolor[v_off:v_off + V] = mesh.colors
             vcm[v_off:v_off + V] = CM_AMBIENT_AND_DIFFUSE | CM_BOTH
-        vmat[v_off:v_off + V] = k
-        np.add(mesh.faces, v_off, out=faces[f_off:f_off + F])
-        fmat[f_off:f_off + F] = k
+        if not one:
+            vmat[v_off:v_off + V] = k
+            np.add(mesh.faces, v_off, out=faces[f_off:f_off + F])
+            fmat[f_off:f_off + F] = k
         mirrored[f_off:f_off + F] = np.linalg.det(eye_from_object[:3, :3]) < 0
         transparent[f_off:f_off + F] = obj.material.transparent or obj.back_material.transparent or (
             mesh.colors is not None and bool((mesh.colors[:, 3] < 1).any()))

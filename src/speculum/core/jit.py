@@ -19,6 +19,13 @@ def kernel(fn):
     return numba.njit(**_OPTIONS)(fn)
 
 
+def inline_kernel(fn):
+    """A serial kernel inlined into its callers at Numba's IR level: for small helpers
+    called per vertex or per pixel with array arguments, whose views and reference counts
+    would otherwise cost more than their arithmetic."""
+    return numba.njit(inline="always", **_OPTIONS)(fn)
+
+
 def parallel_kernel(fn):
     """A compiled kernel whose ``prange`` loops run on all of Numba's threads."""
     return numba.njit(parallel=True, **_OPTIONS)(fn)

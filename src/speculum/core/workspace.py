@@ -28,6 +28,7 @@ MIN_BYTES = 1 << 16      # smaller arrays come from NumPy directly
 
 _lock = threading.Lock()
 _pool = {}               # key -> list of 1-D uint8 buffers
+_zeros = np.zeros(0, np.uint8)   # the read-only zeros behind ``shared_zeros``
 
 
 def _baseline():
@@ -87,6 +88,28 @@ def full(key, shape, value, dtype=np.float64):
     return a
 
 
+def shared_zeros(shape, dtype=np.float64):
+    """An array of zeros that callers only read, a view of one process-wide buffer (grown
+    on demand): for inputs that are zero in most draws (texture coordinates and vertex
+    colours of meshes that have none), so no frame fills them.  The buffer comes from
+    calloc, whose untouched pages all read from the kernel's one zero page: it costs no
+    memory.  (It is not flagged read-only: Numba types read-only arrays apart, which would
+    compile every kernel twice; nothing in the pipeline writes its inputs, and a test
+    checks that the zeros stay zero.)"""
+    global _zeros
+    dtype = np.dtype(dtype)
+    shape = (shape,) if isinstance(shape, (int, np.integer)) else tuple(int(s) for s in shape)
+    n = dtype.itemsize
+    for s in shape:
+        n *= s
+    with _lock:
+        if _zeros.size < n + 64:
+            _zeros = np.zeros(max(n + 64, 2 * _zeros.size), np.uint8)
+        skip = (-_zeros.ctypes.data) % 64
+        view = _zeros[skip:skip + n].view(dtype).reshape(shape)
+    return view
+
+
 def held_bytes():
     """Bytes the pool holds (in use or free)."""
     with _lock:
@@ -95,5 +118,7 @@ def held_bytes():
 
 def release():
     """Forget every pooled buffer (those still in use stay alive with their users)."""
+    global _zeros
     with _lock:
         _pool.clear()
+        _zeros = np.zeros(0, np.uint8)

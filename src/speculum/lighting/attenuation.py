@@ -1,7 +1,7 @@
 """What arrives from a light at a point: direction L, distance attenuation, spot factor."""
 import math
 
-from ..core.jit import kernel
+from ..core.jit import inline_kernel, kernel
 from .lights import L_ATTEN, L_COS_CUTOFF, L_EXPONENT, L_POSITION, L_SPOT_DIR
 
 
@@ -11,7 +11,7 @@ def distance_attenuation(kc, kl, kq, d):
     return 1.0 / (kc + kl * d + kq * d * d)
 
 
-@kernel
+@inline_kernel
 def incident(light, px, py, pz):
     """Unit vector towards the light and attenuation * spot factor at the eye-space point p.
 

@@ -167,6 +167,17 @@ def chunk_range(c, K):
     return min(K, c * size), min(K, (c + 1) * size)
 
 
+@kernel
+def _code(vcode, faces, f):
+    """0 = inside the guard band, 1 = needs clipping, 2 = outside."""
+    a, b, d = vcode[faces[f, 0]], vcode[faces[f, 1]], vcode[faces[f, 2]]
+    if (a | b | d) == 0:
+        return 0
+    if (a & b & d) != 0 and (a | b | d) & ORIGIN == 0:
+        return 2
+    return 1
+
+
 @parallel_kernel
 def _classify(vcode, faces, keep, codes, partial):
     """codes[f]: 0 = inside the guard band, 1 = needs clipping, 2 = outside or not kept;
@@ -176,17 +187,45 @@ def _classify(vcode, faces, keep, codes, partial):
         n = 0
         start, stop = chunk_range(c, K)
         for f in range(start, stop):
-            if not keep[f]:
-                codes[f] = 2
-                continue
-            a, b, d = vcode[faces[f, 0]], vcode[faces[f, 1]], vcode[faces[f, 2]]
-            if (a | b | d) == 0:
-                codes[f] = 0
-            elif (a & b & d) != 0 and (a | b | d) & ORIGIN == 0:
-                codes[f] = 2
-            else:
-                codes[f] = 1
-                n += 1
+            code = _code(vcode, faces, f) if keep[f] else 2
+            codes[f] = code
+            n += code == 1
+        partial[c] = n
+
+
+@kernel
+def facing(clip, faces, f, mirrored):
+    """(front, valid) of face f: the sign of det M, M = the clip-space X, Y, W rows of
+    its vertices (the window-space winding where all w > 0, and defined for every face),
+    flipped where mirrored[f]; valid: det is not 0 relative to the matrix's scale
+    (the inverse, which shading interpolates with, exists)."""
+    i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+    a, b, c = clip[i0, 0], clip[i1, 0], clip[i2, 0]
+    d, e, g = clip[i0, 1], clip[i1, 1], clip[i2, 1]
+    h, k, m = clip[i0, 3], clip[i1, 3], clip[i2, 3]
+    det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
+    scale = (abs(a) + abs(b) + abs(c)) * (abs(d) + abs(e) + abs(g)) * (abs(h) + abs(k) + abs(m))
+    valid = det != 0.0 and abs(det) > 1e-14 * scale
+    return (det > 0.0) != mirrored[f], valid
+
+
+@parallel_kernel
+def _classify_facing(vcode, clip, faces, mirrored, exclude, cull, codes, partial, front, ok):
+    """``_classify`` and ``facing`` in one walk over the faces: front, ok (K,) bool out;
+    a face is kept when ok, front (if cull) and not exclude[f] (exclude empty: none)."""
+    K = faces.shape[0]
+    any_excluded = exclude.shape[0] > 0
+    for c in prange(N_CHUNKS):
+        n = 0
+        start, stop = chunk_range(c, K)
+        for f in range(start, stop):
+            fr, valid = facing(clip, faces, f, mirrored)
+            front[f] = fr
+            ok[f] = valid
+            kept = valid and (fr or not cull) and not (any_excluded and exclude[f])
+            code = _code(vcode, faces, f) if kept else 2
+            codes[f] = code
+            n += code == 1
         partial[c] = n
 
 
@@ -234,7 +273,7 @@ def _setup_clipped(clip, faces, todo, vp, depth_range, gx, gy, sx, sy, zp, sface
             sface[u] = -1
 
 
-def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None):
+def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None, facing_out=None):
     """Clipping and the per-vertex part of setup for one draw.  Returns the triangle
     source R that binning and scan conversion read (``scan.fetch_triangle``):
 
@@ -249,6 +288,9 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
     id written for the face at each position (None: the position itself).
     clip: (V, 4) float64; faces: (K, 3) int32; keep: (K,) bool; rect: (4,) int64 pixel
     rectangle that may be written (x0, y0, x1, y1), x1/y1 exclusive.
+    facing_out: None, or (mirrored (K,) bool, exclude (K,) bool or empty, cull, front,
+    ok) to decide what is kept here (``facing``: valid, front if cull, not excluded)
+    rather than from keep (then None), writing front and ok (K,) bool for every face.
     """
     V, K = len(clip), len(faces)
     vcode = ws.empty("setup.vcode", V, np.int8)
@@ -257,7 +299,11 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
     project_vertices(clip, vp, depth_range, gx, gy, vcode, wxy, win)
     codes = ws.empty("setup.codes", K, np.int8)
     counts = np.zeros(N_CHUNKS, np.int64)
-    _classify(vcode, faces, keep, codes, counts)
+    if facing_out is None:
+        _classify(vcode, faces, keep, codes, counts)
+    else:
+        mirrored, exclude, cull, front, ok = facing_out
+        _classify_facing(vcode, clip, faces, mirrored, exclude, bool(cull), codes, counts, front, ok)
     partial = np.zeros(N_CHUNKS + 1, np.int64)
     np.cumsum(counts, out=partial[1:])
     P = int(partial[-1])

@@ -30,7 +30,7 @@ from ..shading.fragment import (FACE_FRONT, P_FOG_MODE, P_LIGHTING, P_SEPARATE_S
 from ..shading import vectorized
 from ..shading.vertex import light_faces, light_vertices
 from ..texture import pack_textures
-from .clip import GUARD_BAND_PX, prepare_triangles
+from .clip import GUARD_BAND_PX, facing, prepare_triangles
 from .passes import raster_forward, resolve_aux, resolve_visibility
 from .scan import TILE, bin_triangles, raster_visibility
 
@@ -104,8 +104,8 @@ class Buffers:
 
 @parallel_kernel
 def face_setup(clip, faces, mirrored, ndc, need, binv, front, ok):
-    """Per face: facing, validity, and M^-1 (perspective-correct) or the screen-space
-    inverse.
+    """Per face: facing, validity (``clip.facing``), and M^-1 (perspective-correct) or
+    the screen-space inverse.
 
     ndc: (V, 2) float64 projected vertices (used when binv is to be screen-linear and
     all three w > 0; pass an empty (0, 2) array for perspective-correct).
@@ -119,26 +119,24 @@ def face_setup(clip, faces, mirrored, ndc, need, binv, front, ok):
     for f in prange(F):
         if inverses and need.shape[0] > 0 and not need[f]:
             continue
+        fr, valid = facing(clip, faces, f, mirrored)
+        front[f] = fr
         i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
         # columns = vertices: rows X, Y, W
         a, b, c = clip[i0, 0], clip[i1, 0], clip[i2, 0]
         d, e, g = clip[i0, 1], clip[i1, 1], clip[i2, 1]
         h, k, m = clip[i0, 3], clip[i1, 3], clip[i2, 3]
-        det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
-        scale = (abs(a) + abs(b) + abs(c)) * (abs(d) + abs(e) + abs(g)) * (abs(h) + abs(k) + abs(m))
-        valid = det != 0.0 and abs(det) > 1e-14 * scale
-        front[f] = (det > 0.0) != mirrored[f]
         if affine and h > 0.0 and k > 0.0 and m > 0.0:
             # screen-linear interpolation: rows x, y, 1 of the projected vertices
             a, b, c = ndc[i0, 0], ndc[i1, 0], ndc[i2, 0]
             d, e, g = ndc[i0, 1], ndc[i1, 1], ndc[i2, 1]
             h, k, m = 1.0, 1.0, 1.0
-            det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
-            if det == 0.0:
+            if a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h) == 0.0:
                 valid = False
         ok[f] = valid
         if not valid or not inverses:
             continue
+        det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
         inv = 1.0 / det
         binv[f, 0] = (e * m - g * k) * inv
         binv[f, 1] = (c * k - b * m) * inv
@@ -208,16 +206,17 @@ def gather_last_vertex(vcol, vsec, faces, need, fcol, fsec):
                 fsec[f, side, c] = vsec[v, side, c]
 
 
-def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy):
+def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy, facing_out=None):
     """Clip, set up and bin the faces where keep (F,) bool, in their order, or, when order
-    (K,) is given, the faces order[k] in that order.  -> (R, tile_start, tile_tris, ntx,
-    nty); the triangles write their face ids."""
+    (K,) is given, the faces order[k] in that order, or (facing_out, see
+    ``prepare_triangles``) the faces kept by their facing.  -> (R, tile_start, tile_tris,
+    ntx, nty); the triangles write their face ids."""
     faces = geom.faces
     if order is not None:
         faces = np.ascontiguousarray(faces[order])
         keep = np.ones(len(order), np.bool_)
     R = prepare_triangles(geom.clip, faces, keep, vp, np.array([0.0, 1.0]), gx, gy, rect,
-                          fid=order)
+                          fid=order, facing_out=facing_out)
     ntx = (width + TILE - 1) // TILE
     nty = (height + TILE - 1) // TILE
     tile_start, tile_tris = bin_triangles(R, ntx, nty)
@@ -252,16 +251,24 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             w = geom.clip[:, 3:4]
             ndc = np.divide(geom.clip[:, :2], w, out=np.zeros((V, 2)), where=w > 0)
         no_mask = np.zeros(0, np.bool_)
-        face_setup(geom.clip, geom.faces, geom.mirrored, ndc, no_mask, np.zeros((0, 9)), front, ok)
-        keep = ok if not cull_back else np.logical_and(ok, front, out=ws.empty("draw.keep", F, np.bool_))
         any_glass = bool(geom.transparent.any())
 
         # visibility first: what shading needs is then computed only for the faces that
         # are seen (and the transparent ones, drawn after), and their vertices
         depth = ws.empty("draw.depth", (height, width), np.float32)
         ids = ws.empty("draw.ids", (height, width), np.int32)
-        r = _rasterize(geom, keep & ~geom.transparent if any_glass else keep, None,
-                       vp, rect, width, height, gx, gy)
+        exclude = geom.transparent if any_glass else no_mask
+        if perspective_correct:
+            # facing and validity decided in the same walk over the faces as clipping
+            r = _rasterize(geom, None, None, vp, rect, width, height, gx, gy,
+                           facing_out=(geom.mirrored, exclude, cull_back, front, ok))
+        else:
+            # screen-linear interpolation adds a validity condition of its own
+            face_setup(geom.clip, geom.faces, geom.mirrored, ndc, no_mask, np.zeros((0, 9)), front, ok)
+            keep = ok & front if cull_back else ok
+            r = _rasterize(geom, keep & ~exclude if any_glass else keep, None,
+                           vp, rect, width, height, gx, gy)
+        keep = ok & front if cull_back else ok
         R, tile_start, tile_tris, ntx, nty = r
         face_need = ws.zeros("draw.face_need", F, np.bool_)
         raster_visibility(R, tile_start, tile_tris, ntx, nty, depth, ids, face_need)

@@ -99,30 +99,76 @@ def _bin_ref(i0, j0, i1, j1, ref, c, ntx, counts, fill, tris):
                 counts[c, k] += 1
 
 
+NO_TILE = -1             # ftile: the face is in no tile (culled, clipped away, no pixel)
+MANY_TILES = -2          # ftile: in several tiles, or clipped (the fill pass walks it again)
+
+
 @parallel_kernel
-def _bin(R, ntx, counts, fill, tris):
-    """Walk every chunk's triangles in order: count them per tile (fill empty) or write
-    their references at fill[chunk, tile] (counts empty)."""
+def _bin_count(R, ntx, counts, ftile):
+    """Walk every chunk's triangles in order and count them per tile; ftile[f] (K,)
+    int32 <- the one tile a face lies in, NO_TILE or MANY_TILES (most faces of a dense
+    mesh lie in one tile: the fill pass then writes them without reading their vertices
+    again)."""
     faces, codes, partial, sface, rect = R[0], R[2], R[3], R[9], R[10]
     K = faces.shape[0]
+    none = np.zeros((0, 0), np.int64)
+    nothing = np.zeros(0, np.int32)
     for c in prange(N_CHUNKS):
         p = partial[c]
         start, stop = chunk_range(c, K)
         for f in range(start, stop):
             code = codes[f]
+            ftile[f] = NO_TILE
             if code == 0:
                 x0, y0, x1, y1, x2, y2, area = _direct(R, f)
                 if area == 0:
                     continue
                 i0, j0, i1, j1 = _bbox(x0, y0, x1, y1, x2, y2, rect)
                 if i0 <= i1 and j0 <= j1:
-                    _bin_ref(i0, j0, i1, j1, f, c, ntx, counts, fill, tris)
+                    tx, ty = i0 // TILE, j0 // TILE
+                    if tx == i1 // TILE and ty == j1 // TILE:
+                        k = ty * ntx + tx
+                        counts[c, k] += 1
+                        ftile[f] = k
+                    else:
+                        _bin_ref(i0, j0, i1, j1, f, c, ntx, counts, none, nothing)
+                        ftile[f] = MANY_TILES
             elif code == 1:
+                ftile[f] = MANY_TILES
                 for s in range(p * SUB_SLOTS, (p + 1) * SUB_SLOTS):
                     if sface[s] >= 0:
                         i0, j0, i1, j1 = _clipped_bbox(R, s)
                         if i0 <= i1 and j0 <= j1:
-                            _bin_ref(i0, j0, i1, j1, K + s, c, ntx, counts, fill, tris)
+                            _bin_ref(i0, j0, i1, j1, K + s, c, ntx, counts, none, nothing)
+                p += 1
+
+
+@parallel_kernel
+def _bin_fill(R, ntx, fill, tris, ftile):
+    """The second walk: every chunk writes its references at fill[chunk, tile], in order."""
+    faces, codes, partial, sface, rect = R[0], R[2], R[3], R[9], R[10]
+    K = faces.shape[0]
+    none = np.zeros((0, 0), np.int64)
+    for c in prange(N_CHUNKS):
+        p = partial[c]
+        start, stop = chunk_range(c, K)
+        for f in range(start, stop):
+            k = ftile[f]
+            if k >= 0:
+                tris[fill[c, k]] = f
+                fill[c, k] += 1
+            elif k == MANY_TILES:
+                if codes[f] == 0:
+                    x0, y0, x1, y1, x2, y2, area = _direct(R, f)
+                    i0, j0, i1, j1 = _bbox(x0, y0, x1, y1, x2, y2, rect)
+                    _bin_ref(i0, j0, i1, j1, f, c, ntx, none, fill, tris)
+                else:
+                    for s in range(p * SUB_SLOTS, (p + 1) * SUB_SLOTS):
+                        if sface[s] >= 0:
+                            i0, j0, i1, j1 = _clipped_bbox(R, s)
+                            if i0 <= i1 and j0 <= j1:
+                                _bin_ref(i0, j0, i1, j1, K + s, c, ntx, none, fill, tris)
+            if codes[f] == 1:
                 p += 1
 
 
@@ -140,15 +186,15 @@ def bin_triangles(R, ntx, nty):
     """
     n_tiles = ntx * nty
     counts = np.zeros((N_CHUNKS, n_tiles), np.int64)
-    none = np.zeros((0, n_tiles), np.int64)
-    _bin(R, ntx, counts, none, np.zeros(0, np.int32))
+    ftile = ws.empty("bin.ftile", len(R[0]), np.int32)
+    _bin_count(R, ntx, counts, ftile)
     per_tile = counts.sum(axis=0)
     tile_start = np.zeros(n_tiles + 1, np.int64)
     np.cumsum(per_tile, out=tile_start[1:])
     # (chunk, tile) -> first slot: the tile's start plus what earlier chunks put there
     fill = np.cumsum(counts, axis=0) - counts + tile_start[:-1][None, :]
     tris = ws.empty("bin.tris", tile_start[-1], np.int32)
-    _bin(R, ntx, none, np.ascontiguousarray(fill), tris)
+    _bin_fill(R, ntx, np.ascontiguousarray(fill), tris, ftile)
     return tile_start, tris
 
 
@@ -167,13 +213,10 @@ def _edges(x0, y0, x1, y1, x2, y2):
 
 
 @kernel
-def fetch_triangle(R, t, tx0, ty0, tile):
-    """Set up the triangle behind reference t for the tile whose lower-left pixel is
-    (tx0, ty0).  Returns (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc,
-    face): the pixels of its bounding box inside the tile (empty: i0 > i1 or j0 > j1,
-    the rest then unset), the edge coefficients (``_edges``), the depth plane
-    z = zx * x + zy * y + zc in 1/256-pixel units (``clip.depth_plane``) and the face id.
-    """
+def fetch_edges(R, t, tx0, ty0, tile):
+    """The coverage half of ``fetch_triangle``: (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1,
+    A2, B2, C2, x1, y1, x2, y2, area, face), with x1 .. area the snapped vertices 1, 2
+    and doubled signed area as submitted (what ``triangle_plane`` takes)."""
     faces, fid, rect = R[0], R[1], R[10]
     K = faces.shape[0]
     if t < K:
@@ -188,17 +231,56 @@ def fetch_triangle(R, t, tx0, ty0, tile):
     bi0, bj0, bi1, bj1 = _bbox(x0, y0, x1, y1, x2, y2, rect)
     i0, i1 = max(bi0, tx0), min(bi1, tx0 + tile - 1)
     j0, j1 = max(bj0, ty0), min(bj1, ty0 + tile - 1)
+    face = np.int32(fid[pos]) if fid.shape[0] > 0 else np.int32(pos)
     if i0 > i1 or j0 > j1:
-        return (i0, i1, j0, j1, np.int64(0), np.int64(0), np.int64(0), np.int64(0), np.int64(0),
-                np.int64(0), np.int64(0), np.int64(0), np.int64(0), 0.0, 0.0, 0.0, np.int32(0))
+        z = np.int64(0)
+        return i0, i1, j0, j1, z, z, z, z, z, z, z, z, z, x1, y1, x2, y2, area, face
+    if area < 0:             # counter-clockwise order for the edge functions
+        A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(x0, y0, x2, y2, x1, y1)
+    else:
+        A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(x0, y0, x1, y1, x2, y2)
+    return i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, x1, y1, x2, y2, area, face
+
+
+@kernel
+def triangle_plane(R, t, x1, y1, x2, y2, area):
+    """The depth plane (zx, zy, zc) of reference t (x1 .. area: from ``fetch_edges``)."""
+    K = R[0].shape[0]
     if t < K:
         x1, y1, x2, y2, zx, zy, zc = _direct_plane(R, t, x1, y1, x2, y2, area)
-    else:
-        zp = R[8]
-        zx, zy, zc = zp[s, 0], zp[s, 1], zp[s, 2]
-    A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(x0, y0, x1, y1, x2, y2)
-    face = np.int32(fid[pos]) if fid.shape[0] > 0 else np.int32(pos)
+        return zx, zy, zc
+    zp = R[8]
+    s = t - K
+    return zp[s, 0], zp[s, 1], zp[s, 2]
+
+
+@kernel
+def fetch_triangle(R, t, tx0, ty0, tile):
+    """Set up the triangle behind reference t for the tile whose lower-left pixel is
+    (tx0, ty0).  Returns (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc,
+    face): the pixels of its bounding box inside the tile (empty: i0 > i1 or j0 > j1,
+    the rest then unset), the edge coefficients (``_edges``), the depth plane
+    z = zx * x + zy * y + zc in 1/256-pixel units (``clip.depth_plane``) and the face id.
+    """
+    (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, x1, y1, x2, y2, area,
+     face) = fetch_edges(R, t, tx0, ty0, tile)
+    if i0 > i1 or j0 > j1:
+        return (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, 0.0, 0.0, 0.0, face)
+    zx, zy, zc = triangle_plane(R, t, x1, y1, x2, y2, area)
     return i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc, face
+
+
+@kernel
+def _covers_any(i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2):
+    """Whether any pixel centre of the box is inside (for small boxes: the depth plane
+    is formed only for triangles that cover a pixel; most of a dense mesh's cover none)."""
+    for j in range(j0, j1 + 1):
+        py = j * SUBPIXEL + SUBPIXEL // 2
+        for i in range(i0, i1 + 1):
+            px = i * SUBPIXEL + SUBPIXEL // 2
+            if ((A0 * px + B0 * py + C0) | (A1 * px + B1 * py + C1) | (A2 * px + B2 * py + C2)) >= 0:
+                return True
+    return False
 
 
 @kernel
@@ -208,10 +290,15 @@ def _visibility_tile(R, tile_start, tile_tris, k, tx0, ty0, tz, tid):
     tz[:] = np.float32(1.0)
     tid[:] = np.int32(-1)
     for q in range(tile_start[k], tile_start[k + 1]):
-        i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc, f = fetch_triangle(
-            R, tile_tris[q], tx0, ty0, TILE)
+        t = tile_tris[q]
+        (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, x1, y1, x2, y2, area,
+         f) = fetch_edges(R, t, tx0, ty0, TILE)
         if i0 > i1 or j0 > j1:
             continue
+        if (i1 - i0 + 1) * (j1 - j0 + 1) <= 4 and not _covers_any(
+                i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2):
+            continue
+        zx, zy, zc = triangle_plane(R, t, x1, y1, x2, y2, area)
         px0 = i0 * SUBPIXEL + SUBPIXEL // 2
         step0, step1, step2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL
         zstep = zx * SUBPIXEL

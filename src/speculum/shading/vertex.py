@@ -11,14 +11,14 @@ import math
 
 import numpy as np
 
-from ..core.jit import kernel, parallel_kernel, prange
+from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from ..lighting.equation import illuminate
 from ..lighting.material import M_ALPHA, M_DIFFUSE, MATERIAL_SIZE, apply_color_material
 from .fragment import P_AMBIENT, P_LIGHTING, P_LOCAL_VIEWER, P_N_LIGHTS, P_SEPARATE_SPECULAR, \
     P_SPECULAR, P_TWO_SIDED
 
 
-@kernel
+@inline_kernel
 def _light_point(px, py, pz, nx, ny, nz, m, side, cm, cr, cg, cb, ca,
                  materials, lights, params, mat, lit, col, sec):
     """Lit, clamped primary (col, 4) and secondary (sec, 3) colour at one point.
