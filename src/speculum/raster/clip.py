@@ -21,7 +21,7 @@ import math
 import numpy as np
 
 from ..core import workspace as ws
-from ..core.jit import kernel, parallel_kernel, prange
+from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 
 SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
@@ -45,7 +45,7 @@ def _plane_distance(k, x, y, z, w, gx, gy):
     return w - z              # far
 
 
-@kernel
+@inline_kernel
 def _outcode(x, y, z, w, gx, gy):
     c = 0
     for k in range(6):
@@ -90,7 +90,7 @@ def _clip_polygon(poly, n, tmp, gx, gy):
     return n
 
 
-@kernel
+@inline_kernel
 def depth_plane(z0, z1, z2, f0x, f0y, f1x, f1y, f2x, f2y, x0, y0, x1, y1, x2, y2, area):
     """The depth plane z = zx x + zy y + zc of a counter-clockwise window triangle, in
     1/256-pixel units, from its unsnapped coordinates f (so that coplanar polygons get the
@@ -160,14 +160,14 @@ def project_vertices(clip, vp, depth_range, gx, gy, vcode, wxy, win):
             win[v, 0], win[v, 1], win[v, 2], win[v, 3] = xw, yw, zw, 0.0
 
 
-@kernel
+@inline_kernel
 def chunk_range(c, K):
     """Faces [start, stop) of chunk c of K faces."""
     size = (K + N_CHUNKS - 1) // N_CHUNKS
     return min(K, c * size), min(K, (c + 1) * size)
 
 
-@kernel
+@inline_kernel
 def _code(vcode, faces, f):
     """0 = inside the guard band, 1 = needs clipping, 2 = outside."""
     a, b, d = vcode[faces[f, 0]], vcode[faces[f, 1]], vcode[faces[f, 2]]
@@ -193,7 +193,7 @@ def _classify(vcode, faces, keep, codes, partial):
         partial[c] = n
 
 
-@kernel
+@inline_kernel
 def facing(clip, faces, f, mirrored):
     """(front, valid) of face f: the sign of det M, M = the clip-space X, Y, W rows of
     its vertices (the window-space winding where all w > 0, and defined for every face),

@@ -206,11 +206,13 @@ def gather_last_vertex(vcol, vsec, faces, need, fcol, fsec):
                 fsec[f, side, c] = vsec[v, side, c]
 
 
-def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy, facing_out=None):
+def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy, facing_out=None,
+               records=False):
     """Clip, set up and bin the faces where keep (F,) bool, in their order, or, when order
     (K,) is given, the faces order[k] in that order, or (facing_out, see
     ``prepare_triangles``) the faces kept by their facing.  -> (R, tile_start, tile_tris,
-    ntx, nty); the triangles write their face ids."""
+    ntx, nty), tile_tris a pair (rxy, rz) with records (``bin_triangles``); the triangles
+    write their face ids."""
     faces = geom.faces
     if order is not None:
         faces = np.ascontiguousarray(faces[order])
@@ -219,6 +221,9 @@ def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy, facing_out=No
                           fid=order, facing_out=facing_out)
     ntx = (width + TILE - 1) // TILE
     nty = (height + TILE - 1) // TILE
+    if records:
+        tile_start, rxy, rz = bin_triangles(R, ntx, nty, records=True)
+        return R, tile_start, (rxy, rz), ntx, nty
     tile_start, tile_tris = bin_triangles(R, ntx, nty)
     return R, tile_start, tile_tris, ntx, nty
 
@@ -261,17 +266,18 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         if perspective_correct:
             # facing and validity decided in the same walk over the faces as clipping
             r = _rasterize(geom, None, None, vp, rect, width, height, gx, gy,
-                           facing_out=(geom.mirrored, exclude, cull_back, front, ok))
+                           facing_out=(geom.mirrored, exclude, cull_back, front, ok), records=True)
         else:
             # screen-linear interpolation adds a validity condition of its own
             face_setup(geom.clip, geom.faces, geom.mirrored, ndc, no_mask, np.zeros((0, 9)), front, ok)
             keep = ok & front if cull_back else ok
             r = _rasterize(geom, keep & ~exclude if any_glass else keep, None,
-                           vp, rect, width, height, gx, gy)
+                           vp, rect, width, height, gx, gy, records=True)
         keep = ok & front if cull_back else ok
         R, tile_start, tile_tris, ntx, nty = r
         face_need = ws.zeros("draw.face_need", F, np.bool_)
-        raster_visibility(R, tile_start, tile_tris, ntx, nty, depth, ids, face_need)
+        rxy, rz = tile_tris
+        raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, face_need)
         vert_need = ws.zeros("draw.vert_need", V, np.bool_)
         glass = keep & geom.transparent if any_glass else np.zeros(F, np.bool_)
         mark_needed(geom.faces, glass, face_need, vert_need)

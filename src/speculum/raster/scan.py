@@ -19,14 +19,14 @@ number of threads.
 import numpy as np
 
 from ..core import workspace as ws
-from ..core.jit import kernel, parallel_kernel, prange
+from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from .clip import N_CHUNKS, SUB_SLOTS, SUBPIXEL, SUBPIXEL_BITS, chunk_range, depth_plane
 
 TILE = 64
 WIDE = 16      # rows of at least this many pixels take the vectorised loop
 
 
-@kernel
+@inline_kernel
 def edge_bias(xa, ya, xb, yb):
     """0 if the edge a -> b owns the pixel centres on it (left or bottom edge), else 1."""
     dy = yb - ya
@@ -35,7 +35,7 @@ def edge_bias(xa, ya, xb, yb):
     return 1
 
 
-@kernel
+@inline_kernel
 def _bbox(x0, y0, x1, y1, x2, y2, rect):
     """Pixels (i0, j0, i1, j1) whose centre i*256 + 128 can be inside, within rect."""
     half = SUBPIXEL // 2
@@ -47,7 +47,34 @@ def _bbox(x0, y0, x1, y1, x2, y2, rect):
             min((ymax - half) >> SUBPIXEL_BITS, rect[3] - 1))
 
 
-@kernel
+@inline_kernel
+def _edges(x0, y0, x1, y1, x2, y2):
+    """Edge coefficients E_k = A_k * x + B_k * y + C_k (k: edge opposite vertex k) of a
+    counter-clockwise triangle, with the fill-rule bias folded into C_k: a sample is
+    covered when all three are >= 0."""
+    A0, B0 = -(y2 - y1), x2 - x1
+    A1, B1 = -(y0 - y2), x0 - x2
+    A2, B2 = -(y1 - y0), x1 - x0
+    C0 = -(A0 * x1 + B0 * y1) - edge_bias(x1, y1, x2, y2)
+    C1 = -(A1 * x2 + B1 * y2) - edge_bias(x2, y2, x0, y0)
+    C2 = -(A2 * x0 + B2 * y0) - edge_bias(x0, y0, x1, y1)
+    return A0, B0, C0, A1, B1, C1, A2, B2, C2
+
+
+@inline_kernel
+def _covers_any(i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2):
+    """Whether any pixel centre of the box is inside (for small boxes: the depth plane
+    is formed only for triangles that cover a pixel; most of a dense mesh's cover none)."""
+    for j in range(j0, j1 + 1):
+        py = j * SUBPIXEL + SUBPIXEL // 2
+        for i in range(i0, i1 + 1):
+            px = i * SUBPIXEL + SUBPIXEL // 2
+            if ((A0 * px + B0 * py + C0) | (A1 * px + B1 * py + C1) | (A2 * px + B2 * py + C2)) >= 0:
+                return True
+    return False
+
+
+@inline_kernel
 def _direct(R, f):
     """Snapped window coordinates of face position f (read from its vertices) and their
     doubled signed area."""
@@ -59,7 +86,7 @@ def _direct(R, f):
     return x0, y0, x1, y1, x2, y2, (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
 
 
-@kernel
+@inline_kernel
 def _clipped_bbox(R, s):
     """The bounding box (i0, j0, i1, j1) of slot s of the clipped table (empty, i0 > i1,
     for an unused slot)."""
@@ -69,7 +96,7 @@ def _clipped_bbox(R, s):
     return _bbox(sx[s, 0], sy[s, 0], sx[s, 1], sy[s, 1], sx[s, 2], sy[s, 2], rect)
 
 
-@kernel
+@inline_kernel
 def _direct_plane(R, f, x1, y1, x2, y2, area):
     """Face position f (area: its snapped doubled signed area, != 0) made counter-clockwise
     and its depth plane: -> (x1, y1, x2, y2, zx, zy, zc), vertices 1 and 2 swapped when it
@@ -124,6 +151,16 @@ def _bin_count(R, ntx, counts, ftile):
                 if area == 0:
                     continue
                 i0, j0, i1, j1 = _bbox(x0, y0, x1, y1, x2, y2, rect)
+                if i0 <= i1 and j0 <= j1 and (i1 - i0 + 1) * (j1 - j0 + 1) <= 4:
+                    # a small one (most of a dense mesh's): binned only if it covers a
+                    # pixel centre, which most do not
+                    if area < 0:
+                        E = _edges(x0, y0, x2, y2, x1, y1)
+                    else:
+                        E = _edges(x0, y0, x1, y1, x2, y2)
+                    if not _covers_any(i0, i1, j0, j1, E[0], E[1], E[2], E[3], E[4], E[5],
+                                       E[6], E[7], E[8]):
+                        continue
                 if i0 <= i1 and j0 <= j1:
                     tx, ty = i0 // TILE, j0 // TILE
                     if tx == i1 // TILE and ty == j1 // TILE:
@@ -143,41 +180,89 @@ def _bin_count(R, ntx, counts, ftile):
                 p += 1
 
 
+@inline_kernel
+def _record(R, t, slot, rxy, rz):
+    """The set-up triangle of reference t into record slot: rxy[slot] = its snapped
+    window vertices, counter-clockwise, and its face id; rz[slot] = its depth plane."""
+    faces, fid = R[0], R[1]
+    K = faces.shape[0]
+    if t < K:
+        x0, y0, x1, y1, x2, y2, area = _direct(R, t)
+        x1, y1, x2, y2, zx, zy, zc = _direct_plane(R, t, x1, y1, x2, y2, area)
+        pos = t
+    else:
+        u = t - K
+        sx, sy, zp = R[6], R[7], R[8]
+        x0, y0, x1, y1, x2, y2 = sx[u, 0], sy[u, 0], sx[u, 1], sy[u, 1], sx[u, 2], sy[u, 2]
+        zx, zy, zc = zp[u, 0], zp[u, 1], zp[u, 2]
+        pos = R[9][u]
+    rxy[slot, 0], rxy[slot, 1], rxy[slot, 2] = x0, y0, x1
+    rxy[slot, 3], rxy[slot, 4], rxy[slot, 5] = y1, x2, y2
+    rxy[slot, 6] = fid[pos] if fid.shape[0] > 0 else pos
+    rz[slot, 0], rz[slot, 1], rz[slot, 2] = zx, zy, zc
+
+
+@kernel
+def _bin_ref_records(i0, j0, i1, j1, R, ref, c, ntx, fill, rxy, rz):
+    """``_bin_ref`` writing records rather than references."""
+    for ty in range(j0 // TILE, j1 // TILE + 1):
+        for tx in range(i0 // TILE, i1 // TILE + 1):
+            k = ty * ntx + tx
+            _record(R, ref, fill[c, k], rxy, rz)
+            fill[c, k] += 1
+
+
 @parallel_kernel
-def _bin_fill(R, ntx, fill, tris, ftile):
-    """The second walk: every chunk writes its references at fill[chunk, tile], in order."""
+def _bin_fill(R, ntx, fill, tris, ftile, rxy, rz):
+    """The second walk: every chunk writes its references at fill[chunk, tile], in order
+    (into tris, or as set-up records into rxy, rz when tris is empty)."""
     faces, codes, partial, sface, rect = R[0], R[2], R[3], R[9], R[10]
     K = faces.shape[0]
     none = np.zeros((0, 0), np.int64)
+    records = tris.shape[0] == 0
     for c in prange(N_CHUNKS):
         p = partial[c]
         start, stop = chunk_range(c, K)
         for f in range(start, stop):
             k = ftile[f]
             if k >= 0:
-                tris[fill[c, k]] = f
+                if records:
+                    _record(R, f, fill[c, k], rxy, rz)
+                else:
+                    tris[fill[c, k]] = f
                 fill[c, k] += 1
             elif k == MANY_TILES:
                 if codes[f] == 0:
                     x0, y0, x1, y1, x2, y2, area = _direct(R, f)
                     i0, j0, i1, j1 = _bbox(x0, y0, x1, y1, x2, y2, rect)
-                    _bin_ref(i0, j0, i1, j1, f, c, ntx, none, fill, tris)
+                    if records:
+                        _bin_ref_records(i0, j0, i1, j1, R, f, c, ntx, fill, rxy, rz)
+                    else:
+                        _bin_ref(i0, j0, i1, j1, f, c, ntx, none, fill, tris)
                 else:
                     for s in range(p * SUB_SLOTS, (p + 1) * SUB_SLOTS):
                         if sface[s] >= 0:
                             i0, j0, i1, j1 = _clipped_bbox(R, s)
                             if i0 <= i1 and j0 <= j1:
-                                _bin_ref(i0, j0, i1, j1, K + s, c, ntx, none, fill, tris)
+                                if records:
+                                    _bin_ref_records(i0, j0, i1, j1, R, K + s, c, ntx, fill, rxy, rz)
+                                else:
+                                    _bin_ref(i0, j0, i1, j1, K + s, c, ntx, none, fill, tris)
             if codes[f] == 1:
                 p += 1
 
 
-def bin_triangles(R, ntx, nty):
+def bin_triangles(R, ntx, nty, records=False):
     """Lists of triangle references per tile, in submission order.
 
     R: the triangle source (``clip.prepare_triangles``).  A reference t < K (K faces)
     is the face at position t, read from its vertices; t >= K is slot t - K of the clipped
-    table.  Returns (tile_start (ntx*nty + 1,) int64, tile_tris (N,) int32).
+    table.  Returns (tile_start (ntx*nty + 1,) int64, tile_tris (N,) int32).  Triangles
+    that cover no pixel centre are left out.
+    With records, each entry is the set-up triangle itself rather than a reference, so
+    that the scan reads its tile's triangles in sequence instead of gathering their
+    vertices: returns (tile_start, rxy (N, 7) int32: the counter-clockwise snapped
+    vertices x0, y0, x1, y1, x2, y2 and the face id, rz (N, 3) float64: the depth plane).
 
     Parallel in a fixed number of chunks of consecutive faces: each chunk counts its
     triangles per tile, a prefix sum gives every (chunk, tile) its place, and each chunk
@@ -192,24 +277,16 @@ def bin_triangles(R, ntx, nty):
     tile_start = np.zeros(n_tiles + 1, np.int64)
     np.cumsum(per_tile, out=tile_start[1:])
     # (chunk, tile) -> first slot: the tile's start plus what earlier chunks put there
-    fill = np.cumsum(counts, axis=0) - counts + tile_start[:-1][None, :]
-    tris = ws.empty("bin.tris", tile_start[-1], np.int32)
-    _bin_fill(R, ntx, np.ascontiguousarray(fill), tris, ftile)
+    fill = np.ascontiguousarray(np.cumsum(counts, axis=0) - counts + tile_start[:-1][None, :])
+    N = int(tile_start[-1])
+    if records:
+        rxy = ws.empty("bin.rxy", (N, 7), np.int32)
+        rz = ws.empty("bin.rz", (N, 3))
+        _bin_fill(R, ntx, fill, np.zeros(0, np.int32), ftile, rxy, rz)
+        return tile_start, rxy, rz
+    tris = ws.empty("bin.tris", N, np.int32)
+    _bin_fill(R, ntx, fill, tris, ftile, np.zeros((0, 7), np.int32), np.zeros((0, 3)))
     return tile_start, tris
-
-
-@kernel
-def _edges(x0, y0, x1, y1, x2, y2):
-    """Edge coefficients E_k = A_k * x + B_k * y + C_k (k: edge opposite vertex k) of a
-    counter-clockwise triangle, with the fill-rule bias folded into C_k: a sample is
-    covered when all three are >= 0."""
-    A0, B0 = -(y2 - y1), x2 - x1
-    A1, B1 = -(y0 - y2), x0 - x2
-    A2, B2 = -(y1 - y0), x1 - x0
-    C0 = -(A0 * x1 + B0 * y1) - edge_bias(x1, y1, x2, y2)
-    C1 = -(A1 * x2 + B1 * y2) - edge_bias(x2, y2, x0, y0)
-    C2 = -(A2 * x0 + B2 * y0) - edge_bias(x0, y0, x1, y1)
-    return A0, B0, C0, A1, B1, C1, A2, B2, C2
 
 
 @kernel
@@ -271,39 +348,27 @@ def fetch_triangle(R, t, tx0, ty0, tile):
 
 
 @kernel
-def _covers_any(i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2):
-    """Whether any pixel centre of the box is inside (for small boxes: the depth plane
-    is formed only for triangles that cover a pixel; most of a dense mesh's cover none)."""
-    for j in range(j0, j1 + 1):
-        py = j * SUBPIXEL + SUBPIXEL // 2
-        for i in range(i0, i1 + 1):
-            px = i * SUBPIXEL + SUBPIXEL // 2
-            if ((A0 * px + B0 * py + C0) | (A1 * px + B1 * py + C1) | (A2 * px + B2 * py + C2)) >= 0:
-                return True
-    return False
-
-
-@kernel
-def _visibility_tile(R, tile_start, tile_tris, k, tx0, ty0, tz, tid):
-    """Tile k's triangles, in submission order, into the tile's own depth tz and ids tid
-    (TILE * TILE, row-major from (tx0, ty0)), cleared here."""
+def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
+    """Tile k's triangles (records of ``bin_triangles``), in submission order, into the
+    tile's own depth tz and ids tid (TILE * TILE, row-major from (tx0, ty0)), cleared
+    here."""
     tz[:] = np.float32(1.0)
     tid[:] = np.int32(-1)
     for q in range(tile_start[k], tile_start[k + 1]):
-        t = tile_tris[q]
-        (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, x1, y1, x2, y2, area,
-         f) = fetch_edges(R, t, tx0, ty0, TILE)
+        x0, y0, x1, y1 = np.int64(rxy[q, 0]), np.int64(rxy[q, 1]), np.int64(rxy[q, 2]), np.int64(rxy[q, 3])
+        x2, y2 = np.int64(rxy[q, 4]), np.int64(rxy[q, 5])
+        bi0, bj0, bi1, bj1 = _bbox(x0, y0, x1, y1, x2, y2, rect)
+        i0, i1 = max(bi0, tx0), min(bi1, tx0 + TILE - 1)
+        j0, j1 = max(bj0, ty0), min(bj1, ty0 + TILE - 1)
         if i0 > i1 or j0 > j1:
             continue
-        if (i1 - i0 + 1) * (j1 - j0 + 1) <= 4 and not _covers_any(
-                i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2):
-            continue
-        zx, zy, zc = triangle_plane(R, t, x1, y1, x2, y2, area)
+        A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(x0, y0, x1, y1, x2, y2)
+        zx, zy, zc = rz[q, 0], rz[q, 1], rz[q, 2]
         px0 = i0 * SUBPIXEL + SUBPIXEL // 2
         step0, step1, step2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL
         zstep = zx * SUBPIXEL
         n = i1 - i0 + 1
-        f32 = np.int32(f)
+        f32 = rxy[q, 6]
         for j in range(j0, j1 + 1):
             py = j * SUBPIXEL + SUBPIXEL // 2
             e0 = A0 * px0 + B0 * py + C0
@@ -335,10 +400,10 @@ def _visibility_tile(R, tile_start, tile_tris, k, tx0, ty0, tz, tid):
 
 
 @parallel_kernel
-def raster_visibility(R, tile_start, tile_tris, ntx, nty, depth, ids, seen):
+def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
     """The visibility pass: nearest triangle per pixel (depth test LESS, depth written).
 
-    R, tile_start, tile_tris: from ``clip.prepare_triangles`` and ``bin_triangles``.
+    tile_start, rxy, rz: ``bin_triangles(..., records=True)``; rect: R[10].
     depth: (H, W) float32 window depth, out (1.0 where nothing is drawn); ids: (H, W)
     int32 face id, out (-1 = nothing), rows bottom first (GL window y); seen: (F,) bool,
     cleared by the caller: set for every face left in ids (threads may store the same
@@ -357,7 +422,7 @@ def raster_visibility(R, tile_start, tile_tris, ntx, nty, depth, ids, seen):
         for k in range(g * n_tiles // n_groups, (g + 1) * n_tiles // n_groups):
             ty0 = (k // ntx) * TILE
             tx0 = (k % ntx) * TILE
-            _visibility_tile(R, tile_start, tile_tris, k, tx0, ty0, tz, tid)
+            _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid)
             # write the tile out and mark the faces it shows
             nj = min(TILE, H - ty0)
             ni = min(TILE, W - tx0)
