@@ -545,3 +545,31 @@ def test_mirrored_mesh_still_shows_its_outside_with_culling():
     both = cov & (ref.face_id >= 0)
     np.testing.assert_allclose(on.depth[both], ref.depth[both], rtol=1e-5)
     np.testing.assert_allclose(on.linear[both], ref.linear[both], atol=2e-3)
+
+
+def test_sliver_with_singular_matrix_is_left_out(monkeypatch):
+    """Three collinear points whose snapped window vertices are not collinear: the
+    triangle covers a pixel centre, but its M^-1 does not exist.  Setup finds it among
+    the visible faces, leaves it out and draws visibility again (the quad behind shows)."""
+    from speculum.raster import pipeline
+    results = []
+    fn = pipeline.face_setup
+
+    def counted(*a):
+        r = fn(*a)
+        results.append(r)
+        return r
+    monkeypatch.setattr(pipeline, "face_setup", counted)
+    p0 = np.array([0.04959369, -0.47244089, 0.5])
+    d = np.array([0.63926568, -0.76898595, 0.0])
+    quad = np.array([[-2, -2, 0], [2, -2, 0], [2, 2, 0], [-2, 2, 0]], float)
+    pos = np.vstack([quad, [p0 - d, p0, p0 + d]])
+    scene = sp.Scene(ambient=(1, 1, 1))
+    scene.add(sp.Mesh(pos, [[0, 1, 2], [0, 2, 3], [4, 5, 6]]),
+              sp.Material(diffuse=(0, 0, 0), ambient=(0.2, 0.4, 0.6)))
+    cam = sp.Camera.look_at(eye=(0, 0, 3), target=(0, 0, 0), fovy=60)
+    fr = sp.render(scene, cam, 400, 300, shading="gouraud")
+    assert results == [1, 0]                 # found once, then drawn without it
+    assert set(np.unique(fr.face_id)) == {-1, 0, 1}
+    covered = fr.face_id >= 0
+    assert np.abs(fr.linear[covered][:, :3] - [0.2, 0.4, 0.6]).max() < 1e-6

@@ -1,7 +1,8 @@
-"""The vectorised per-pixel pass (``shading.vectorized``) against the reference path
-(``shading.fragment.shade_span``): the same images to float32 precision, for every light
-kind, both specular models, local and infinite viewers, two-sided lighting, separate
-specular and several materials; and the draws it must leave to the reference."""
+"""The vectorised lighting passes (``shading.vectorized``) against the reference paths
+(per pixel ``shading.fragment.shade_span``, per vertex ``shading.vertex.light_vertices``):
+the same images to float32 precision, for every light kind, both specular models, local
+and infinite viewers, two-sided lighting, separate specular and several materials; and
+the draws they must leave to the reference."""
 import numpy as np
 import pytest
 
@@ -23,14 +24,27 @@ def calls(monkeypatch):
     return n
 
 
-def both(scene, cam, w=96, h=72, **kw):
+@pytest.fixture
+def vertex_calls(monkeypatch):
+    """Counts the draws lit per vertex by the vectorised loop."""
+    n = [0]
+    fn = vectorized.light_vertices
+
+    def counted(*a):
+        n[0] += 1
+        return fn(*a)
+    monkeypatch.setattr(vectorized, "light_vertices", counted)
+    return n
+
+
+def both(scene, cam, w=96, h=72, shading="phong", **kw):
     """(vectorised frame, reference frame)."""
-    fast = sp.render(scene, cam, w, h, shading="phong", **kw)
-    pipeline.VECTORIZED_PHONG = False
+    fast = sp.render(scene, cam, w, h, shading=shading, **kw)
+    pipeline.VECTORIZED = False
     try:
-        ref = sp.render(scene, cam, w, h, shading="phong", **kw)
+        ref = sp.render(scene, cam, w, h, shading=shading, **kw)
     finally:
-        pipeline.VECTORIZED_PHONG = True
+        pipeline.VECTORIZED = True
     return fast, ref
 
 
@@ -86,6 +100,26 @@ def test_matches_the_reference(kind, specular, calls):
     assert calls[0] == 1
     assert_close(fast, ref)
     assert (fast.face_id >= 0).mean() > 0.5
+
+
+@pytest.mark.parametrize("kind", ["directional", "spot", "eight", "mixed"])
+@pytest.mark.parametrize("shading", ["gouraud", "flat"])
+def test_vertex_lighting_matches_the_reference(kind, shading, vertex_calls):
+    # flat="provoking" is GL's flat shading: the colour lit at the last vertex
+    fast, ref = both(lit_scene(LIGHTS[kind]), CAM, shading=shading, flat="provoking")
+    assert vertex_calls[0] == 1
+    assert_close(fast, ref)
+
+
+def test_two_sided_vertex_lighting(vertex_calls):
+    scene = sp.Scene(two_sided=True, local_viewer=False, separate_specular=True)
+    scene.add(sp.shapes.cylinder(0.8, 1.5, 32, caps=False), sp.Material(diffuse=(0.9, 0.2, 0.2), shininess=20),
+              back_material=sp.Material(diffuse=(0.2, 0.3, 0.9), specular=0.8, shininess=64))
+    scene.add(sp.PointLight(position=(0.3, 3, 0.5)))
+    cam = sp.Camera.look_at(eye=(0.2, 3.2, 1.2), target=(0, 0, 0), fovy=45)
+    fast, ref = both(scene, cam, shading="gouraud")
+    assert vertex_calls[0] == 1
+    assert_close(fast, ref)
 
 
 @pytest.mark.parametrize("local_viewer,separate", [(False, False), (True, True), (False, True)])

@@ -22,9 +22,8 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
+from .edges import SUBPIXEL, bbox, covers_any, edge_functions
 
-SUBPIXEL_BITS = 8
-SUBPIXEL = 1 << SUBPIXEL_BITS
 GUARD_BAND_PX = 8192.0
 MAX_POLY = 12           # a triangle clipped by 6 planes has at most 9 vertices
 
@@ -210,20 +209,59 @@ def facing(clip, faces, f, mirrored):
 
 
 @parallel_kernel
-def _classify_facing(vcode, clip, faces, mirrored, exclude, cull, codes, partial, front, ok):
-    """``_classify`` and ``facing`` in one walk over the faces: front, ok (K,) bool out;
-    a face is kept when ok, front (if cull) and not exclude[f] (exclude empty: none)."""
+def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, codes, partial,
+                     front, ok):
+    """``_classify`` deciding what is drawn itself: a face is kept when it can cover a
+    pixel of rect, is front-facing if cull, and is not exclude[f] (exclude empty: none).
+
+    A face inside the guard band is decided from its snapped window vertices alone (no
+    clip-space read: the faces dropped here are most of a dense mesh's, and reading their
+    vertices' clip coordinates out of order costs more than all the rest): it is kept
+    when its snapped area is not 0, a pixel centre is inside it where its box is small,
+    and it faces the viewer by the sign of that area (as llvmpipe decides, from the
+    fixed-point vertices); ok is then True and validity (``facing``) is left to the
+    faces that turn out visible (``raster.pipeline.draw`` checks them).  Faces that need
+    clipping and the excluded ones get ``facing``.  front, ok (K,) bool out; ok is
+    False for the faces dropped.
+    """
     K = faces.shape[0]
     any_excluded = exclude.shape[0] > 0
     for c in prange(N_CHUNKS):
         n = 0
         start, stop = chunk_range(c, K)
         for f in range(start, stop):
+            excluded = any_excluded and exclude[f]
+            code = 2 if excluded else _code(vcode, faces, f)
+            if code == 0:
+                a, b, d = faces[f, 0], faces[f, 1], faces[f, 2]
+                x0, y0 = np.int64(wxy[a, 0]), np.int64(wxy[a, 1])
+                x1, y1 = np.int64(wxy[b, 0]), np.int64(wxy[b, 1])
+                x2, y2 = np.int64(wxy[d, 0]), np.int64(wxy[d, 1])
+                area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
+                i0, j0, i1, j1 = bbox(x0, y0, x1, y1, x2, y2, rect)
+                fr = (area > 0) != mirrored[f]
+                drop = area == 0 or i0 > i1 or j0 > j1 or (cull and not fr)
+                if not drop and (i1 - i0 + 1) * (j1 - j0 + 1) <= 4:
+                    if area < 0:
+                        E = edge_functions(x0, y0, x2, y2, x1, y1)
+                    else:
+                        E = edge_functions(x0, y0, x1, y1, x2, y2)
+                    drop = not covers_any(i0, i1, j0, j1, E[0], E[1], E[2], E[3], E[4], E[5],
+                                          E[6], E[7], E[8])
+                front[f] = fr
+                ok[f] = not drop
+                codes[f] = 2 if drop else 0
+                continue
+            if code == 2 and not excluded:
+                front[f] = True
+                ok[f] = False
+                codes[f] = 2
+                continue
             fr, valid = facing(clip, faces, f, mirrored)
             front[f] = fr
             ok[f] = valid
-            kept = valid and (fr or not cull) and not (any_excluded and exclude[f])
-            code = _code(vcode, faces, f) if kept else 2
+            if excluded or not valid or (cull and not fr):
+                code = 2
             codes[f] = code
             n += code == 1
         partial[c] = n
@@ -289,8 +327,9 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
     clip: (V, 4) float64; faces: (K, 3) int32; keep: (K,) bool; rect: (4,) int64 pixel
     rectangle that may be written (x0, y0, x1, y1), x1/y1 exclusive.
     facing_out: None, or (mirrored (K,) bool, exclude (K,) bool or empty, cull, front,
-    ok) to decide what is kept here (``facing``: valid, front if cull, not excluded)
-    rather than from keep (then None), writing front and ok (K,) bool for every face.
+    ok) to decide what is kept here rather than from keep (then None): a face that can
+    cover a pixel, valid, front-facing if cull, not excluded (``_classify_facing``, which
+    writes front and ok).
     """
     V, K = len(clip), len(faces)
     vcode = ws.empty("setup.vcode", V, np.int8)
@@ -303,7 +342,8 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
         _classify(vcode, faces, keep, codes, counts)
     else:
         mirrored, exclude, cull, front, ok = facing_out
-        _classify_facing(vcode, clip, faces, mirrored, exclude, bool(cull), codes, counts, front, ok)
+        _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, bool(cull),
+                         np.ascontiguousarray(rect, dtype=np.int64), codes, counts, front, ok)
     partial = np.zeros(N_CHUNKS + 1, np.int64)
     np.cumsum(counts, out=partial[1:])
     P = int(partial[-1])

@@ -11,7 +11,7 @@ import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
 from ..shading.fragment import barycentric, shade_span, span_scratch
-from .clip import SUBPIXEL
+from .edges import SUBPIXEL
 from .scan import fetch_triangle
 
 # ops: (OPS_SIZE,) int64

@@ -13,7 +13,7 @@ import numpy as np
 from ..core.jit import kernel, parallel_kernel, prange
 from ..shading.fragment import (FACE_FRONT, P_SHADE, P_TWO_SIDED, SHADE_FLAT,
                                 shade_span, span_scratch, surface_aux)
-from .clip import SUBPIXEL
+from .edges import SUBPIXEL
 from .scan import fetch_triangle
 
 

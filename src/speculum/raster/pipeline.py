@@ -34,9 +34,9 @@ from .clip import GUARD_BAND_PX, facing, prepare_triangles
 from .passes import raster_forward, resolve_aux, resolve_visibility
 from .scan import TILE, bin_triangles, raster_visibility
 
-# per-pixel lighting through the vectorised pass where it applies (tests compare it with
-# the reference path by turning this off)
-VECTORIZED_PHONG = True
+# lighting (per pixel and per vertex) through the vectorised passes where they apply
+# (tests compare them with the reference paths by turning this off)
+VECTORIZED = True
 
 MAX_SIZE = 16384                 # pixels per side
 MAX_PIXELS = 64 * 1024 * 1024    # 64 Mpixel per framebuffer (about 1.5 GB of buffers)
@@ -109,18 +109,21 @@ def face_setup(clip, faces, mirrored, ndc, need, binv, front, ok):
 
     ndc: (V, 2) float64 projected vertices (used when binv is to be screen-linear and
     all three w > 0; pass an empty (0, 2) array for perspective-correct).
-    front: (F,) bool out; ok: (F,) bool out (False: degenerate); binv: (F, 9) out, written
-    only where ok and need (F,) bool (an empty binv: facing and validity only; an empty
-    need: every face).
+    front: (F,) bool out (not written with need); ok: (F,) bool out (False: degenerate);
+    binv: (F, 9) out, written only where ok and need (F,) bool (an empty binv: facing and
+    validity only; an empty need: every face).  Returns the number of faces visited that
+    are not valid.
     """
     F = faces.shape[0]
     affine = ndc.shape[0] > 0
     inverses = binv.shape[0] > 0
+    invalid = 0
     for f in prange(F):
         if inverses and need.shape[0] > 0 and not need[f]:
             continue
         fr, valid = facing(clip, faces, f, mirrored)
-        front[f] = fr
+        if not (inverses and need.shape[0] > 0):
+            front[f] = fr        # (with need: the facing the draw was decided with stays)
         i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
         # columns = vertices: rows X, Y, W
         a, b, c = clip[i0, 0], clip[i1, 0], clip[i2, 0]
@@ -134,6 +137,8 @@ def face_setup(clip, faces, mirrored, ndc, need, binv, front, ok):
             if a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h) == 0.0:
                 valid = False
         ok[f] = valid
+        if not valid:
+            invalid += 1
         if not valid or not inverses:
             continue
         det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
@@ -147,6 +152,7 @@ def face_setup(clip, faces, mirrored, ndc, need, binv, front, ok):
         binv[f, 6] = (d * k - e * h) * inv
         binv[f, 7] = (b * h - a * k) * inv
         binv[f, 8] = (a * e - b * d) * inv
+    return invalid
 
 
 @parallel_kernel
@@ -263,27 +269,33 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         depth = ws.empty("draw.depth", (height, width), np.float32)
         ids = ws.empty("draw.ids", (height, width), np.int32)
         exclude = geom.transparent if any_glass else no_mask
-        if perspective_correct:
-            # facing and validity decided in the same walk over the faces as clipping
-            r = _rasterize(geom, None, None, vp, rect, width, height, gx, gy,
-                           facing_out=(geom.mirrored, exclude, cull_back, front, ok), records=True)
-        else:
-            # screen-linear interpolation adds a validity condition of its own
-            face_setup(geom.clip, geom.faces, geom.mirrored, ndc, no_mask, np.zeros((0, 9)), front, ok)
-            keep = ok & front if cull_back else ok
-            r = _rasterize(geom, keep & ~exclude if any_glass else keep, None,
-                           vp, rect, width, height, gx, gy, records=True)
-        keep = ok & front if cull_back else ok
-        R, tile_start, tile_tris, ntx, nty = r
-        face_need = ws.zeros("draw.face_need", F, np.bool_)
-        rxy, rz = tile_tris
-        raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, face_need)
-        vert_need = ws.zeros("draw.vert_need", V, np.bool_)
-        glass = keep & geom.transparent if any_glass else np.zeros(F, np.bool_)
-        mark_needed(geom.faces, glass, face_need, vert_need)
-
         binv = ws.empty("draw.binv", (F, 9))
-        face_setup(geom.clip, geom.faces, geom.mirrored, ndc, face_need, binv, front, ok)
+        while True:
+            if perspective_correct:
+                # what is drawn is decided in the same walk over the faces as clipping
+                r = _rasterize(geom, None, None, vp, rect, width, height, gx, gy,
+                               facing_out=(geom.mirrored, exclude, cull_back, front, ok),
+                               records=True)
+            else:
+                # screen-linear interpolation adds a validity condition of its own
+                face_setup(geom.clip, geom.faces, geom.mirrored, ndc, no_mask, np.zeros((0, 9)),
+                           front, ok)
+                keep = ok & front if cull_back else ok
+                r = _rasterize(geom, keep & ~exclude if len(exclude) else keep, None,
+                               vp, rect, width, height, gx, gy, records=True)
+            keep = ok & front if cull_back else ok
+            R, tile_start, (rxy, rz), ntx, nty = r
+            face_need = ws.zeros("draw.face_need", F, np.bool_)
+            raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, face_need)
+            vert_need = ws.zeros("draw.vert_need", V, np.bool_)
+            glass = keep & geom.transparent if any_glass else np.zeros(F, np.bool_)
+            mark_needed(geom.faces, glass, face_need, vert_need)
+            # M^-1 of the faces seen; one whose matrix is singular (a sliver whose snapped
+            # vertices are apart while the true ones are collinear: rare) cannot be
+            # interpolated: it is left out and visibility drawn again without it
+            if face_setup(geom.clip, geom.faces, geom.mirrored, ndc, face_need, binv, front, ok) == 0:
+                break
+            exclude = (exclude if len(exclude) else np.zeros(F, np.bool_)) | (face_need & ~ok)
         fflags = ws.empty("draw.fflags", F, np.int32)
         face_flags(front, geom.vcm, geom.faces, fflags)
 
@@ -301,14 +313,23 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         fcol = np.zeros((1, sides, 4))
         fsec = np.zeros((1, sides, 3))
         unlit = params[P_LIGHTING] == 0.0
+        color_material = bool(geom.vcm.any())
         # per-vertex colours: Gouraud, GL's provoking-vertex flat shading, and unlit Phong
         # (which then just interpolates the unlit colours)
         if shade == SHADE_GOURAUD or (shade == SHADE_FLAT and flat_provoking) or \
                 (shade == SHADE_PHONG and unlit):
             vcol = ws.empty("draw.vcol", (V, sides, 4))
             vsec = ws.empty("draw.vsec", (V, sides, 3))
-            light_vertices(geom.p_eye, geom.n_eye, geom.vcolor, geom.vcm, geom.vmat,
-                           materials, lights, params, vcol, vsec, vert_need)
+            fast = None
+            if VECTORIZED and not unlit and not color_material:
+                fast = vectorized.tables(params, lights, materials)
+            if fast is not None:
+                # the lights in the vectorised loop (``shading.vectorized``)
+                vectorized.light_vertices(geom.p_eye, geom.n_eye, geom.vmat, vert_need, params,
+                                          *fast, vcol, vsec)
+            else:
+                light_vertices(geom.p_eye, geom.n_eye, geom.vcolor, geom.vcm, geom.vmat,
+                               materials, lights, params, vcol, vsec, vert_need)
         if shade == SHADE_FLAT:
             if flat_provoking:
                 # OpenGL: a flat-shaded triangle takes the colour of its last vertex
@@ -331,7 +352,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
                                  and params[P_SEPARATE_SPECULAR] == 0.0)
         background = np.asarray(background, dtype=np.float64)
         fast = None
-        if VECTORIZED_PHONG and vectorized.eligible(params, len(textures), bool(geom.vcm.any())):
+        if VECTORIZED and vectorized.eligible(params, len(textures), color_material):
             fast = vectorized.tables(params, lights, materials)
         if fast is not None:
             # per-pixel lighting in the pass written to vectorise (``shading.vectorized``)

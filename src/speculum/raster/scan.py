@@ -1,16 +1,9 @@
 """Scan conversion: binning into screen tiles and edge-function rasterization.
 
-Coverage rule (OpenGL's point sampling, llvmpipe's tie-break): a pixel is covered when
-its centre (i + 0.5, j + 0.5) is inside the triangle; a centre exactly on an edge is
-covered when that edge is a *left* edge or a *bottom* edge (GL window y up) and not when
-it is a right or top edge.  Edge functions are evaluated exactly in integers on the
-1/256-pixel grid, so two triangles sharing an edge cover each pixel along it exactly
-once: no double hits (which would break blending) and no gaps.
-
-For a counter-clockwise triangle the edge a -> b has E(p) = (xb - xa)(py - ya) -
-(yb - ya)(px - xa) >= 0 inside.  The edge is left when it goes down (dy < 0) and bottom
-when it is horizontal going right (dy == 0, dx > 0): those include E == 0, the others
-need E >= 1.
+Coverage is decided by the edge functions of ``edges`` (exact integers on the 1/256-pixel
+grid, OpenGL's point sampling with llvmpipe's tie-break), so triangles sharing an edge
+cover each pixel along it exactly once: no double hits (which would break blending) and
+no gaps.
 
 Work is split over TILE x TILE screen tiles; each tile is owned by one thread, which
 walks the tile's triangles in submission order: the result does not depend on the
@@ -20,58 +13,11 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
-from .clip import N_CHUNKS, SUB_SLOTS, SUBPIXEL, SUBPIXEL_BITS, chunk_range, depth_plane
+from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
+from .edges import SUBPIXEL, bbox, covers_any, edge_functions
 
 TILE = 64
 WIDE = 16      # rows of at least this many pixels take the vectorised loop
-
-
-@inline_kernel
-def edge_bias(xa, ya, xb, yb):
-    """0 if the edge a -> b owns the pixel centres on it (left or bottom edge), else 1."""
-    dy = yb - ya
-    if dy < 0 or (dy == 0 and xb - xa > 0):
-        return 0
-    return 1
-
-
-@inline_kernel
-def _bbox(x0, y0, x1, y1, x2, y2, rect):
-    """Pixels (i0, j0, i1, j1) whose centre i*256 + 128 can be inside, within rect."""
-    half = SUBPIXEL // 2
-    xmin, xmax = min(x0, x1, x2), max(x0, x1, x2)
-    ymin, ymax = min(y0, y1, y2), max(y0, y1, y2)
-    return (max((xmin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[0]),
-            max((ymin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[1]),
-            min((xmax - half) >> SUBPIXEL_BITS, rect[2] - 1),
-            min((ymax - half) >> SUBPIXEL_BITS, rect[3] - 1))
-
-
-@inline_kernel
-def _edges(x0, y0, x1, y1, x2, y2):
-    """Edge coefficients E_k = A_k * x + B_k * y + C_k (k: edge opposite vertex k) of a
-    counter-clockwise triangle, with the fill-rule bias folded into C_k: a sample is
-    covered when all three are >= 0."""
-    A0, B0 = -(y2 - y1), x2 - x1
-    A1, B1 = -(y0 - y2), x0 - x2
-    A2, B2 = -(y1 - y0), x1 - x0
-    C0 = -(A0 * x1 + B0 * y1) - edge_bias(x1, y1, x2, y2)
-    C1 = -(A1 * x2 + B1 * y2) - edge_bias(x2, y2, x0, y0)
-    C2 = -(A2 * x0 + B2 * y0) - edge_bias(x0, y0, x1, y1)
-    return A0, B0, C0, A1, B1, C1, A2, B2, C2
-
-
-@inline_kernel
-def _covers_any(i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2):
-    """Whether any pixel centre of the box is inside (for small boxes: the depth plane
-    is formed only for triangles that cover a pixel; most of a dense mesh's cover none)."""
-    for j in range(j0, j1 + 1):
-        py = j * SUBPIXEL + SUBPIXEL // 2
-        for i in range(i0, i1 + 1):
-            px = i * SUBPIXEL + SUBPIXEL // 2
-            if ((A0 * px + B0 * py + C0) | (A1 * px + B1 * py + C1) | (A2 * px + B2 * py + C2)) >= 0:
-                return True
-    return False
 
 
 @inline_kernel
@@ -93,7 +39,7 @@ def _clipped_bbox(R, s):
     sx, sy, sface, rect = R[6], R[7], R[9], R[10]
     if sface[s] < 0:
         return 0, 0, -1, -1
-    return _bbox(sx[s, 0], sy[s, 0], sx[s, 1], sy[s, 1], sx[s, 2], sy[s, 2], rect)
+    return bbox(sx[s, 0], sy[s, 0], sx[s, 1], sy[s, 1], sx[s, 2], sy[s, 2], rect)
 
 
 @inline_kernel
@@ -150,15 +96,15 @@ def _bin_count(R, ntx, counts, ftile):
                 x0, y0, x1, y1, x2, y2, area = _direct(R, f)
                 if area == 0:
                     continue
-                i0, j0, i1, j1 = _bbox(x0, y0, x1, y1, x2, y2, rect)
+                i0, j0, i1, j1 = bbox(x0, y0, x1, y1, x2, y2, rect)
                 if i0 <= i1 and j0 <= j1 and (i1 - i0 + 1) * (j1 - j0 + 1) <= 4:
                     # a small one (most of a dense mesh's): binned only if it covers a
                     # pixel centre, which most do not
                     if area < 0:
-                        E = _edges(x0, y0, x2, y2, x1, y1)
+                        E = edge_functions(x0, y0, x2, y2, x1, y1)
                     else:
-                        E = _edges(x0, y0, x1, y1, x2, y2)
-                    if not _covers_any(i0, i1, j0, j1, E[0], E[1], E[2], E[3], E[4], E[5],
+                        E = edge_functions(x0, y0, x1, y1, x2, y2)
+                    if not covers_any(i0, i1, j0, j1, E[0], E[1], E[2], E[3], E[4], E[5],
                                        E[6], E[7], E[8]):
                         continue
                 if i0 <= i1 and j0 <= j1:
@@ -234,7 +180,7 @@ def _bin_fill(R, ntx, fill, tris, ftile, rxy, rz):
             elif k == MANY_TILES:
                 if codes[f] == 0:
                     x0, y0, x1, y1, x2, y2, area = _direct(R, f)
-                    i0, j0, i1, j1 = _bbox(x0, y0, x1, y1, x2, y2, rect)
+                    i0, j0, i1, j1 = bbox(x0, y0, x1, y1, x2, y2, rect)
                     if records:
                         _bin_ref_records(i0, j0, i1, j1, R, f, c, ntx, fill, rxy, rz)
                     else:
@@ -290,7 +236,7 @@ def bin_triangles(R, ntx, nty, records=False):
 
 
 @kernel
-def fetch_edges(R, t, tx0, ty0, tile):
+def fetchedge_functions(R, t, tx0, ty0, tile):
     """The coverage half of ``fetch_triangle``: (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1,
     A2, B2, C2, x1, y1, x2, y2, area, face), with x1 .. area the snapped vertices 1, 2
     and doubled signed area as submitted (what ``triangle_plane`` takes)."""
@@ -305,7 +251,7 @@ def fetch_edges(R, t, tx0, ty0, tile):
         x0, y0, x1, y1, x2, y2 = sx[s, 0], sy[s, 0], sx[s, 1], sy[s, 1], sx[s, 2], sy[s, 2]
         area = np.int64(1)
         pos = R[9][s]
-    bi0, bj0, bi1, bj1 = _bbox(x0, y0, x1, y1, x2, y2, rect)
+    bi0, bj0, bi1, bj1 = bbox(x0, y0, x1, y1, x2, y2, rect)
     i0, i1 = max(bi0, tx0), min(bi1, tx0 + tile - 1)
     j0, j1 = max(bj0, ty0), min(bj1, ty0 + tile - 1)
     face = np.int32(fid[pos]) if fid.shape[0] > 0 else np.int32(pos)
@@ -313,9 +259,9 @@ def fetch_edges(R, t, tx0, ty0, tile):
         z = np.int64(0)
         return i0, i1, j0, j1, z, z, z, z, z, z, z, z, z, x1, y1, x2, y2, area, face
     if area < 0:             # counter-clockwise order for the edge functions
-        A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(x0, y0, x2, y2, x1, y1)
+        A0, B0, C0, A1, B1, C1, A2, B2, C2 = edge_functions(x0, y0, x2, y2, x1, y1)
     else:
-        A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(x0, y0, x1, y1, x2, y2)
+        A0, B0, C0, A1, B1, C1, A2, B2, C2 = edge_functions(x0, y0, x1, y1, x2, y2)
     return i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, x1, y1, x2, y2, area, face
 
 
@@ -340,7 +286,7 @@ def fetch_triangle(R, t, tx0, ty0, tile):
     z = zx * x + zy * y + zc in 1/256-pixel units (``clip.depth_plane``) and the face id.
     """
     (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, x1, y1, x2, y2, area,
-     face) = fetch_edges(R, t, tx0, ty0, tile)
+     face) = fetchedge_functions(R, t, tx0, ty0, tile)
     if i0 > i1 or j0 > j1:
         return (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, 0.0, 0.0, 0.0, face)
     zx, zy, zc = triangle_plane(R, t, x1, y1, x2, y2, area)
@@ -357,12 +303,12 @@ def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
     for q in range(tile_start[k], tile_start[k + 1]):
         x0, y0, x1, y1 = np.int64(rxy[q, 0]), np.int64(rxy[q, 1]), np.int64(rxy[q, 2]), np.int64(rxy[q, 3])
         x2, y2 = np.int64(rxy[q, 4]), np.int64(rxy[q, 5])
-        bi0, bj0, bi1, bj1 = _bbox(x0, y0, x1, y1, x2, y2, rect)
+        bi0, bj0, bi1, bj1 = bbox(x0, y0, x1, y1, x2, y2, rect)
         i0, i1 = max(bi0, tx0), min(bi1, tx0 + TILE - 1)
         j0, j1 = max(bj0, ty0), min(bj1, ty0 + TILE - 1)
         if i0 > i1 or j0 > j1:
             continue
-        A0, B0, C0, A1, B1, C1, A2, B2, C2 = _edges(x0, y0, x1, y1, x2, y2)
+        A0, B0, C0, A1, B1, C1, A2, B2, C2 = edge_functions(x0, y0, x1, y1, x2, y2)
         zx, zy, zc = rz[q, 0], rz[q, 1], rz[q, 2]
         px0 = i0 * SUBPIXEL + SUBPIXEL // 2
         step0, step1, step2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL

@@ -1,5 +1,7 @@
-"""The per-pixel (Phong) shading pass written to vectorise: the fast path of
-``raster.passes.resolve_visibility`` for the common per-pixel draw.
+"""The lighting passes written to vectorise: the fast path of
+``raster.passes.resolve_visibility`` for the common per-pixel (Phong) draw, and of
+``shading.vertex.light_vertices`` for lit vertices (Gouraud, GL's flat shading): one
+light loop, over the fragments of a span or over a block of vertices.
 
 The reference (``shading.fragment.shade_span`` + ``lighting.equation.illuminate_span``)
 evaluates the same equation light by light over spans of fragments, but its loops read
@@ -372,3 +374,97 @@ def resolve_phong(ids, vp, background, color, faces, binv, fflags, fmat, p_eye, 
                 i = i_end
             if n > 0:
                 _flush(sc, n, xs, rgba, row_q, lt, mt, prod, span_m, span_side, blinn, separate)
+
+
+# --------------------------------------------------------------------------- per vertex
+@kernel
+def _light_vertex_span(sc, n, vs, p_eye, n_eye, m, sides, local_viewer, blinn, separate,
+                       lt, mt, prod, vcol, vsec):
+    """The lit colours of the n vertices vs[:n] (one material m) on each side: the same
+    light loop as the per-pixel pass, over vertices instead of fragments."""
+    zero = np.float32(0.0)
+    one = np.float32(1.0)
+    for side in range(sides):
+        sgn = 1.0 if side == 0 else -1.0        # the back is lit with -N
+        e0, e1, e2 = mt[m, side, U_BASE], mt[m, side, U_BASE + 1], mt[m, side, U_BASE + 2]
+        for k in range(n):
+            v = vs[k]
+            px, py, pz = p_eye[v, 0], p_eye[v, 1], p_eye[v, 2]
+            if local_viewer:
+                vn = math.sqrt(px * px + py * py + pz * pz)
+                iv = -1.0 / vn if vn > 0.0 else 0.0
+                vx, vy, vz = px * iv, py * iv, pz * iv
+            else:
+                vx, vy, vz = 0.0, 0.0, 1.0
+            sc[R_PX * SPAN + k] = px
+            sc[R_PY * SPAN + k] = py
+            sc[R_PZ * SPAN + k] = pz
+            sc[R_NX * SPAN + k] = sgn * n_eye[v, 0]
+            sc[R_NY * SPAN + k] = sgn * n_eye[v, 1]
+            sc[R_NZ * SPAN + k] = sgn * n_eye[v, 2]
+            sc[R_VX * SPAN + k] = vx
+            sc[R_VY * SPAN + k] = vy
+            sc[R_VZ * SPAN + k] = vz
+            sc[R_PR * SPAN + k] = e0
+            sc[R_PG * SPAN + k] = e1
+            sc[R_PB * SPAN + k] = e2
+            sc[R_SR * SPAN + k] = zero
+            sc[R_SG * SPAN + k] = zero
+            sc[R_SB * SPAN + k] = zero
+        _light_span(sc, n, lt, prod, m, side, int(mt[m, side, U_SHININESS]),
+                    mt[m, side, U_FLOOR], blinn)
+        alpha = mt[m, side, U_ALPHA]
+        for k in range(n):
+            v = vs[k]
+            for c in range(3):
+                p = sc[(R_PR + c) * SPAN + k]
+                s = sc[(R_SR + c) * SPAN + k]
+                if separate:
+                    vcol[v, side, c] = min(max(p, zero), one)
+                    vsec[v, side, c] = min(max(s, zero), one)
+                else:
+                    vcol[v, side, c] = min(max(p + s, zero), one)
+                    vsec[v, side, c] = 0.0
+            vcol[v, side, 3] = alpha
+            if sides == 1:               # one-sided: the back colour is the front one
+                for c in range(4):
+                    vcol[v, 1, c] = vcol[v, 0, c]
+                for c in range(3):
+                    vsec[v, 1, c] = vsec[v, 0, c]
+
+
+@parallel_kernel
+def light_vertices(p_eye, n_eye, vmat, need, params, lt, mt, prod, vcol, vsec):
+    """Gouraud's vertex lighting in the vectorised light loop: ``shading.vertex.
+    light_vertices`` for the draws ``eligible`` covers (no colour material).
+
+    p_eye, n_eye: (V, 3) float64 (n as given: GL does not renormalise it); vmat: (V,)
+    int32; need: (V,) bool (empty: every vertex); lt, mt, prod: ``tables(...)``.
+    vcol: (V, 2, 4), vsec: (V, 2, 3) out, written where needed.  Vertices are taken in
+    fixed blocks of SPAN, in runs of one material.
+    """
+    V = p_eye.shape[0]
+    every = need.shape[0] == 0
+    sides = 2 if params[P_TWO_SIDED] != 0.0 else 1
+    local_viewer = params[P_LOCAL_VIEWER] != 0.0
+    blinn = int(params[P_SPECULAR]) == SPECULAR_BLINN
+    separate = params[P_SEPARATE_SPECULAR] != 0.0
+    for block in prange((V + SPAN - 1) // SPAN):
+        sc = np.empty(N_ROWS * SPAN, np.float32)
+        vs = np.empty(SPAN, np.int64)
+        n = 0
+        m_run = 0
+        for v in range(block * SPAN, min(V, (block + 1) * SPAN)):
+            if not every and not need[v]:
+                continue
+            m = vmat[v]
+            if n > 0 and m != m_run:
+                _light_vertex_span(sc, n, vs, p_eye, n_eye, m_run, sides, local_viewer, blinn,
+                                   separate, lt, mt, prod, vcol, vsec)
+                n = 0
+            m_run = m
+            vs[n] = v
+            n += 1
+        if n > 0:
+            _light_vertex_span(sc, n, vs, p_eye, n_eye, m_run, sides, local_viewer, blinn,
+                               separate, lt, mt, prod, vcol, vsec)

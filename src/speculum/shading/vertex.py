@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
+from ..core.jit import inline_kernel, parallel_kernel, prange
 from ..lighting.equation import illuminate
 from ..lighting.material import M_ALPHA, M_DIFFUSE, MATERIAL_SIZE, apply_color_material
 from .fragment import P_AMBIENT, P_LIGHTING, P_LOCAL_VIEWER, P_N_LIGHTS, P_SEPARATE_SPECULAR, \

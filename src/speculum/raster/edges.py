@@ -1,0 +1,64 @@
+"""Edge functions on the fixed-point grid: the coverage test of scan conversion.
+
+Window x and y are snapped to 1/256 pixel (SUBPIXEL_BITS = 8, as llvmpipe does).  For a
+counter-clockwise triangle the edge a -> b has E(p) = (xb - xa)(py - ya) - (yb - ya)(px - xa)
+>= 0 inside, evaluated exactly in integers.  Coverage rule (OpenGL's point sampling,
+llvmpipe's tie-break): a pixel is covered when its centre (i + 0.5, j + 0.5) is inside; a
+centre exactly on an edge is covered when that edge is a *left* edge (going down) or a
+*bottom* edge (horizontal, going right; GL window y is up), so triangles sharing an edge
+cover each pixel along it exactly once.  Used by setup (to drop triangles that cover no
+pixel) and by the scan (``scan``).
+"""
+
+from ..core.jit import inline_kernel
+
+SUBPIXEL_BITS = 8
+SUBPIXEL = 1 << SUBPIXEL_BITS
+
+
+@inline_kernel
+def edge_bias(xa, ya, xb, yb):
+    """0 if the edge a -> b owns the pixel centres on it (left or bottom edge), else 1."""
+    dy = yb - ya
+    if dy < 0 or (dy == 0 and xb - xa > 0):
+        return 0
+    return 1
+
+
+@inline_kernel
+def bbox(x0, y0, x1, y1, x2, y2, rect):
+    """Pixels (i0, j0, i1, j1) whose centre i*256 + 128 can be inside, within rect."""
+    half = SUBPIXEL // 2
+    xmin, xmax = min(x0, x1, x2), max(x0, x1, x2)
+    ymin, ymax = min(y0, y1, y2), max(y0, y1, y2)
+    return (max((xmin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[0]),
+            max((ymin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[1]),
+            min((xmax - half) >> SUBPIXEL_BITS, rect[2] - 1),
+            min((ymax - half) >> SUBPIXEL_BITS, rect[3] - 1))
+
+
+@inline_kernel
+def edge_functions(x0, y0, x1, y1, x2, y2):
+    """Edge coefficients E_k = A_k * x + B_k * y + C_k (k: edge opposite vertex k) of a
+    counter-clockwise triangle, with the fill-rule bias folded into C_k: a sample is
+    covered when all three are >= 0."""
+    A0, B0 = -(y2 - y1), x2 - x1
+    A1, B1 = -(y0 - y2), x0 - x2
+    A2, B2 = -(y1 - y0), x1 - x0
+    C0 = -(A0 * x1 + B0 * y1) - edge_bias(x1, y1, x2, y2)
+    C1 = -(A1 * x2 + B1 * y2) - edge_bias(x2, y2, x0, y0)
+    C2 = -(A2 * x0 + B2 * y0) - edge_bias(x0, y0, x1, y1)
+    return A0, B0, C0, A1, B1, C1, A2, B2, C2
+
+
+@inline_kernel
+def covers_any(i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2):
+    """Whether any pixel centre of the box i0..i1 x j0..j1 is inside the edges (for small
+    boxes: most triangles of a dense mesh cover no pixel centre at all)."""
+    for j in range(j0, j1 + 1):
+        py = j * SUBPIXEL + SUBPIXEL // 2
+        for i in range(i0, i1 + 1):
+            px = i * SUBPIXEL + SUBPIXEL // 2
+            if ((A0 * px + B0 * py + C0) | (A1 * px + B1 * py + C1) | (A2 * px + B2 * py + C2)) >= 0:
+                return True
+    return False
