@@ -22,7 +22,7 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
-from .edges import SUBPIXEL, bbox, covers_any, edge_functions
+from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_any, edge_functions
 
 GUARD_BAND_PX = 8192.0
 MAX_POLY = 12           # a triangle clipped by 6 planes has at most 9 vertices
@@ -210,7 +210,7 @@ def facing(clip, faces, f, mirrored):
 
 @parallel_kernel
 def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, codes, partial,
-                     front, ok):
+                     front, ok, ntx, counts, ftile):
     """``_classify`` deciding what is drawn itself: a face is kept when it can cover a
     pixel of rect, is front-facing if cull, and is not exclude[f] (exclude empty: none).
 
@@ -223,6 +223,10 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
     faces that turn out visible (``raster.pipeline.draw`` checks them).  Faces that need
     clipping and the excluded ones get ``facing``.  front, ok (K,) bool out; ok is
     False for the faces dropped.
+
+    The faces kept inside the guard band are also counted for binning here, where their
+    box is at hand: counts (N_CHUNKS, ntx * nty) int64 += per chunk and tile; ftile (K,)
+    int32 <- the one tile of a face, or NO_TILE, or MANY_TILES (several, or clipped).
     """
     K = faces.shape[0]
     any_excluded = exclude.shape[0] > 0
@@ -251,7 +255,19 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
                 front[f] = fr
                 ok[f] = not drop
                 codes[f] = 2 if drop else 0
+                ftile[f] = NO_TILE
+                if not drop:
+                    tx0, ty0, tx1, ty1 = i0 // TILE, j0 // TILE, i1 // TILE, j1 // TILE
+                    if tx0 == tx1 and ty0 == ty1:
+                        ftile[f] = ty0 * ntx + tx0
+                        counts[c, ty0 * ntx + tx0] += 1
+                    else:
+                        ftile[f] = MANY_TILES
+                        for ty in range(ty0, ty1 + 1):
+                            for tx in range(tx0, tx1 + 1):
+                                counts[c, ty * ntx + tx] += 1
                 continue
+            ftile[f] = NO_TILE
             if code == 2 and not excluded:
                 front[f] = True
                 ok[f] = False
@@ -263,7 +279,9 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
             if excluded or not valid or (cull and not fr):
                 code = 2
             codes[f] = code
-            n += code == 1
+            if code == 1:
+                n += 1
+                ftile[f] = MANY_TILES
         partial[c] = n
 
 
@@ -315,7 +333,7 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
     """Clipping and the per-vertex part of setup for one draw.  Returns the triangle
     source R that binning and scan conversion read (``scan.fetch_triangle``):
 
-    R = (faces, fid, codes, partial, wxy, win, sx, sy, zp, sface, rect)
+    R = (faces, fid, codes, partial, wxy, win, sx, sy, zp, sface, rect, counts, ftile)
 
     A face inside the guard band (codes 0) is read straight from its vertices' window
     coordinates wxy, win (``project_vertices``): no per-face table is written.  A face that
@@ -327,9 +345,10 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
     clip: (V, 4) float64; faces: (K, 3) int32; keep: (K,) bool; rect: (4,) int64 pixel
     rectangle that may be written (x0, y0, x1, y1), x1/y1 exclusive.
     facing_out: None, or (mirrored (K,) bool, exclude (K,) bool or empty, cull, front,
-    ok) to decide what is kept here rather than from keep (then None): a face that can
-    cover a pixel, valid, front-facing if cull, not excluded (``_classify_facing``, which
-    writes front and ok).
+    ok, ntx, nty) to decide what is kept here rather than from keep (then None): a face
+    that can cover a pixel, front-facing if cull, not excluded (``_classify_facing``,
+    which writes front and ok, and counts the faces kept per TILE tile for binning:
+    counts, ftile; both empty without facing_out).
     """
     V, K = len(clip), len(faces)
     vcode = ws.empty("setup.vcode", V, np.int8)
@@ -340,10 +359,14 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
     counts = np.zeros(N_CHUNKS, np.int64)
     if facing_out is None:
         _classify(vcode, faces, keep, codes, counts)
+        tile_counts, ftile = np.zeros((0, 0), np.int64), np.zeros(0, np.int32)
     else:
-        mirrored, exclude, cull, front, ok = facing_out
+        mirrored, exclude, cull, front, ok, ntx, nty = facing_out
+        tile_counts = np.zeros((N_CHUNKS, ntx * nty), np.int64)
+        ftile = ws.empty("setup.ftile", K, np.int32)
         _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, bool(cull),
-                         np.ascontiguousarray(rect, dtype=np.int64), codes, counts, front, ok)
+                         np.ascontiguousarray(rect, dtype=np.int64), codes, counts, front, ok,
+                         ntx, tile_counts, ftile)
     partial = np.zeros(N_CHUNKS + 1, np.int64)
     np.cumsum(counts, out=partial[1:])
     P = int(partial[-1])
@@ -356,5 +379,5 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
         _setup_clipped(clip, faces, todo, vp, depth_range, gx, gy, sx, sy, zp, sface)
     fid = np.zeros(0, np.int32) if fid is None else np.ascontiguousarray(fid, dtype=np.int32)
     return (faces, fid, codes, partial, wxy, win, sx, sy, zp, sface,
-            np.ascontiguousarray(rect, dtype=np.int64))
+            np.ascontiguousarray(rect, dtype=np.int64), tile_counts, ftile)
 

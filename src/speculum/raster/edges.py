@@ -15,6 +15,10 @@ from ..core.jit import inline_kernel
 SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
 
+TILE = 64                # screen tiles of TILE x TILE pixels (binning and the scan)
+NO_TILE = -1             # a face's tile (``ftile``): in none (dropped)
+MANY_TILES = -2          # in several tiles, or clipped (binning walks it again)
+
 
 @inline_kernel
 def edge_bias(xa, ya, xb, yb):

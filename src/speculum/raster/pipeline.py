@@ -274,7 +274,8 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             if perspective_correct:
                 # what is drawn is decided in the same walk over the faces as clipping
                 r = _rasterize(geom, None, None, vp, rect, width, height, gx, gy,
-                               facing_out=(geom.mirrored, exclude, cull_back, front, ok),
+                               facing_out=(geom.mirrored, exclude, cull_back, front, ok,
+                                           (width + TILE - 1) // TILE, (height + TILE - 1) // TILE),
                                records=True)
             else:
                 # screen-linear interpolation adds a validity condition of its own

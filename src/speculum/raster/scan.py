@@ -14,9 +14,8 @@ import numpy as np
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
-from .edges import SUBPIXEL, bbox, covers_any, edge_functions
+from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_any, edge_functions  # noqa: F401 (TILE for importers)
 
-TILE = 64
 WIDE = 16      # rows of at least this many pixels take the vectorised loop
 
 
@@ -70,10 +69,6 @@ def _bin_ref(i0, j0, i1, j1, ref, c, ntx, counts, fill, tris):
                 fill[c, k] += 1
             else:
                 counts[c, k] += 1
-
-
-NO_TILE = -1             # ftile: the face is in no tile (culled, clipped away, no pixel)
-MANY_TILES = -2          # ftile: in several tiles, or clipped (the fill pass walks it again)
 
 
 @parallel_kernel
@@ -198,6 +193,24 @@ def _bin_fill(R, ntx, fill, tris, ftile, rxy, rz):
                 p += 1
 
 
+@parallel_kernel
+def _count_clipped(R, ntx, counts):
+    """Count the clipped faces' sub-triangles per chunk and tile (setup counted the rest:
+    ``clip._classify_facing``)."""
+    partial = R[3]
+    sface = R[9]
+    none = np.zeros((0, 0), np.int64)
+    nothing = np.zeros(0, np.int32)
+    K = R[0].shape[0]
+    for c in prange(N_CHUNKS):
+        for p in range(partial[c], partial[c + 1]):
+            for s in range(p * SUB_SLOTS, (p + 1) * SUB_SLOTS):
+                if sface[s] >= 0:
+                    i0, j0, i1, j1 = _clipped_bbox(R, s)
+                    if i0 <= i1 and j0 <= j1:
+                        _bin_ref(i0, j0, i1, j1, K + s, c, ntx, counts, none, nothing)
+
+
 def bin_triangles(R, ntx, nty, records=False):
     """Lists of triangle references per tile, in submission order.
 
@@ -216,9 +229,16 @@ def bin_triangles(R, ntx, nty, records=False):
     for any number of threads.
     """
     n_tiles = ntx * nty
-    counts = np.zeros((N_CHUNKS, n_tiles), np.int64)
-    ftile = ws.empty("bin.ftile", len(R[0]), np.int32)
-    _bin_count(R, ntx, counts, ftile)
+    if R[11].shape[0] > 0:
+        # setup counted the faces it kept (and gave each its tile): only the clipped
+        # ones are left
+        counts, ftile = R[11], R[12]
+        assert counts.shape == (N_CHUNKS, n_tiles)
+        _count_clipped(R, ntx, counts)
+    else:
+        counts = np.zeros((N_CHUNKS, n_tiles), np.int64)
+        ftile = ws.empty("bin.ftile", len(R[0]), np.int32)
+        _bin_count(R, ntx, counts, ftile)
     per_tile = counts.sum(axis=0)
     tile_start = np.zeros(n_tiles + 1, np.int64)
     np.cumsum(per_tile, out=tile_start[1:])
@@ -424,7 +444,7 @@ def coverage(triangles, width, height):
     none = np.zeros((0, 3), np.int64)
     R = (faces, np.zeros(0, np.int32), np.zeros(T, np.int8), np.zeros(N_CHUNKS + 1, np.int64),
          wxy, np.zeros((3 * T, 4)), none, none, np.zeros((0, 3)), np.zeros(0, np.int32),
-         np.array([0, 0, width, height], np.int64))
+         np.array([0, 0, width, height], np.int64), np.zeros((0, 0), np.int64), np.zeros(0, np.int32))
     ntx = (width + TILE - 1) // TILE
     nty = (height + TILE - 1) // TILE
     tile_start, tile_tris = bin_triangles(R, ntx, nty)
