@@ -100,7 +100,20 @@ def cmd_demo(args):
         out.paste(img, (k * pw, 0))
     out.save(args.output)
     print(f"{args.output}: {3 * pw}x{H}, flat | gouraud | phong, {time.perf_counter() - t0:.2f} s")
+    _compile_common_paths()
     return 0
+
+
+def _compile_common_paths():
+    """The demo doubles as the install check that compiles the kernels: its scene is
+    textured and fogged, which per-pixel lighting shades on the reference path, so a
+    tiny untextured frame also compiles the vectorised one that most renders take
+    (a few milliseconds once cached)."""
+    import speculum as sp
+    scene = sp.Scene()
+    scene.add(sp.shapes.sphere(1.0, 6, 8), sp.Material(specular=0.5, shininess=20))
+    scene.add(sp.DirectionalLight())
+    sp.render(scene, sp.Camera.look_at(), 16, 12, shading="phong")
 
 
 def default_view(scene, fovy=40.0, yaw=25.0, pitch=15.0):

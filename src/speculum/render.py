@@ -314,7 +314,7 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
     buf = draw(geom, materials, textures, lights, n_lights, params, W, H,
                background=scene.background, cull_back=backface_culling,
                perspective_correct=perspective_correct, flat_provoking=(flat == "provoking"),
-               n_threads=threads)
+               n_threads=threads, keep_depth=k > 1)
 
     # framebuffers are bottom row first (GL window y): flip to top row first
     color = buf.color[::-1]

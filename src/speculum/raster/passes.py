@@ -17,6 +17,9 @@ from .edges import SUBPIXEL
 from .scan import fetch_triangle
 
 
+SHORT_RUN = 8   # runs shorter than this are shaded straight into the buffer
+
+
 @kernel
 def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
     """A row whose colours are only interpolated (Gouraud) or copied (flat): no per-pixel
@@ -65,9 +68,26 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
         r0, g0, u0, a0 = vcol[i0, side, 0], vcol[i0, side, 1], vcol[i0, side, 2], vcol[i0, side, 3]
         r1, g1, u1, a1 = vcol[i1, side, 0], vcol[i1, side, 1], vcol[i1, side, 2], vcol[i1, side, 3]
         r2, g2, u2, a2 = vcol[i2, side, 0], vcol[i2, side, 1], vcol[i2, side, 2], vcol[i2, side, 3]
+        n = i_end - i
+        if n < SHORT_RUN:
+            # a few pixels (small triangles): straight into the buffer, no planes
+            for x in range(i, i_end):
+                xn = (x + 0.5 - vp0) * dxn - 1.0
+                b0 = m0 * xn + m1 * yn + m2
+                b1 = m3 * xn + m4 * yn + m5
+                b2 = m6 * xn + m7 * yn + m8
+                s = b0 + b1 + b2
+                b1 = b1 / s if s != 0.0 else b1
+                b2 = b2 / s if s != 0.0 else b2
+                q = base + 4 * x
+                rgba[q] = min(r0 + b1 * (r1 - r0) + b2 * (r2 - r0), 1.0)
+                rgba[q + 1] = min(g0 + b1 * (g1 - g0) + b2 * (g2 - g0), 1.0)
+                rgba[q + 2] = min(u0 + b1 * (u1 - u0) + b2 * (u2 - u0), 1.0)
+                rgba[q + 3] = a0 + b1 * (a1 - a0) + b2 * (a2 - a0)
+            i = i_end
+            continue
         # views from the run's first pixel, indexed from 0: provably in bounds, so the
         # loops vectorise (a run-time start index would need a wraparound check)
-        n = i_end - i
         qr, qg, qb, qa = pr[:n], pg[:n], pb[:n], pa[:n]
         for k in range(n):
             # ``barycentric`` and v0 + b1 (v1 - v0) + b2 (v2 - v0), as shade_span has them

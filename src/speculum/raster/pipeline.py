@@ -81,7 +81,8 @@ class Buffers:
     """Framebuffers, rows bottom first (GL window y); see ``draw``.
 
     color: (H, W, 4) float32; depth: (H, W) float32 window depth in [0, 1] (1 =
-    background); ids: (H, W) int32 face index (-1 = background).  ``aux()`` computes, on
+    background), or None when the draw was not asked to keep it; ids: (H, W) int32 face
+    index (-1 = background).  ``aux()`` computes, on
     first call, normal (H, W, 3) float32 eye-space shading normals and z_eye (H, W)
     float32 (-inf = background) of the visible surface: a render that only wants the
     image does not pay for them.
@@ -236,8 +237,12 @@ def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy, facing_out=No
 
 def draw(geom, materials, textures, lights, n_lights, params, width, height,
          background=(0.0, 0.0, 0.0, 0.0), cull_back=False, perspective_correct=True,
-         flat_provoking=False, n_threads=None):
+         flat_provoking=False, n_threads=None, keep_depth=True):
     """Render one set of triangles into new framebuffers.
+
+    keep_depth: False when the caller does not read the window depth buffer (the scene
+    API's Frame computes eye depth from the visible surface instead): it is then written
+    only where transparent surfaces need it, which spares a full-screen write.
 
     materials: (M, 2, MATERIAL_SIZE) float64 front/back rows; textures: list of Texture
     (material rows refer to them by index); lights: (L, LIGHT_SIZE) eye-space rows;
@@ -266,7 +271,8 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
 
         # visibility first: what shading needs is then computed only for the faces that
         # are seen (and the transparent ones, drawn after), and their vertices
-        depth = ws.empty("draw.depth", (height, width), np.float32)
+        depth = (ws.empty("draw.depth", (height, width), np.float32) if keep_depth or any_glass
+                 else np.zeros((0, 0), np.float32))
         ids = ws.empty("draw.ids", (height, width), np.int32)
         exclude = geom.transparent if any_glass else no_mask
         binv = ws.empty("draw.binv", (F, 9))
@@ -370,4 +376,4 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             r = _rasterize(geom, None, glass, vp, rect, width, height, gx, gy)
             R, tile_start, tile_tris, ntx, nty = r
             raster_forward(R, tile_start, tile_tris, TILE, ntx, nty, vp, depth, False, color, S)
-    return Buffers(color, depth, ids, vp, S)
+    return Buffers(color, depth if depth.size else None, ids, vp, S)

@@ -370,7 +370,8 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
     """The visibility pass: nearest triangle per pixel (depth test LESS, depth written).
 
     tile_start, rxy, rz: ``bin_triangles(..., records=True)``; rect: R[10].
-    depth: (H, W) float32 window depth, out (1.0 where nothing is drawn); ids: (H, W)
+    depth: (H, W) float32 window depth, out (1.0 where nothing is drawn; (0, 0): not
+    written); ids: (H, W)
     int32 face id, out (-1 = nothing), rows bottom first (GL window y); seen: (F,) bool,
     cleared by the caller: set for every face left in ids (threads may store the same
     True to the same byte: the result does not depend on the order).
@@ -380,6 +381,7 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
     split into a fixed number of groups, each with its buffers allocated once.
     """
     H, W = ids.shape
+    keep_depth = depth.shape[0] > 0
     n_tiles = ntx * nty
     n_groups = min(n_tiles, 64)
     for g in prange(n_groups):
@@ -394,13 +396,15 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
             ni = min(TILE, W - tx0)
             last = -1
             for jj in range(nj):
-                drow = depth[ty0 + jj, tx0:tx0 + ni]
                 irow = ids[ty0 + jj, tx0:tx0 + ni]
-                zr = tz[jj * TILE:jj * TILE + ni]
                 ir = tid[jj * TILE:jj * TILE + ni]
                 for i in range(ni):
-                    drow[i] = zr[i]
                     irow[i] = ir[i]
+                if keep_depth:
+                    drow = depth[ty0 + jj, tx0:tx0 + ni]
+                    zr = tz[jj * TILE:jj * TILE + ni]
+                    for i in range(ni):
+                        drow[i] = zr[i]
                 for i in range(ni):
                     f = ir[i]
                     if f != last and f >= 0:
