@@ -320,11 +320,14 @@ def bench_rows(scenes, resolutions, modes, repeats, threads=None):
                     for m in row_modes:
                         mesa_times[m].append(statistics.median(t[m]))
                     for m in row_modes:
+                        # as on the Mesa side: a first frame that warms caches and
+                        # threads after the switch is not counted, then 3 frames
                         ts = []
-                        for _ in range(3):
+                        for r in range(4):
                             t0 = time.perf_counter()
                             fns[m]()
-                            ts.append(time.perf_counter() - t0)
+                            if r:
+                                ts.append(time.perf_counter() - t0)
                         spec_times[m].append(statistics.median(ts))
                 for m in row_modes:
                     # the frame's whole footprint: with the workspace pool emptied first,

@@ -77,8 +77,8 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
                 b1 = m3 * xn + m4 * yn + m5
                 b2 = m6 * xn + m7 * yn + m8
                 s = b0 + b1 + b2
-                b1 = b1 / s if s != 0.0 else b1
-                b2 = b2 / s if s != 0.0 else b2
+                inv = 1.0 / s if s != 0.0 else 1.0
+                b1, b2 = b1 * inv, b2 * inv
                 q = base + 4 * x
                 rgba[q] = min(r0 + b1 * (r1 - r0) + b2 * (r2 - r0), 1.0)
                 rgba[q + 1] = min(g0 + b1 * (g1 - g0) + b2 * (g2 - g0), 1.0)
@@ -96,8 +96,8 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
             b1 = m3 * xn + m4 * yn + m5
             b2 = m6 * xn + m7 * yn + m8
             s = b0 + b1 + b2
-            b1 = b1 / s if s != 0.0 else b1
-            b2 = b2 / s if s != 0.0 else b2
+            inv = 1.0 / s if s != 0.0 else 1.0
+            b1, b2 = b1 * inv, b2 * inv
             qr[k] = min(r0 + b1 * (r1 - r0) + b2 * (r2 - r0), 1.0)
             qg[k] = min(g0 + b1 * (g1 - g0) + b2 * (g2 - g0), 1.0)
             qb[k] = min(u0 + b1 * (u1 - u0) + b2 * (u2 - u0), 1.0)

@@ -58,9 +58,10 @@ def barycentric(binv, f, x, y):
     b2 = binv[f, 6] * x + binv[f, 7] * y + binv[f, 8]
     s = b0 + b1 + b2
     if s != 0.0:
-        b0 /= s
-        b1 /= s
-        b2 /= s
+        inv = 1.0 / s        # one division (the resolve loops use the same arithmetic)
+        b0 *= inv
+        b1 *= inv
+        b2 *= inv
     return b0, b1, b2
 
 
@@ -91,9 +92,10 @@ def _interpolate_run(k0, k1, xs, vp, dxn, yn, m, pa, pb, pc, na, nb, nc, sgn, BA
         b2 = m6 * x + m7 * yn + m8
         s = b0 + b1 + b2
         if s != 0.0:
-            b0 /= s
-            b1 /= s
-            b2 /= s
+            inv = 1.0 / s
+            b0 *= inv
+            b1 *= inv
+            b2 *= inv
         BARY[0, k], BARY[1, k], BARY[2, k] = b0, b1, b2
         ze = b0 * paz + b1 * pbz + b2 * pcz
         ZE[k] = ze
