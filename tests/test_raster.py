@@ -573,3 +573,34 @@ def test_sliver_with_singular_matrix_is_left_out(monkeypatch):
     assert set(np.unique(fr.face_id)) == {-1, 0, 1}
     covered = fr.face_id >= 0
     assert np.abs(fr.linear[covered][:, :3] - [0.2, 0.4, 0.6]).max() < 1e-6
+
+
+def test_provoking_flat_colour_and_lazy_face_normals():
+    """GL's flat shading: every pixel of a face has the colour lit at its last vertex
+    (read there, not copied per face), and the normal buffer, formed only on request,
+    holds the face normals as in centroid mode."""
+    scene = sp.Scene()
+    mesh = sp.shapes.sphere(1.0, 8, 12)
+    scene.add(mesh, sp.Material(diffuse=(0.8, 0.5, 0.3), specular=0.4, shininess=16))
+    scene.add(sp.PointLight(position=(2, 3, 4)))
+    cam = sp.Camera.look_at(eye=(0, 0, 4))
+    prov = sp.render(scene, cam, 80, 60, shading="flat", flat="provoking")
+    cent = sp.render(scene, cam, 80, 60, shading="flat", flat="centroid")
+    np.testing.assert_array_equal(prov.face_id, cent.face_id)
+    np.testing.assert_allclose(prov.normal, cent.normal, atol=1e-6)
+    # each face has the colour the reference (scalar) equation gives at its last vertex
+    from speculum.lighting.equation import illuminate
+    from speculum.lighting.lights import pack_lights
+    V = cam.eye_from_world
+    lights = pack_lights(scene.lights, V)
+    mat = scene.objects[0].material.packed(-1)
+    ids = prov.face_id
+    for f in np.unique(ids[ids >= 0]):
+        v = mesh.faces[f, 2]
+        p = V[:3, :3] @ mesh.positions[v] + V[:3, 3]
+        n = V[:3, :3] @ mesh.normals[v]
+        out = np.zeros(6)
+        illuminate(*p, *n, mat, lights, len(lights), scene.ambient, True, 1, out)
+        want = np.clip(out[:3] + out[3:], 0, 1)
+        got = prov.linear[ids == f][:, :3]
+        assert np.abs(got - want).max() < 1e-5, f

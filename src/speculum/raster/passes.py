@@ -11,7 +11,7 @@ Both call the same ``shade_fragment``, so they give the same colour for the same
 import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
-from ..shading.fragment import (FACE_FRONT, P_SHADE, P_TWO_SIDED, SHADE_FLAT,
+from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_SHADE, P_TWO_SIDED, SHADE_FLAT,
                                 shade_span, span_scratch, surface_aux)
 from .edges import SUBPIXEL
 from .scan import fetch_triangle
@@ -37,6 +37,7 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
     yn = (j + 0.5 - vp[1]) * dyn - 1.0
     two_sided = params[P_TWO_SIDED] != 0.0
     flat = int(params[P_SHADE]) == SHADE_FLAT
+    flat_vertex = params[P_FLAT_VERTEX] != 0.0
     row = ids[j]
     base = j * W * 4
     pr, pg, pb, pa = planes
@@ -54,8 +55,9 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
             i_end += 1
         side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
         if flat:
-            cr, cg, cb, ca = (min(fcol[f, side, 0], 1.0), min(fcol[f, side, 1], 1.0),
-                              min(fcol[f, side, 2], 1.0), min(fcol[f, side, 3], 1.0))
+            src = faces[f, 2] if flat_vertex else f
+            cr, cg, cb, ca = (min(fcol[src, side, 0], 1.0), min(fcol[src, side, 1], 1.0),
+                              min(fcol[src, side, 2], 1.0), min(fcol[src, side, 3], 1.0))
             out = rgba[base + 4 * i:base + 4 * i_end]
             for k in range(i_end - i):
                 out[4 * k], out[4 * k + 1], out[4 * k + 2], out[4 * k + 3] = cr, cg, cb, ca

@@ -25,8 +25,9 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import parallel_kernel, prange, threads
-from ..shading.fragment import (FACE_FRONT, P_FOG_MODE, P_LIGHTING, P_SEPARATE_SPECULAR, P_SHADE,
-                                P_SIZE, SHADE_FLAT, SHADE_GOURAUD, SHADE_PHONG)
+from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_FOG_MODE, P_LIGHTING,
+                                P_SEPARATE_SPECULAR, P_SHADE, P_SIZE, SHADE_FLAT,
+                                SHADE_GOURAUD, SHADE_PHONG)
 from ..shading import vectorized
 from ..shading.vertex import light_faces, light_vertices
 from ..texture import pack_textures
@@ -88,16 +89,26 @@ class Buffers:
     image does not pay for them.
     """
 
-    def __init__(self, color, depth, ids, vp, S):
+    def __init__(self, color, depth, ids, vp, S, face_normal_inputs=None):
         self.color, self.depth, self.ids = color, depth, ids
         self._vp, self._S, self._aux = vp, S, None
+        # (p_eye, faces, mirrored, need): flat shading's face normals, formed only if the
+        # normal buffer is asked for (GL's flat shading does not light with them)
+        self._fn_inputs = face_normal_inputs
 
     def aux(self):
         if self._aux is None:
             H, W = self.ids.shape
             normal = np.empty((H, W, 3), np.float32)
             z_eye = np.empty((H, W), np.float32)
-            resolve_aux(self.ids, self._vp, normal, z_eye, self._S)
+            S = self._S
+            if self._fn_inputs is not None:
+                p_eye, faces, mirrored, need = self._fn_inputs
+                fnormal = np.empty((len(faces), 3))
+                face_normals(p_eye, faces, mirrored, need, fnormal)
+                S = S[:4] + (fnormal,) + S[5:]
+                self._fn_inputs = None
+            resolve_aux(self.ids, self._vp, normal, z_eye, S)
             self._aux = (normal, z_eye)
             self._S = None
         return self._aux
@@ -197,22 +208,6 @@ def face_normals(p_eye, faces, mirrored, need, out):
         out[f, 0], out[f, 1], out[f, 2] = nx * inv, ny * inv, nz * inv
 
 
-@parallel_kernel
-def gather_last_vertex(vcol, vsec, faces, need, fcol, fsec):
-    """fcol[f] = vcol[faces[f, 2]], fsec likewise: GL's provoking vertex of a triangle;
-    where need (F,) bool (empty: all)."""
-    every = need.shape[0] == 0
-    for f in prange(faces.shape[0]):
-        if not every and not need[f]:
-            continue
-        v = faces[f, 2]
-        for side in range(fcol.shape[1]):
-            for c in range(4):
-                fcol[f, side, c] = vcol[v, side, c]
-            for c in range(3):
-                fsec[f, side, c] = vsec[v, side, c]
-
-
 def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy, facing_out=None,
                records=False):
     """Clip, set up and bin the faces where keep (F,) bool, in their order, or, when order
@@ -310,7 +305,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         p = geom.p_eye
         shade = int(params[P_SHADE])
         fnormal = np.zeros((1, 3))
-        if shade == SHADE_FLAT:         # only flat shading uses the face normals
+        if shade == SHADE_FLAT and not flat_provoking:   # lit with its face normals
             fnormal = ws.empty("draw.fnormal", (F, 3))
             face_normals(geom.p_eye, geom.faces, geom.mirrored, face_need, fnormal)
 
@@ -339,10 +334,11 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
                                materials, lights, params, vcol, vsec, vert_need)
         if shade == SHADE_FLAT:
             if flat_provoking:
-                # OpenGL: a flat-shaded triangle takes the colour of its last vertex
-                fcol = ws.empty("draw.fcol", (F, sides, 4))
-                fsec = ws.empty("draw.fsec", (F, sides, 3))
-                gather_last_vertex(vcol, vsec, geom.faces, face_need, fcol, fsec)
+                # OpenGL: a flat-shaded triangle takes the colour of its last vertex; the
+                # passes read it there (P_FLAT_VERTEX), with no per-face copy
+                fcol, fsec = vcol, vsec
+                params = params.copy()
+                params[P_FLAT_VERTEX] = 1.0
             else:
                 fcol = ws.empty("draw.fcol", (F, sides, 4))
                 fsec = ws.empty("draw.fsec", (F, sides, 3))
@@ -376,4 +372,6 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             r = _rasterize(geom, None, glass, vp, rect, width, height, gx, gy)
             R, tile_start, tile_tris, ntx, nty = r
             raster_forward(R, tile_start, tile_tris, TILE, ntx, nty, vp, depth, False, color, S)
-    return Buffers(color, depth if depth.size else None, ids, vp, S)
+    lazy_normals = ((geom.p_eye, geom.faces, geom.mirrored, face_need)
+                    if shade == SHADE_FLAT and flat_provoking else None)
+    return Buffers(color, depth if depth.size else None, ids, vp, S, lazy_normals)

@@ -234,7 +234,8 @@ def bin_triangles(R, ntx, nty, records=False):
         # ones are left
         counts, ftile = R[11], R[12]
         assert counts.shape == (N_CHUNKS, n_tiles)
-        _count_clipped(R, ntx, counts)
+        if R[3][-1] > 0:
+            _count_clipped(R, ntx, counts)
     else:
         counts = np.zeros((N_CHUNKS, n_tiles), np.int64)
         ftile = ws.empty("bin.ftile", len(R[0]), np.int32)

@@ -47,7 +47,9 @@ P_FOG_DENSITY = 11
 P_FOG_COLOR = 12        # 3
 P_N_LIGHTS = 15
 P_SEPARATE_SPECULAR = 16
-P_SIZE = 17
+P_FLAT_VERTEX = 17      # 1: flat colours are per vertex, taken from a face's last vertex
+                        # (GL's provoking vertex): fcol / fsec are indexed by faces[f, 2]
+P_SIZE = 18
 
 
 @kernel
@@ -154,7 +156,8 @@ def shade_span(n, fids, xs, j, vp, scr, S):
     after texture, colour sum and fog, in [0, 1]).
     S: the *shading inputs*, one tuple built once per draw by ``raster.pipeline.draw``:
     (faces, binv, fflags, fmat, fnormal, p_eye, n_eye, uv, vcolor, vcol, vsec, fcol, fsec,
-    materials, lights, params, texels, levels, tinfo, tparams).
+    materials, lights, params, texels, levels, tinfo, tparams); fcol, fsec: per face, or
+    per vertex with params[P_FLAT_VERTEX].
 
     Fragments are shaded in spans (a row of the visibility buffer, or a triangle's
     fragments in one row) rather than one call per pixel: the arrays are bound once per
@@ -171,6 +174,7 @@ def shade_span(n, fids, xs, j, vp, scr, S):
     yn = (j + 0.5 - vp[1]) * dyn - 1.0
     two_sided = params[P_TWO_SIDED] != 0.0
     shade = int(params[P_SHADE])
+    flat_vertex = params[P_FLAT_VERTEX] != 0.0
     per_pixel = shade == SHADE_PHONG and params[P_LIGHTING] != 0.0
     separate = params[P_SEPARATE_SPECULAR] != 0.0
     n_lights = int(params[P_N_LIGHTS])
@@ -239,10 +243,11 @@ def shade_span(n, fids, xs, j, vp, scr, S):
         SIDE[k] = side
         ZE[k] = b0 * p_eye[i0, 2] + b1 * p_eye[i1, 2] + b2 * p_eye[i2, 2]
         if shade == SHADE_FLAT:
+            src = i2 if flat_vertex else f
             for c in range(4):
-                FR[c, k] = fcol[f, side, c]
+                FR[c, k] = fcol[src, side, c]
             for c in range(3):
-                SC[c, k] = fsec[f, side, c]
+                SC[c, k] = fsec[src, side, c]
         else:
             # v0 + b1 (v1 - v0) + b2 (v2 - v0): equal to the weighted sum, and exact for a
             # constant colour (an alpha test of GL_EQUAL must pass a constant alpha)
