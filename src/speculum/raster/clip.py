@@ -22,7 +22,7 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
-from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_any, edge_functions
+from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_any_2x2, edge_functions
 
 GUARD_BAND_PX = 8192.0
 MAX_POLY = 12           # a triangle clipped by 6 planes has at most 9 vertices
@@ -217,7 +217,8 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
     A face inside the guard band is decided from its snapped window vertices alone (no
     clip-space read: the faces dropped here are most of a dense mesh's, and reading their
     vertices' clip coordinates out of order costs more than all the rest): it is kept
-    when its snapped area is not 0, a pixel centre is inside it where its box is small,
+    when its snapped area is not 0, a pixel centre is inside it where its box is at most
+    2 x 2 pixels,
     and it faces the viewer by the sign of that area (as llvmpipe decides, from the
     fixed-point vertices); ok is then True and validity (``facing``) is left to the
     faces that turn out visible (``raster.pipeline.draw`` checks them).  Faces that need
@@ -245,13 +246,13 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
                 i0, j0, i1, j1 = bbox(x0, y0, x1, y1, x2, y2, rect)
                 fr = (area > 0) != mirrored[f]
                 drop = area == 0 or i0 > i1 or j0 > j1 or (cull and not fr)
-                if not drop and (i1 - i0 + 1) * (j1 - j0 + 1) <= 4:
+                if not drop and i1 - i0 <= 1 and j1 - j0 <= 1:
                     if area < 0:
                         E = edge_functions(x0, y0, x2, y2, x1, y1)
                     else:
                         E = edge_functions(x0, y0, x1, y1, x2, y2)
-                    drop = not covers_any(i0, i1, j0, j1, E[0], E[1], E[2], E[3], E[4], E[5],
-                                          E[6], E[7], E[8])
+                    drop = not covers_any_2x2(i0, j0, i1 > i0, j1 > j0, E[0], E[1], E[2], E[3],
+                                              E[4], E[5], E[6], E[7], E[8])
                 front[f] = fr
                 ok[f] = not drop
                 codes[f] = 2 if drop else 0

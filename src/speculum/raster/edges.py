@@ -66,3 +66,23 @@ def covers_any(i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2):
             if ((A0 * px + B0 * py + C0) | (A1 * px + B1 * py + C1) | (A2 * px + B2 * py + C2)) >= 0:
                 return True
     return False
+
+
+@inline_kernel
+def covers_any_2x2(i0, j0, wide, tall, A0, B0, C0, A1, B1, C1, A2, B2, C2):
+    """``covers_any`` for a box of at most 2 x 2 pixels from (i0, j0) (wide: 2 columns,
+    tall: 2 rows), without branches: the four centres are tested at once and the ones
+    outside the box masked (a dense mesh has millions of such boxes, whose loop exits
+    the branch predictor cannot guess)."""
+    px = i0 * SUBPIXEL + SUBPIXEL // 2
+    py = j0 * SUBPIXEL + SUBPIXEL // 2
+    e0 = A0 * px + B0 * py + C0
+    e1 = A1 * px + B1 * py + C1
+    e2 = A2 * px + B2 * py + C2
+    dx0, dx1, dx2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL
+    dy0, dy1, dy2 = B0 * SUBPIXEL, B1 * SUBPIXEL, B2 * SUBPIXEL
+    c00 = (e0 | e1 | e2) >= 0
+    c10 = ((e0 + dx0) | (e1 + dx1) | (e2 + dx2)) >= 0
+    c01 = ((e0 + dy0) | (e1 + dy1) | (e2 + dy2)) >= 0
+    c11 = ((e0 + dx0 + dy0) | (e1 + dx1 + dy1) | (e2 + dx2 + dy2)) >= 0
+    return c00 | (wide & c10) | (tall & c01) | (wide & tall & c11)

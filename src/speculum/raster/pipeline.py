@@ -168,11 +168,12 @@ def face_setup(clip, faces, mirrored, ndc, need, binv, front, ok):
 
 
 @parallel_kernel
-def face_flags(front, vcm, faces, fflags):
+def face_flags(front, vcm, faces, need, fflags):
     """fflags[f] = FACE_FRONT if front[f], | the colour-material code of the face's first
-    vertex << 8 (the shading pass reads both)."""
+    vertex << 8 (the shading pass reads both), written where need (F,) bool."""
     for f in prange(faces.shape[0]):
-        fflags[f] = (FACE_FRONT if front[f] else 0) | (np.int32(vcm[faces[f, 0]]) << 8)
+        if need[f]:
+            fflags[f] = (FACE_FRONT if front[f] else 0) | (np.int32(vcm[faces[f, 0]]) << 8)
 
 
 @parallel_kernel
@@ -299,7 +300,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
                 break
             exclude = (exclude if len(exclude) else np.zeros(F, np.bool_)) | (face_need & ~ok)
         fflags = ws.empty("draw.fflags", F, np.int32)
-        face_flags(front, geom.vcm, geom.faces, fflags)
+        face_flags(front, geom.vcm, geom.faces, face_need, fflags)
 
         # face normals in eye space (flat shading, and the aux normal buffer for flat)
         p = geom.p_eye
