@@ -604,3 +604,29 @@ def test_provoking_flat_colour_and_lazy_face_normals():
         want = np.clip(out[:3] + out[3:], 0, 1)
         got = prov.linear[ids == f][:, :3]
         assert np.abs(got - want).max() < 1e-5, f
+
+
+def test_interpolated_resolve_matches_the_span_shader(monkeypatch):
+    """The resolve for interpolated-only draws (Gouraud; long runs in float32) against
+    ``shade_span`` on the same visibility buffer: large triangles with different vertex
+    colours, perspective, so that runs are long and barycentrics vary."""
+    from speculum.raster import pipeline
+    calls = []
+    fn = pipeline.resolve_visibility
+
+    def grab(*a):
+        calls.append(a)
+        return fn(*a)
+    monkeypatch.setattr(pipeline, "resolve_visibility", grab)
+    pos = np.array([[-1, -1, 0], [1, -1, -0.5], [1, 1, 0.3], [-1, 1, -0.2]], float)
+    colors = np.array([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [1, 1, 0, 1]], float)
+    scene = sp.Scene()
+    scene.add(sp.Mesh(pos, [[0, 1, 2], [0, 2, 3]], colors=colors), sp.Material())
+    cam = sp.Camera.look_at(eye=(0.2, -0.3, 1.1), target=(0, 0, 0), fovy=70)
+    sp.render(scene, cam, 300, 200, shading="gouraud", lighting=False)
+    ids, vp, background, color, S, interpolated_only = calls[0]
+    assert interpolated_only
+    fast = color.copy()
+    fn(ids, vp, background, color, S, False)
+    assert (ids >= 0).mean() > 0.6
+    assert np.abs(fast - color).max() < 1e-6

@@ -23,8 +23,9 @@ SHORT_RUN = 8   # runs shorter than this are shaded straight into the buffer
 @kernel
 def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
     """A row whose colours are only interpolated (Gouraud) or copied (flat): no per-pixel
-    lighting, texture, fog or secondary colour in the draw.  The same arithmetic as
-    ``shade_span`` (so the same bits), without its scratch passes.
+    lighting, texture, fog or secondary colour in the draw.  The arithmetic of
+    ``shade_span`` (the same bits for short runs; long runs in float32), without its
+    scratch passes.
     rgba: the colour buffer (H, W, 4) float32 as one flat array.  planes: 4 separate
     (>= W,) float32 scratch arrays: a run's colours are computed into channel planes, a
     loop the compiler vectorises (it does not with interleaved RGBA stores), then
@@ -89,21 +90,35 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
             i = i_end
             continue
         # views from the run's first pixel, indexed from 0: provably in bounds, so the
-        # loops vectorise (a run-time start index would need a wraparound check)
+        # loops vectorise (a run-time start index would need a wraparound check).  A long
+        # run is interpolated in float32 (twice the lanes of float64, and a cheaper
+        # division): its colour planes are float32 anyway, and the rounding, ~1e-7, is far
+        # below the 8-bit output's; b_j at column i + k is c_j + (m_j0 dxn) k
         qr, qg, qb, qa = pr[:n], pg[:n], pb[:n], pa[:n]
+        f4 = np.float32
+        one = f4(1.0)
+        x00 = (i + 0.5 - vp0) * dxn - 1.0
+        n0, n1, n2 = f4(m0 * dxn), f4(m3 * dxn), f4(m6 * dxn)
+        c0 = f4(m0 * x00 + m1 * yn + m2)
+        c1 = f4(m3 * x00 + m4 * yn + m5)
+        c2 = f4(m6 * x00 + m7 * yn + m8)
+        R0, R1, R2 = f4(r0), f4(r1 - r0), f4(r2 - r0)
+        G0, G1, G2 = f4(g0), f4(g1 - g0), f4(g2 - g0)
+        U0, U1, U2 = f4(u0), f4(u1 - u0), f4(u2 - u0)
+        A0, A1, A2 = f4(a0), f4(a1 - a0), f4(a2 - a0)
         for k in range(n):
-            # ``barycentric`` and v0 + b1 (v1 - v0) + b2 (v2 - v0), as shade_span has them
-            xn = (i + k + 0.5 - vp0) * dxn - 1.0
-            b0 = m0 * xn + m1 * yn + m2
-            b1 = m3 * xn + m4 * yn + m5
-            b2 = m6 * xn + m7 * yn + m8
+            t = f4(k)
+            b0 = c0 + n0 * t
+            b1 = c1 + n1 * t
+            b2 = c2 + n2 * t
             s = b0 + b1 + b2
-            inv = 1.0 / s if s != 0.0 else 1.0
-            b1, b2 = b1 * inv, b2 * inv
-            qr[k] = min(r0 + b1 * (r1 - r0) + b2 * (r2 - r0), 1.0)
-            qg[k] = min(g0 + b1 * (g1 - g0) + b2 * (g2 - g0), 1.0)
-            qb[k] = min(u0 + b1 * (u1 - u0) + b2 * (u2 - u0), 1.0)
-            qa[k] = a0 + b1 * (a1 - a0) + b2 * (a2 - a0)
+            inv = one / s if s != f4(0.0) else one
+            b1 = b1 * inv
+            b2 = b2 * inv
+            qr[k] = min(R0 + b1 * R1 + b2 * R2, one)
+            qg[k] = min(G0 + b1 * G1 + b2 * G2, one)
+            qb[k] = min(U0 + b1 * U1 + b2 * U2, one)
+            qa[k] = A0 + b1 * A1 + b2 * A2
         out = rgba[base + 4 * i:base + 4 * i_end]
         for k in range(n):
             out[4 * k] = qr[k]
