@@ -11,30 +11,28 @@ from speculum.raster import pipeline
 from speculum.shading import vectorized
 
 
-@pytest.fixture
-def calls(monkeypatch):
-    """Counts the draws shaded by the vectorised pass."""
+def _counting(monkeypatch, name):
+    """Replace vectorized.<name> with a wrapper that counts its calls: -> [count]."""
     n = [0]
-    fn = vectorized.resolve_phong
+    fn = getattr(vectorized, name)
 
     def counted(*a):
         n[0] += 1
         return fn(*a)
-    monkeypatch.setattr(vectorized, "resolve_phong", counted)
+    monkeypatch.setattr(vectorized, name, counted)
     return n
+
+
+@pytest.fixture
+def calls(monkeypatch):
+    """Counts the draws shaded by the vectorised pass."""
+    return _counting(monkeypatch, "resolve_phong")
 
 
 @pytest.fixture
 def vertex_calls(monkeypatch):
     """Counts the draws lit per vertex by the vectorised loop."""
-    n = [0]
-    fn = vectorized.light_vertices
-
-    def counted(*a):
-        n[0] += 1
-        return fn(*a)
-    monkeypatch.setattr(vectorized, "light_vertices", counted)
-    return n
+    return _counting(monkeypatch, "light_vertices")
 
 
 def both(scene, cam, w=96, h=72, shading="phong", **kw):

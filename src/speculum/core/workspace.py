@@ -43,14 +43,20 @@ def _baseline():
 _BASE = _baseline()
 
 
-def empty(key, shape, dtype=np.float64):
-    """An uninitialised array of the given shape and dtype, from the pool entry key
-    (a name per call site, e.g. "draw.binv")."""
+def _layout(shape, dtype):
+    """(dtype, shape tuple, size in bytes)."""
     dtype = np.dtype(dtype)
     shape = (shape,) if isinstance(shape, (int, np.integer)) else tuple(int(s) for s in shape)
     n = dtype.itemsize
     for s in shape:
         n *= s
+    return dtype, shape, n
+
+
+def empty(key, shape, dtype=np.float64):
+    """An uninitialised array of the given shape and dtype, from the pool entry key
+    (a name per call site, e.g. "draw.binv")."""
+    dtype, shape, n = _layout(shape, dtype)
     if n < MIN_BYTES:
         return np.empty(shape, dtype)
     with _lock:
@@ -97,11 +103,7 @@ def shared_zeros(shape, dtype=np.float64):
     compile every kernel twice; nothing in the pipeline writes its inputs, and a test
     checks that the zeros stay zero.)"""
     global _zeros
-    dtype = np.dtype(dtype)
-    shape = (shape,) if isinstance(shape, (int, np.integer)) else tuple(int(s) for s in shape)
-    n = dtype.itemsize
-    for s in shape:
-        n *= s
+    dtype, shape, n = _layout(shape, dtype)
     with _lock:
         if _zeros.size < n + 64:
             _zeros = np.zeros(max(n + 64, 2 * _zeros.size), np.uint8)

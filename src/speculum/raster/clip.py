@@ -193,18 +193,23 @@ def _classify(vcode, faces, keep, codes, partial):
 
 
 @inline_kernel
+def det_validity(a, b, c, d, e, g, h, k, m):
+    """det of [[a, b, c], [d, e, g], [h, k, m]], and whether it is not 0 relative to the
+    matrix's scale (the inverse, which shading interpolates with, exists)."""
+    det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
+    scale = (abs(a) + abs(b) + abs(c)) * (abs(d) + abs(e) + abs(g)) * (abs(h) + abs(k) + abs(m))
+    return det, det != 0.0 and abs(det) > 1e-14 * scale
+
+
+@inline_kernel
 def facing(clip, faces, f, mirrored):
     """(front, valid) of face f: the sign of det M, M = the clip-space X, Y, W rows of
     its vertices (the window-space winding where all w > 0, and defined for every face),
-    flipped where mirrored[f]; valid: det is not 0 relative to the matrix's scale
-    (the inverse, which shading interpolates with, exists)."""
+    flipped where mirrored[f]; valid: ``det_validity``."""
     i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-    a, b, c = clip[i0, 0], clip[i1, 0], clip[i2, 0]
-    d, e, g = clip[i0, 1], clip[i1, 1], clip[i2, 1]
-    h, k, m = clip[i0, 3], clip[i1, 3], clip[i2, 3]
-    det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
-    scale = (abs(a) + abs(b) + abs(c)) * (abs(d) + abs(e) + abs(g)) * (abs(h) + abs(k) + abs(m))
-    valid = det != 0.0 and abs(det) > 1e-14 * scale
+    det, valid = det_validity(clip[i0, 0], clip[i1, 0], clip[i2, 0],
+                              clip[i0, 1], clip[i1, 1], clip[i2, 1],
+                              clip[i0, 3], clip[i1, 3], clip[i2, 3])
     return (det > 0.0) != mirrored[f], valid
 
 

@@ -56,23 +56,10 @@ def edge_functions(x0, y0, x1, y1, x2, y2):
 
 
 @inline_kernel
-def covers_any(i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2):
-    """Whether any pixel centre of the box i0..i1 x j0..j1 is inside the edges (for small
-    boxes: most triangles of a dense mesh cover no pixel centre at all)."""
-    for j in range(j0, j1 + 1):
-        py = j * SUBPIXEL + SUBPIXEL // 2
-        for i in range(i0, i1 + 1):
-            px = i * SUBPIXEL + SUBPIXEL // 2
-            if ((A0 * px + B0 * py + C0) | (A1 * px + B1 * py + C1) | (A2 * px + B2 * py + C2)) >= 0:
-                return True
-    return False
-
-
-@inline_kernel
 def covers_any_2x2(i0, j0, wide, tall, A0, B0, C0, A1, B1, C1, A2, B2, C2):
-    """``covers_any`` for a box of at most 2 x 2 pixels from (i0, j0) (wide: 2 columns,
-    tall: 2 rows), without branches: the four centres are tested at once and the ones
-    outside the box masked (a dense mesh has millions of such boxes, whose loop exits
+    """Whether a pixel centre of the box of at most 2 x 2 pixels from (i0, j0) (wide: 2
+    columns, tall: 2 rows) is inside the edges, without branches: the four centres are
+    tested at once and the ones outside the box masked (a dense mesh has millions of such boxes, whose loop exits
     the branch predictor cannot guess)."""
     px = i0 * SUBPIXEL + SUBPIXEL // 2
     py = j0 * SUBPIXEL + SUBPIXEL // 2

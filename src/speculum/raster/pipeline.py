@@ -31,7 +31,7 @@ from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_FOG_MODE, P_LIGHTIN
 from ..shading import vectorized
 from ..shading.vertex import light_faces, light_vertices
 from ..texture import pack_textures
-from .clip import GUARD_BAND_PX, facing, prepare_triangles
+from .clip import GUARD_BAND_PX, det_validity, prepare_triangles
 from .passes import raster_forward, resolve_aux, resolve_visibility
 from .scan import TILE, bin_triangles, raster_visibility
 
@@ -116,8 +116,8 @@ class Buffers:
 
 @parallel_kernel
 def face_setup(clip, faces, mirrored, ndc, need, binv, front, ok):
-    """Per face: facing, validity (``clip.facing``), and M^-1 (perspective-correct) or
-    the screen-space inverse.
+    """Per face: facing and validity (as ``clip.facing``), and M^-1 (perspective-correct)
+    or the screen-space inverse.
 
     ndc: (V, 2) float64 projected vertices (used when binv is to be screen-linear and
     all three w > 0; pass an empty (0, 2) array for perspective-correct).
@@ -133,27 +133,28 @@ def face_setup(clip, faces, mirrored, ndc, need, binv, front, ok):
     for f in prange(F):
         if inverses and need.shape[0] > 0 and not need[f]:
             continue
-        fr, valid = facing(clip, faces, f, mirrored)
-        if not (inverses and need.shape[0] > 0):
-            front[f] = fr        # (with need: the facing the draw was decided with stays)
         i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-        # columns = vertices: rows X, Y, W
+        # columns = vertices: rows X, Y, W (``clip.facing``'s matrix)
         a, b, c = clip[i0, 0], clip[i1, 0], clip[i2, 0]
         d, e, g = clip[i0, 1], clip[i1, 1], clip[i2, 1]
         h, k, m = clip[i0, 3], clip[i1, 3], clip[i2, 3]
+        det, valid = det_validity(a, b, c, d, e, g, h, k, m)
+        if not (inverses and need.shape[0] > 0):
+            # (with need: the facing the draw was decided with stays)
+            front[f] = (det > 0.0) != mirrored[f]
         if affine and h > 0.0 and k > 0.0 and m > 0.0:
             # screen-linear interpolation: rows x, y, 1 of the projected vertices
             a, b, c = ndc[i0, 0], ndc[i1, 0], ndc[i2, 0]
             d, e, g = ndc[i0, 1], ndc[i1, 1], ndc[i2, 1]
             h, k, m = 1.0, 1.0, 1.0
-            if a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h) == 0.0:
+            det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
+            if det == 0.0:
                 valid = False
         ok[f] = valid
         if not valid:
             invalid += 1
         if not valid or not inverses:
             continue
-        det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
         inv = 1.0 / det
         binv[f, 0] = (e * m - g * k) * inv
         binv[f, 1] = (c * k - b * m) * inv
@@ -283,10 +284,10 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
                 # screen-linear interpolation adds a validity condition of its own
                 face_setup(geom.clip, geom.faces, geom.mirrored, ndc, no_mask, np.zeros((0, 9)),
                            front, ok)
-                keep = ok & front if cull_back else ok
+            keep = ok & front if cull_back else ok
+            if not perspective_correct:
                 r = _rasterize(geom, keep & ~exclude if len(exclude) else keep, None,
                                vp, rect, width, height, gx, gy, records=True)
-            keep = ok & front if cull_back else ok
             R, tile_start, (rxy, rz), ntx, nty = r
             face_need = ws.zeros("draw.face_need", F, np.bool_)
             raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, face_need)

@@ -14,7 +14,7 @@ import numpy as np
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
-from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_any, edge_functions  # noqa: F401 (TILE for importers)
+from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_any_2x2, edge_functions
 
 WIDE = 16      # rows of at least this many pixels take the vectorised loop
 
@@ -92,15 +92,15 @@ def _bin_count(R, ntx, counts, ftile):
                 if area == 0:
                     continue
                 i0, j0, i1, j1 = bbox(x0, y0, x1, y1, x2, y2, rect)
-                if i0 <= i1 and j0 <= j1 and (i1 - i0 + 1) * (j1 - j0 + 1) <= 4:
+                if i0 <= i1 and j0 <= j1 and i1 - i0 <= 1 and j1 - j0 <= 1:
                     # a small one (most of a dense mesh's): binned only if it covers a
-                    # pixel centre, which most do not
+                    # pixel centre, which most do not (the test setup makes, ``clip``)
                     if area < 0:
                         E = edge_functions(x0, y0, x2, y2, x1, y1)
                     else:
                         E = edge_functions(x0, y0, x1, y1, x2, y2)
-                    if not covers_any(i0, i1, j0, j1, E[0], E[1], E[2], E[3], E[4], E[5],
-                                       E[6], E[7], E[8]):
+                    if not covers_any_2x2(i0, j0, i1 > i0, j1 > j0, E[0], E[1], E[2], E[3],
+                                          E[4], E[5], E[6], E[7], E[8]):
                         continue
                 if i0 <= i1 and j0 <= j1:
                     tx, ty = i0 // TILE, j0 // TILE

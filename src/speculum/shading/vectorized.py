@@ -34,7 +34,7 @@ import math
 
 import numpy as np
 
-from ..core.jit import kernel, parallel_kernel, prange
+from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from ..lighting.lights import (L_AMBIENT, L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT,
                                L_POSITION, L_SPECULAR, L_SPOT_DIR)
 from ..lighting.material import (M_ALPHA, M_AMBIENT, M_DIFFUSE, M_EMISSION, M_SHININESS,
@@ -142,6 +142,35 @@ def tables(params, lights, materials):
     return lt.astype(np.float32), mt.astype(np.float32), prod.astype(np.float32)
 
 
+@inline_kernel
+def _start_fragment(sc, k, px, py, pz, nx, ny, nz, local_viewer, e0, e1, e2):
+    """Slot k of the span: point P, normal N, the view vector V (towards the eye, or
+    (0, 0, 1) for a viewer at infinity), and the primary / secondary accumulators
+    (e0, e1, e2: emission + ambient * scene ambient; 0)."""
+    if local_viewer:
+        vn = math.sqrt(px * px + py * py + pz * pz)
+        iv = -1.0 / vn if vn > 0.0 else 0.0
+        vx, vy, vz = px * iv, py * iv, pz * iv
+    else:
+        vx, vy, vz = 0.0, 0.0, 1.0
+    zero = np.float32(0.0)
+    sc[R_PX * SPAN + k] = px
+    sc[R_PY * SPAN + k] = py
+    sc[R_PZ * SPAN + k] = pz
+    sc[R_NX * SPAN + k] = nx
+    sc[R_NY * SPAN + k] = ny
+    sc[R_NZ * SPAN + k] = nz
+    sc[R_VX * SPAN + k] = vx
+    sc[R_VY * SPAN + k] = vy
+    sc[R_VZ * SPAN + k] = vz
+    sc[R_PR * SPAN + k] = e0
+    sc[R_PG * SPAN + k] = e1
+    sc[R_PB * SPAN + k] = e2
+    sc[R_SR * SPAN + k] = zero
+    sc[R_SG * SPAN + k] = zero
+    sc[R_SB * SPAN + k] = zero
+
+
 @kernel
 def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye, sgn,
                      local_viewer, base):
@@ -159,7 +188,6 @@ def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye
     nbx, nby, nbz = n_eye[i1, 0], n_eye[i1, 1], n_eye[i1, 2]
     ncx, ncy, ncz = n_eye[i2, 0], n_eye[i2, 1], n_eye[i2, 2]
     e0, e1, e2 = base[0], base[1], base[2]
-    zero = np.float32(0.0)
     sc = sc[n0:]        # slot k of the view: indices provably >= 0, the loop vectorises
     for k in range(cnt):
         xn = (x0 + k + 0.5 - vp0) * dxn - 1.0
@@ -177,28 +205,7 @@ def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye
         nz = b0 * naz + b1 * nbz + b2 * ncz
         nn = math.sqrt(nx * nx + ny * ny + nz * nz)
         q = sgn / nn if nn > 0.0 else sgn
-        if local_viewer:
-            vn = math.sqrt(px * px + py * py + pz * pz)
-            iv = -1.0 / vn if vn > 0.0 else 0.0
-            vx, vy, vz = px * iv, py * iv, pz * iv
-        else:
-            vx, vy, vz = 0.0, 0.0, 1.0
-        k1 = k
-        sc[R_PX * SPAN + k1] = px
-        sc[R_PY * SPAN + k1] = py
-        sc[R_PZ * SPAN + k1] = pz
-        sc[R_NX * SPAN + k1] = nx * q
-        sc[R_NY * SPAN + k1] = ny * q
-        sc[R_NZ * SPAN + k1] = nz * q
-        sc[R_VX * SPAN + k1] = vx
-        sc[R_VY * SPAN + k1] = vy
-        sc[R_VZ * SPAN + k1] = vz
-        sc[R_PR * SPAN + k1] = e0
-        sc[R_PG * SPAN + k1] = e1
-        sc[R_PB * SPAN + k1] = e2
-        sc[R_SR * SPAN + k1] = zero
-        sc[R_SG * SPAN + k1] = zero
-        sc[R_SB * SPAN + k1] = zero
+        _start_fragment(sc, k, px, py, pz, nx * q, ny * q, nz * q, local_viewer, e0, e1, e2)
 
 
 @kernel
@@ -389,28 +396,8 @@ def _light_vertex_span(sc, n, vs, p_eye, n_eye, m, sides, local_viewer, blinn, s
         e0, e1, e2 = mt[m, side, U_BASE], mt[m, side, U_BASE + 1], mt[m, side, U_BASE + 2]
         for k in range(n):
             v = vs[k]
-            px, py, pz = p_eye[v, 0], p_eye[v, 1], p_eye[v, 2]
-            if local_viewer:
-                vn = math.sqrt(px * px + py * py + pz * pz)
-                iv = -1.0 / vn if vn > 0.0 else 0.0
-                vx, vy, vz = px * iv, py * iv, pz * iv
-            else:
-                vx, vy, vz = 0.0, 0.0, 1.0
-            sc[R_PX * SPAN + k] = px
-            sc[R_PY * SPAN + k] = py
-            sc[R_PZ * SPAN + k] = pz
-            sc[R_NX * SPAN + k] = sgn * n_eye[v, 0]
-            sc[R_NY * SPAN + k] = sgn * n_eye[v, 1]
-            sc[R_NZ * SPAN + k] = sgn * n_eye[v, 2]
-            sc[R_VX * SPAN + k] = vx
-            sc[R_VY * SPAN + k] = vy
-            sc[R_VZ * SPAN + k] = vz
-            sc[R_PR * SPAN + k] = e0
-            sc[R_PG * SPAN + k] = e1
-            sc[R_PB * SPAN + k] = e2
-            sc[R_SR * SPAN + k] = zero
-            sc[R_SG * SPAN + k] = zero
-            sc[R_SB * SPAN + k] = zero
+            _start_fragment(sc, k, p_eye[v, 0], p_eye[v, 1], p_eye[v, 2], sgn * n_eye[v, 0],
+                            sgn * n_eye[v, 1], sgn * n_eye[v, 2], local_viewer, e0, e1, e2)
         _light_span(sc, n, lt, prod, m, side, int(mt[m, side, U_SHININESS]),
                     mt[m, side, U_FLOOR], blinn)
         alpha = mt[m, side, U_ALPHA]
