@@ -11,6 +11,7 @@ Both call the same ``shade_fragment``, so they give the same colour for the same
 import numpy as np
 
 from ..core.jit import kernel, parallel_kernel, prange
+from ..core.runs import fill_run, run_end
 from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_SHADE, P_TWO_SIDED, SHADE_FLAT,
                                 shade_span, span_scratch, surface_aux)
 from .edges import SUBPIXEL
@@ -21,15 +22,15 @@ SHORT_RUN = 8   # runs shorter than this are shaded straight into the buffer
 
 
 @kernel
-def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
+def _resolve_row_interpolated(j, ids, vp, background, rgba, S):
     """A row whose colours are only interpolated (Gouraud) or copied (flat): no per-pixel
     lighting, texture, fog or secondary colour in the draw.  The arithmetic of
     ``shade_span`` (the same bits for short runs; long runs in float32), without its
     scratch passes.
-    rgba: the colour buffer (H, W, 4) float32 as one flat array.  planes: 4 separate
-    (>= W,) float32 scratch arrays: a run's colours are computed into channel planes, a
-    loop the compiler vectorises (it does not with interleaved RGBA stores), then
-    interleaved through flat indices (which vectorise; 2-d indexing does not)."""
+    rgba: the colour buffer (H, W, 4) float32 as one flat array.  A long run is written
+    through a view of it from the run's first pixel with flat indices 4 k + c: that loop
+    vectorises (2-d indexing does not), and it costs half of computing the run into
+    channel planes and interleaving them in a second loop (measured)."""
     faces, binv, fflags, vcol, fcol, params = S[0], S[1], S[2], S[9], S[11], S[15]
     W = ids.shape[1]
     dxn = 2.0 / vp[2]
@@ -41,27 +42,23 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
     flat_vertex = params[P_FLAT_VERTEX] != 0.0
     row = ids[j]
     base = j * W * 4
-    pr, pg, pb, pa = planes
     i = 0
     while i < W:
         f = row[i]
+        # a run of pixels of one face (or of background): its data is read once, the
+        # loop has no gathers
+        i_end = run_end(row, i, f)
         if f < 0:
-            for c in range(4):
-                rgba[base + 4 * i + c] = background[c]
-            i += 1
+            fill_run(rgba[base + 4 * i:base + 4 * i_end], i_end - i,
+                     background[0], background[1], background[2], background[3])
+            i = i_end
             continue
-        # a run of pixels of one face: its data is read once, the loop has no gathers
-        i_end = i + 1
-        while i_end < W and row[i_end] == f:
-            i_end += 1
         side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
         if flat:
             src = faces[f, 2] if flat_vertex else f
             cr, cg, cb, ca = (min(fcol[src, side, 0], 1.0), min(fcol[src, side, 1], 1.0),
                               min(fcol[src, side, 2], 1.0), min(fcol[src, side, 3], 1.0))
-            out = rgba[base + 4 * i:base + 4 * i_end]
-            for k in range(i_end - i):
-                out[4 * k], out[4 * k + 1], out[4 * k + 2], out[4 * k + 3] = cr, cg, cb, ca
+            fill_run(rgba[base + 4 * i:base + 4 * i_end], i_end - i, cr, cg, cb, ca)
             i = i_end
             continue
         m0, m1, m2 = binv[f, 0], binv[f, 1], binv[f, 2]
@@ -89,12 +86,12 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
                 rgba[q + 3] = a0 + b1 * (a1 - a0) + b2 * (a2 - a0)
             i = i_end
             continue
-        # views from the run's first pixel, indexed from 0: provably in bounds, so the
-        # loops vectorise (a run-time start index would need a wraparound check).  A long
+        # a view from the run's first pixel, indexed from 0: provably in bounds, so the
+        # loop vectorises (a run-time start index would need a wraparound check).  A long
         # run is interpolated in float32 (twice the lanes of float64, and a cheaper
-        # division): its colour planes are float32 anyway, and the rounding, ~1e-7, is far
+        # division): the colour buffer is float32 anyway, and the rounding, ~1e-7, is far
         # below the 8-bit output's; b_j at column i + k is c_j + (m_j0 dxn) k
-        qr, qg, qb, qa = pr[:n], pg[:n], pb[:n], pa[:n]
+        out = rgba[base + 4 * i:base + 4 * i_end]
         f4 = np.float32
         one = f4(1.0)
         x00 = (i + 0.5 - vp0) * dxn - 1.0
@@ -115,16 +112,10 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes):
             inv = one / s if s != f4(0.0) else one
             b1 = b1 * inv
             b2 = b2 * inv
-            qr[k] = min(R0 + b1 * R1 + b2 * R2, one)
-            qg[k] = min(G0 + b1 * G1 + b2 * G2, one)
-            qb[k] = min(U0 + b1 * U1 + b2 * U2, one)
-            qa[k] = A0 + b1 * A1 + b2 * A2
-        out = rgba[base + 4 * i:base + 4 * i_end]
-        for k in range(n):
-            out[4 * k] = qr[k]
-            out[4 * k + 1] = qg[k]
-            out[4 * k + 2] = qb[k]
-            out[4 * k + 3] = qa[k]
+            out[4 * k] = min(R0 + b1 * R1 + b2 * R2, one)
+            out[4 * k + 1] = min(G0 + b1 * G1 + b2 * G2, one)
+            out[4 * k + 2] = min(U0 + b1 * U1 + b2 * U2, one)
+            out[4 * k + 3] = A0 + b1 * A1 + b2 * A2
         i = i_end
 
 
@@ -172,12 +163,9 @@ def resolve_visibility(ids, vp, background, color, S, interpolated_only):
         fids = np.empty(SPAN, np.int32)
         xs = np.empty(SPAN, np.int64)
         scr = span_scratch(SPAN)
-        W = ids.shape[1]
-        planes = (np.empty(W, np.float32), np.empty(W, np.float32), np.empty(W, np.float32),
-                  np.empty(W, np.float32))
         for j in range(band * H // n_bands, (band + 1) * H // n_bands):
             if interpolated_only:
-                _resolve_row_interpolated(j, ids, vp, background, rgba, S, planes)
+                _resolve_row_interpolated(j, ids, vp, background, rgba, S)
             else:
                 _resolve_row(j, ids, vp, background, color, S, fids, xs, scr)
 

@@ -13,6 +13,7 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
+from ..core.runs import run_end
 from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
 from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_any_2x2, edge_functions
 
@@ -314,11 +315,35 @@ def fetch_triangle(R, t, tx0, ty0, tile):
     return i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc, face
 
 
+@inline_kernel
+def _box_coverage(i0, i1, j0, j1, A, B, C):
+    """How an edge E = A x + B y + C (``edge_functions``) meets the pixel centres of the
+    box i0..i1, j0..j1: 1 all inside (E >= 0 at its four corner centres: E is linear),
+    -1 all outside, 0 some of each."""
+    px0 = i0 * SUBPIXEL + SUBPIXEL // 2
+    py0 = j0 * SUBPIXEL + SUBPIXEL // 2
+    dx = A * ((i1 - i0) * SUBPIXEL)
+    dy = B * ((j1 - j0) * SUBPIXEL)
+    e = A * px0 + B * py0 + C
+    lo = e + min(dx, 0) + min(dy, 0)
+    hi = e + max(dx, 0) + max(dy, 0)
+    if lo >= 0:
+        return 1
+    if hi < 0:
+        return -1
+    return 0
+
+
 @kernel
 def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
     """Tile k's triangles (records of ``bin_triangles``), in submission order, into the
     tile's own depth tz and ids tid (TILE * TILE, row-major from (tx0, ty0)), cleared
-    here."""
+    here.
+
+    A triangle is first classified against its box in the tile (llvmpipe's trivial
+    accept and reject): one that misses every pixel centre of the box is skipped, one that
+    covers them all takes a loop with no edge tests (a large triangle covers most of its
+    tiles), and only the tiles along its edges are walked with the edge functions."""
     tz[:] = np.float32(1.0)
     tid[:] = np.int32(-1)
     for q in range(tile_start[k], tile_start[k + 1]):
@@ -330,11 +355,19 @@ def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
         if i0 > i1 or j0 > j1:
             continue
         A0, B0, C0, A1, B1, C1, A2, B2, C2 = edge_functions(x0, y0, x1, y1, x2, y2)
+        n = i1 - i0 + 1
+        full = False
+        if n >= WIDE:
+            c0 = _box_coverage(i0, i1, j0, j1, A0, B0, C0)
+            c1 = _box_coverage(i0, i1, j0, j1, A1, B1, C1)
+            c2 = _box_coverage(i0, i1, j0, j1, A2, B2, C2)
+            if c0 < 0 or c1 < 0 or c2 < 0:
+                continue
+            full = c0 + c1 + c2 == 3
         zx, zy, zc = rz[q, 0], rz[q, 1], rz[q, 2]
         px0 = i0 * SUBPIXEL + SUBPIXEL // 2
         step0, step1, step2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL
         zstep = zx * SUBPIXEL
-        n = i1 - i0 + 1
         f32 = rxy[q, 6]
         for j in range(j0, j1 + 1):
             py = j * SUBPIXEL + SUBPIXEL // 2
@@ -343,7 +376,16 @@ def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
             e2 = A2 * px0 + B2 * py + C2
             zrow = zx * px0 + zy * py + zc
             o = (j - ty0) * TILE + (i0 - tx0)
-            if n >= WIDE:
+            if full:
+                # every centre of the box is covered: the depth test alone
+                zr = tz[o:o + n]
+                ir = tid[o:o + n]
+                for i in range(n):
+                    z = np.float32(zrow + i * zstep)
+                    hit = z < zr[i]
+                    zr[i] = z if hit else zr[i]
+                    ir[i] = f32 if hit else ir[i]
+            elif n >= WIDE:
                 # a long row: branch-free selects over a view indexed from 0 (vectorises)
                 zr = tz[o:o + n]
                 ir = tid[o:o + n]
@@ -406,11 +448,14 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
                     zr = tz[jj * TILE:jj * TILE + ni]
                     for i in range(ni):
                         drow[i] = zr[i]
-                for i in range(ni):
+                # mark the faces shown, once per run of a face
+                i = 0
+                while i < ni:
                     f = ir[i]
                     if f != last and f >= 0:
                         seen[f] = True
                         last = f
+                    i = run_end(ir, i, f)
 
 
 @parallel_kernel

@@ -35,6 +35,7 @@ import math
 import numpy as np
 
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
+from ..core.runs import fill_run, run_end
 from ..lighting.lights import (L_AMBIENT, L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT,
                                L_POSITION, L_SPECULAR, L_SPOT_DIR)
 from ..lighting.material import (M_ALPHA, M_AMBIENT, M_DIFFUSE, M_EMISSION, M_SHININESS,
@@ -295,21 +296,39 @@ def _light_span(sc, n, lt, prod, m, side, shin, floor, blinn):
 def _store_span(sc, n, xs, rgba, row_q, alpha, separate):
     """The colour sum and clamping of the span's fragments, into the RGBA row at flat
     offset row_q (fragment k at column xs[k])."""
-    zero = np.float32(0.0)
-    one = np.float32(1.0)
+    if n > 0 and xs[n - 1] - xs[0] == n - 1:
+        # consecutive columns (the usual span): through a view of the row from 0 with
+        # flat indices, a loop that vectorises; the scattered stores below do not
+        _store_run(sc, n, rgba[row_q + 4 * xs[0]:row_q + 4 * (xs[0] + n)], alpha, separate)
+        return
     for k in range(n):
-        pr, pg, pb = sc[R_PR * SPAN + k], sc[R_PG * SPAN + k], sc[R_PB * SPAN + k]
-        sr, sg, sb = sc[R_SR * SPAN + k], sc[R_SG * SPAN + k], sc[R_SB * SPAN + k]
-        if separate:
-            cr = min(min(max(pr, zero), one) + min(max(sr, zero), one), one)
-            cg = min(min(max(pg, zero), one) + min(max(sg, zero), one), one)
-            cb = min(min(max(pb, zero), one) + min(max(sb, zero), one), one)
-        else:
-            cr = min(max(pr + sr, zero), one)
-            cg = min(max(pg + sg, zero), one)
-            cb = min(max(pb + sb, zero), one)
+        cr, cg, cb = _sum_clamped(sc, k, separate)
         q = row_q + 4 * xs[k]
         rgba[q], rgba[q + 1], rgba[q + 2], rgba[q + 3] = cr, cg, cb, alpha
+
+
+@inline_kernel
+def _sum_clamped(sc, k, separate):
+    """Fragment k's primary + secondary colour, clamped as GL does (each part first when
+    the specular colour is separate)."""
+    zero = np.float32(0.0)
+    one = np.float32(1.0)
+    pr, pg, pb = sc[R_PR * SPAN + k], sc[R_PG * SPAN + k], sc[R_PB * SPAN + k]
+    sr, sg, sb = sc[R_SR * SPAN + k], sc[R_SG * SPAN + k], sc[R_SB * SPAN + k]
+    if separate:
+        return (min(min(max(pr, zero), one) + min(max(sr, zero), one), one),
+                min(min(max(pg, zero), one) + min(max(sg, zero), one), one),
+                min(min(max(pb, zero), one) + min(max(sb, zero), one), one))
+    return min(max(pr + sr, zero), one), min(max(pg + sg, zero), one), min(max(pb + sb, zero), one)
+
+
+@kernel
+def _store_run(sc, n, out, alpha, separate):
+    """``_store_span`` for fragments in consecutive columns: out is the (4 n,) view of
+    the colour buffer from the first."""
+    for k in range(n):
+        cr, cg, cb = _sum_clamped(sc, k, separate)
+        out[4 * k], out[4 * k + 1], out[4 * k + 2], out[4 * k + 3] = cr, cg, cb, alpha
 
 
 @kernel
@@ -351,14 +370,12 @@ def resolve_phong(ids, vp, background, color, faces, binv, fflags, fmat, p_eye, 
             i = 0
             while i < W:
                 f = row[i]
+                i_end = run_end(row, i, f)
                 if f < 0:
-                    for c in range(4):
-                        rgba[row_q + 4 * i + c] = background[c]
-                    i += 1
+                    fill_run(rgba[row_q + 4 * i:row_q + 4 * i_end], i_end - i,
+                             background[0], background[1], background[2], background[3])
+                    i = i_end
                     continue
-                i_end = i + 1
-                while i_end < W and row[i_end] == f:
-                    i_end += 1
                 side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
                 sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
                 m = fmat[f]
