@@ -186,3 +186,73 @@ def test_empty_scene_renders_background():
     fr = sp.render(sp.Scene(background=(0.2, 0.4, 0.6)), sp.Camera.look_at(), 8, 6)
     assert (fr.color == [51, 102, 153]).all()
     assert np.isinf(fr.depth).all() and (fr.face_id == -1).all()
+
+
+def test_mesh_arrays_are_read_only_copies():
+    pos = np.array(TRI["positions"], float)
+    faces = np.array(TRI["faces"], np.int32)
+    mesh = sp.Mesh(pos, faces, colors=np.ones((3, 4)))
+    pos[0] = 5.0
+    faces[0] = [2, 1, 0]
+    assert mesh.positions[0].tolist() == [0, 0, 0] and mesh.faces[0].tolist() == [0, 1, 2]
+    for arr in (mesh.positions, mesh.faces, mesh.normals, mesh.colors):
+        with pytest.raises(ValueError, match="read-only"):
+            arr[0] = 0
+    # a new array is checked, copied and drawn (the draw's copy is made again)
+    drawn = mesh.draw_arrays()
+    mesh.colors = np.zeros((3, 3))
+    assert mesh.colors[:, 3].tolist() == [1, 1, 1] and mesh.draw_arrays() is not drawn
+    with pytest.raises(ValueError, match="out of range"):
+        mesh.faces = [[0, 1, 3]]
+    with pytest.raises(ValueError, match="3 vertices"):
+        mesh.positions = np.zeros((4, 3))
+    with pytest.raises(ValueError, match="NaN or inf"):
+        mesh.positions = np.full((3, 3), np.nan)
+
+
+def test_first_use_order_renumbers_vertices_as_faces_use_them():
+    from speculum.geometry.fetch_order import first_use_order
+    rng = np.random.default_rng(3)
+    faces = rng.integers(0, 50, size=(40, 3)).astype(np.int32)
+    faces[:, 1] = (faces[:, 0] + 1) % 60      # some vertices (50..59) used, some never
+    order, renumbered = first_use_order(faces, 60)
+    assert sorted(order.tolist()) == list(range(60))        # a permutation
+    np.testing.assert_array_equal(order[renumbered], faces)  # the same faces
+    flat = renumbered.reshape(-1)
+    _, first = np.unique(flat, return_index=True)
+    used = len(first)
+    # new numbers are handed out in the order of first use, unused vertices last
+    assert np.all(np.diff(flat[np.sort(first)]) == 1) and flat[np.sort(first)][0] == 0
+    assert set(order[used:].tolist()) == set(range(60)) - set(faces.reshape(-1).tolist())
+
+
+def test_a_large_mesh_renders_the_same_in_fetch_order(monkeypatch):
+    """A mesh large enough to be drawn in first-use vertex order, its vertices shuffled:
+    every buffer equals the draw in the stored order."""
+    from speculum.geometry import fetch_order
+    n = 260                                   # 67,600 vertices > MIN_VERTICES
+    u, v = np.meshgrid(np.linspace(-1, 1, n), np.linspace(-1, 1, n))
+    pos = np.c_[u.ravel(), v.ravel(), 0.3 * np.sin(3 * u.ravel()) * np.cos(2 * v.ravel())]
+    q = (np.arange(n - 1)[None, :] + n * np.arange(n - 1)[:, None]).ravel()
+    faces = np.concatenate([np.c_[q, q + 1, q + n + 1], np.c_[q, q + n + 1, q + n]])
+    perm = np.random.default_rng(0).permutation(len(pos))
+    inv = np.argsort(perm)
+    pos, faces = pos[perm], inv[faces]
+    colors = np.c_[0.5 + 0.5 * pos[:, :2], np.full(len(pos), 0.7), np.ones(len(pos))]
+    assert len(pos) >= fetch_order.MIN_VERTICES
+
+    def frame():
+        scene = sp.Scene(ambient=(0.2, 0.2, 0.2))
+        mesh = sp.Mesh(pos, faces, colors=colors)
+        scene.add(mesh, sp.Material(specular=(0.5, 0.5, 0.5)))
+        scene.add(sp.PointLight(position=(1, 2, 3)))
+        cam = sp.Camera.look_at(eye=(0.3, -0.4, 3), target=(0, 0, 0), fovy=50)
+        return sp.render(scene, cam, 96, 80, shading="phong"), mesh.draw_arrays()[0]
+
+    reordered, drawn_faces = frame()
+    assert not np.array_equal(drawn_faces, faces)           # drawn renumbered
+    monkeypatch.setattr(fetch_order, "MIN_VERTICES", 10 ** 9)
+    stored, drawn_faces = frame()
+    np.testing.assert_array_equal(drawn_faces, faces)        # drawn as stored
+    for name in ("linear", "depth", "normal", "face_id"):
+        np.testing.assert_array_equal(getattr(reordered, name), getattr(stored, name))

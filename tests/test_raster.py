@@ -630,3 +630,24 @@ def test_interpolated_resolve_matches_the_span_shader(monkeypatch):
     fn(ids, vp, background, color, S, False)
     assert (ids >= 0).mean() > 0.6
     assert np.abs(fast - color).max() < 1e-6
+
+
+# on the half-pixel grid, so that pixel centres often lie on edges and vertices
+HALF = st.integers(1, 9).map(lambda k: k / 2)
+
+
+@settings(max_examples=200, **HYP)
+@given(st.lists(st.tuples(st.one_of(HALF, coord(0.6, 4.4)), st.one_of(HALF, coord(0.6, 4.4))),
+                min_size=3, max_size=3))
+def test_small_triangles_of_either_winding_match_the_reference(pts):
+    """Triangles of a few pixels, whose boxes take setup's branch-free test of at most
+    2 x 2 centres (either winding: the clockwise edges are the counter-clockwise ones
+    reversed, with their ownership flipped), through the scene path and the GL binning."""
+    tri = np.array(pts)
+    ref = reference_coverage(tri, 6, 6)
+    np.testing.assert_array_equal(coverage(tri[None], 6, 6), ref)
+    scene = sp.Scene(ambient=(1, 1, 1))
+    scene.add(sp.Mesh(np.c_[tri, np.zeros(3)], [[0, 1, 2]]), sp.Material(ambient=(1, 1, 1)))
+    cam = sp.Camera.ortho(0, 6, 0, 6, -1, 1, eye_from_world=np.eye(4))
+    fr = sp.render(scene, cam, 6, 6, shading="flat", backface_culling=False)
+    np.testing.assert_array_equal(window(fr.face_id) >= 0, ref.astype(bool))

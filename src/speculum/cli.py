@@ -51,7 +51,7 @@ def demo_scene():
     floor = sp.Material(diffuse=(1.0, 1.0, 1.0), ambient=(0.6, 0.6, 0.6),
                         texture=sp.Texture(_checker(), filter="trilinear"))
     plane = sp.shapes.plane(width=24.0, depth=24.0, subdivisions=24)
-    plane.uvs *= 6.0                      # 6 repeats of the 8x8 checker across the floor
+    plane.uvs = plane.uvs * 6.0           # 6 repeats of the 8x8 checker across the floor
     scene.add(plane, floor, transform=sp.translate(0, -1.0, 0))
     scene.add(sp.shapes.sphere(radius=0.9, stacks=10, slices=14),
               sp.Material(diffuse=(0.75, 0.18, 0.12), ambient=(0.75, 0.18, 0.12),

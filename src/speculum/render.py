@@ -200,7 +200,7 @@ def lower_scene(scene, camera, width, height):
     vcm = ws.zeros("scene.vcm", V_total, np.int8) if any_color else ws.shared_zeros(V_total, np.int8)
     one = len(objects) == 1      # one object: its face array as it is, no copy
     vmat = ws.shared_zeros(V_total, np.int32) if one else ws.empty("scene.vmat", V_total, np.int32)
-    faces = objects[0].mesh.faces if one else ws.empty("scene.faces", (F_total, 3), np.int32)
+    faces = objects[0].mesh.draw_arrays()[0] if one else ws.empty("scene.faces", (F_total, 3), np.int32)
     fmat = ws.shared_zeros(F_total, np.int32) if one else ws.empty("scene.fmat", F_total, np.int32)
     mirrored = ws.empty("scene.mirrored", F_total, np.bool_)
     transparent = ws.empty("scene.transparent", F_total, np.bool_)
@@ -222,17 +222,19 @@ def lower_scene(scene, camera, width, height):
         eye_from_object = eye_from_world @ obj.transform
         V, F = mesh.n_vertices, mesh.n_faces
         f_off = face_offsets[-1]
-        transform_vertices(mesh.positions, mesh.normals, eye_from_object,
+        # (a large mesh's vertices in the order its faces use them: ``fetch_order``)
+        mesh_faces, positions, normals, uvs, colors = mesh.draw_arrays()
+        transform_vertices(positions, normals, eye_from_object,
                            T.normal_matrix(eye_from_object), clip_from_eye, p_eye, n_eye, clip,
                            v_off)
-        if mesh.uvs is not None:
-            uv[v_off:v_off + V] = mesh.uvs
-        if mesh.colors is not None:
-            vcolor[v_off:v_off + V] = mesh.colors
+        if uvs is not None:
+            uv[v_off:v_off + V] = uvs
+        if colors is not None:
+            vcolor[v_off:v_off + V] = colors
             vcm[v_off:v_off + V] = CM_AMBIENT_AND_DIFFUSE | CM_BOTH
         if not one:
             vmat[v_off:v_off + V] = k
-            np.add(mesh.faces, v_off, out=faces[f_off:f_off + F])
+            np.add(mesh_faces, v_off, out=faces[f_off:f_off + F])
             fmat[f_off:f_off + F] = k
         mirrored[f_off:f_off + F] = np.linalg.det(eye_from_object[:3, :3]) < 0
         transparent[f_off:f_off + F] = obj.material.transparent or obj.back_material.transparent or (

@@ -10,6 +10,10 @@ Arrays (validated on construction, bad input raises ``ValueError`` naming the pr
     colors:    (V, 4) float64      per-vertex RGBA in [0, 1], or None; a uint8 array is
                                    read as bytes (/255), any other dtype as [0, 1] floats
 
+The arrays are checked copies, shown read-only: assigning a new array (``mesh.uvs =
+mesh.uvs * 6``) checks it in turn, an edit in place raises, so a draw can keep what it
+derives from them.
+
 Vertex normals, when the mesh has none, are the *area-weighted* average of the normals
 of the faces around a vertex (the sum of the faces' un-normalised cross products, so a
 big face counts more than a sliver); ``weighting="angle"`` (Thürmer & Wüthrich: each
@@ -23,8 +27,18 @@ import os
 import numpy as np
 
 from ..core.jit import parallel_kernel, prange
+from .fetch_order import fetch_order
 
 _WEIGHTINGS = ("area", "angle", "uniform")
+
+
+def _read_only(a):
+    """A read-only view of a (None stays None)."""
+    if a is None:
+        return None
+    v = a.view()
+    v.flags.writeable = False
+    return v
 
 
 def _as_float_array(a, name, cols):
@@ -131,10 +145,25 @@ class Mesh:
 
     def __init__(self, positions, faces, normals=None, uvs=None, colors=None, material=None,
                  name=None):
+        self._positions = self._checked_positions(positions)
+        self._faces = self._checked_faces(faces, len(self._positions))
+        self._normals = self._checked_normals(normals)
+        self._uvs = self._checked_uvs(uvs)
+        self._colors = self._checked_colors(colors)
+        self._normals_computed = False
+        self._draw = None
+        self.material = material
+        self.name = name
+
+    # ------------------------------------------------------------------ checks
+    @staticmethod
+    def _checked_positions(positions):
         pos = _as_float_array(positions, "positions", (3,)).astype(np.float64)
         _check_finite(pos, "positions")
-        V = len(pos)
+        return pos
 
+    @staticmethod
+    def _checked_faces(faces, V):
         try:
             f = np.asarray(faces)
         except Exception as exc:
@@ -154,50 +183,130 @@ class Mesh:
                     f"[0, {V}) (first: face {int(bad[0])} = {f[bad[0]].tolist()})")
         if f.shape[1] == 4:  # quads a-b-c-d -> a-b-c, a-c-d
             f = np.concatenate([f[:, [0, 1, 2]], f[:, [0, 2, 3]]])
-        self.positions = pos
-        self.faces = np.ascontiguousarray(f, dtype=np.int32)
+        return np.array(f, dtype=np.int32, order="C", copy=True)
 
-        if normals is not None:
-            n = _as_float_array(normals, "normals", (3,)).astype(np.float64)
-            if len(n) != V:
-                raise ValueError(f"normals must have one row per vertex ({V}), got {len(n)}")
-            _check_finite(n, "normals")
-            # Zero-length normals cannot be normalised: replace them by the computed
-            # (area-weighted) vertex normal so that the vertex is still lit.
-            n, ok = _normalize_rows(n)
-            if not ok.all():
-                n[~ok] = vertex_normals(pos, self.faces)[~ok]
-            normals = n
-        self._normals = normals
+    def _checked_normals(self, normals):
+        if normals is None:
+            return None
+        V = len(self._positions)
+        n = _as_float_array(normals, "normals", (3,)).astype(np.float64)
+        if len(n) != V:
+            raise ValueError(f"normals must have one row per vertex ({V}), got {len(n)}")
+        _check_finite(n, "normals")
+        # Zero-length normals cannot be normalised: replace them by the computed
+        # (area-weighted) vertex normal so that the vertex is still lit.
+        n, ok = _normalize_rows(n)
+        if not ok.all():
+            n[~ok] = vertex_normals(self._positions, self._faces)[~ok]
+        return n
 
-        if uvs is not None:
-            uv = _as_float_array(uvs, "uvs", (2,)).astype(np.float64)
-            if len(uv) != V:
-                raise ValueError(f"uvs must have one row per vertex ({V}), got {len(uv)}")
-            _check_finite(uv, "uvs")
-            uvs = uv
-        self.uvs = uvs
+    def _checked_uvs(self, uvs):
+        if uvs is None:
+            return None
+        V = len(self._positions)
+        uv = _as_float_array(uvs, "uvs", (2,)).astype(np.float64)
+        if len(uv) != V:
+            raise ValueError(f"uvs must have one row per vertex ({V}), got {len(uv)}")
+        _check_finite(uv, "uvs")
+        return uv
 
-        if colors is not None:
-            c = _as_float_array(colors, "colors", (3, 4))
-            if len(c) != V:
-                raise ValueError(f"colors must have one row per vertex ({V}), got {len(c)}")
-            c = c.astype(np.float64) / 255.0 if c.dtype == np.uint8 else c.astype(np.float64)
-            _check_finite(c, "colors")
-            if c.shape[1] == 3:
-                c = np.concatenate([c, np.ones((V, 1))], axis=1)
-            colors = c
-        self.colors = colors
-        self.material = material
-        self.name = name
+    def _checked_colors(self, colors):
+        if colors is None:
+            return None
+        V = len(self._positions)
+        c = _as_float_array(colors, "colors", (3, 4))
+        if len(c) != V:
+            raise ValueError(f"colors must have one row per vertex ({V}), got {len(c)}")
+        c = c.astype(np.float64) / 255.0 if c.dtype == np.uint8 else c.astype(np.float64)
+        _check_finite(c, "colors")
+        if c.shape[1] == 3:
+            c = np.concatenate([c, np.ones((V, 1))], axis=1)
+        return c
 
-    # ------------------------------------------------------------------ derived data
+    # ------------------------------------------------------------------ the arrays
+    # Each is a checked private copy, shown read-only; assigning a new array checks and
+    # copies it in turn.  So what a draw derives from them (``draw_arrays``) stays valid:
+    # it is made again after an assignment, and an edit in place raises.
+    @property
+    def positions(self):
+        """(V, 3) float64 object-space positions (read-only; assign a new array to change
+        them, of the same length)."""
+        return _read_only(self._positions)
+
+    @positions.setter
+    def positions(self, value):
+        pos = self._checked_positions(value)
+        if len(pos) != len(self._positions):
+            raise ValueError(f"positions: the mesh has {len(self._positions)} vertices, got "
+                             f"{len(pos)} (a mesh with other vertices is a new Mesh)")
+        self._positions = pos
+        self._new_geometry()
+
+    @property
+    def faces(self):
+        """(F, 3) int32 vertex indices (read-only; assign a new array to change them)."""
+        return _read_only(self._faces)
+
+    @faces.setter
+    def faces(self, value):
+        self._faces = self._checked_faces(value, len(self._positions))
+        self._new_geometry()
+
     @property
     def normals(self):
-        """(V, 3) unit vertex normals: the given ones, or area-weighted averages."""
+        """(V, 3) unit vertex normals: the given ones, or area-weighted averages
+        (read-only; assign new ones, or None to have them computed)."""
         if self._normals is None:
-            self._normals = vertex_normals(self.positions, self.faces)
-        return self._normals
+            self._normals = vertex_normals(self._positions, self._faces)
+            self._normals_computed = True
+        return _read_only(self._normals)
+
+    @normals.setter
+    def normals(self, value):
+        self._normals = self._checked_normals(value)
+        self._normals_computed = False
+        self._draw = None
+
+    def _new_geometry(self):
+        # computed normals follow the new positions or faces; given ones stay
+        if self._normals_computed:
+            self._normals = None
+            self._normals_computed = False
+        self._draw = None
+
+    @property
+    def uvs(self):
+        """(V, 2) float64 texture coordinates or None (read-only; assign to change)."""
+        return _read_only(self._uvs)
+
+    @uvs.setter
+    def uvs(self, value):
+        self._uvs = self._checked_uvs(value)
+        self._draw = None
+
+    @property
+    def colors(self):
+        """(V, 4) float64 RGBA vertex colours or None (read-only; assign to change)."""
+        return _read_only(self._colors)
+
+    @colors.setter
+    def colors(self, value):
+        self._colors = self._checked_colors(value)
+        self._draw = None
+
+    def draw_arrays(self):
+        """(faces, positions, normals, uvs, colors) as a draw reads them: the mesh's own
+        arrays, or for a large mesh copies with the vertices in the order its faces use
+        them (``geometry.fetch_order``; the faces renumbered to match, in their order).
+        Writable arrays that nothing may write; made once per mesh and its data."""
+        if self._draw is None:
+            self.normals
+            order, faces = fetch_order(self._faces, len(self._positions))
+            arrays = (self._positions, self._normals, self._uvs, self._colors)
+            if order is not None:
+                arrays = tuple(None if a is None else np.ascontiguousarray(a[order]) for a in arrays)
+            self._draw = (faces,) + arrays
+        return self._draw
 
     @property
     def has_normals(self):
@@ -223,7 +332,7 @@ class Mesh:
             return np.zeros((2, 3))
         lo = np.empty(3)
         hi = np.empty(3)
-        _min_max(self.positions, lo, hi)
+        _min_max(self._positions, lo, hi)
         return np.stack([lo, hi])
 
     def degenerate_faces(self):

@@ -22,7 +22,7 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
-from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_any_2x2, edge_functions
+from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, TILE_BITS, bbox, covers_small_box
 
 GUARD_BAND_PX = 8192.0
 MAX_POLY = 12           # a triangle clipped by 6 planes has at most 9 vertices
@@ -243,35 +243,38 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
             excluded = any_excluded and exclude[f]
             code = 2 if excluded else _code(vcode, faces, f)
             if code == 0:
-                a, b, d = faces[f, 0], faces[f, 1], faces[f, 2]
+                # decided without branches on the data (which faces of a dense mesh are
+                # dropped, and their winding, are not predictable: mispredicted branches
+                # cost more than the arithmetic, measured); every test is computed and
+                # combined with & and |, selects written as arithmetic.  Unsigned vertex
+                # indices spare the negative-index checks.
+                a, b, d = np.uint64(faces[f, 0]), np.uint64(faces[f, 1]), np.uint64(faces[f, 2])
                 x0, y0 = np.int64(wxy[a, 0]), np.int64(wxy[a, 1])
                 x1, y1 = np.int64(wxy[b, 0]), np.int64(wxy[b, 1])
                 x2, y2 = np.int64(wxy[d, 0]), np.int64(wxy[d, 1])
                 area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
                 i0, j0, i1, j1 = bbox(x0, y0, x1, y1, x2, y2, rect)
                 fr = (area > 0) != mirrored[f]
-                drop = area == 0 or i0 > i1 or j0 > j1 or (cull and not fr)
-                if not drop and i1 - i0 <= 1 and j1 - j0 <= 1:
-                    if area < 0:
-                        E = edge_functions(x0, y0, x2, y2, x1, y1)
-                    else:
-                        E = edge_functions(x0, y0, x1, y1, x2, y2)
-                    drop = not covers_any_2x2(i0, j0, i1 > i0, j1 > j0, E[0], E[1], E[2], E[3],
-                                              E[4], E[5], E[6], E[7], E[8])
+                small = (i1 - i0 <= 1) & (j1 - j0 <= 1)
+                covered = covers_small_box(x0, y0, x1, y1, x2, y2, area < 0, i0, j0, i1 > i0,
+                                           j1 > j0)
+                drop = ((area == 0) | (i0 > i1) | (j0 > j1) | (cull & (not fr))
+                        | (small & (not covered)))
                 front[f] = fr
                 ok[f] = not drop
-                codes[f] = 2 if drop else 0
-                ftile[f] = NO_TILE
-                if not drop:
-                    tx0, ty0, tx1, ty1 = i0 // TILE, j0 // TILE, i1 // TILE, j1 // TILE
-                    if tx0 == tx1 and ty0 == ty1:
-                        ftile[f] = ty0 * ntx + tx0
-                        counts[c, ty0 * ntx + tx0] += 1
-                    else:
-                        ftile[f] = MANY_TILES
-                        for ty in range(ty0, ty1 + 1):
-                            for tx in range(tx0, tx1 + 1):
-                                counts[c, ty * ntx + tx] += 1
+                keep = np.int64(not drop)
+                codes[f] = 2 - 2 * keep
+                tx0, ty0, tx1, ty1 = i0 >> TILE_BITS, j0 >> TILE_BITS, i1 >> TILE_BITS, j1 >> TILE_BITS
+                one = np.int64((tx0 == tx1) & (ty0 == ty1))
+                counted = one * keep
+                t = (ty0 * ntx + tx0) * counted
+                counts[c, t] += counted
+                # counted: its tile; dropped: NO_TILE (-1); in several tiles: MANY_TILES (-2)
+                ftile[f] = t + (1 - counted) * (NO_TILE - keep)
+                if keep - counted != 0:
+                    for ty in range(ty0, ty1 + 1):
+                        for tx in range(tx0, tx1 + 1):
+                            counts[c, ty * ntx + tx] += 1
                 continue
             ftile[f] = NO_TILE
             if code == 2 and not excluded:

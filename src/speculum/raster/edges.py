@@ -10,12 +10,15 @@ cover each pixel along it exactly once.  Used by setup (to drop triangles that c
 pixel) and by the scan (``scan``).
 """
 
+import numpy as np
+
 from ..core.jit import inline_kernel
 
 SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
 
-TILE = 64                # screen tiles of TILE x TILE pixels (binning and the scan)
+TILE_BITS = 6
+TILE = 1 << TILE_BITS    # screen tiles of TILE x TILE pixels (binning and the scan)
 NO_TILE = -1             # a face's tile (``ftile``): in none (dropped)
 MANY_TILES = -2          # in several tiles, or clipped (binning walks it again)
 
@@ -24,9 +27,9 @@ MANY_TILES = -2          # in several tiles, or clipped (binning walks it again)
 def edge_bias(xa, ya, xb, yb):
     """0 if the edge a -> b owns the pixel centres on it (left or bottom edge), else 1."""
     dy = yb - ya
-    if dy < 0 or (dy == 0 and xb - xa > 0):
-        return 0
-    return 1
+    # without branches: an edge's direction is as likely one way as the other
+    owns = (dy < 0) | ((dy == 0) & (xb - xa > 0))
+    return 0 if owns else 1
 
 
 @inline_kernel
@@ -56,16 +59,27 @@ def edge_functions(x0, y0, x1, y1, x2, y2):
 
 
 @inline_kernel
-def covers_any_2x2(i0, j0, wide, tall, A0, B0, C0, A1, B1, C1, A2, B2, C2):
+def covers_small_box(x0, y0, x1, y1, x2, y2, cw, i0, j0, wide, tall):
     """Whether a pixel centre of the box of at most 2 x 2 pixels from (i0, j0) (wide: 2
-    columns, tall: 2 rows) is inside the edges, without branches: the four centres are
-    tested at once and the ones outside the box masked (a dense mesh has millions of such boxes, whose loop exits
-    the branch predictor cannot guess)."""
+    columns, tall: 2 rows) is inside the triangle, of either winding (cw: clockwise, its
+    doubled area < 0), by the fill rule of ``edge_functions``.
+
+    Without branches: a dense mesh has millions of such boxes, and neither their winding
+    nor their coverage is predictable.  A clockwise triangle's edges are those of its
+    counter-clockwise order reversed: each coefficient negated, and each edge's bias
+    flipped (an edge owns the centres on it iff its reverse does not).  The edges are
+    evaluated at the first centre relative to their start vertex, and the four centres
+    tested at once with the ones outside the box masked."""
     px = i0 * SUBPIXEL + SUBPIXEL // 2
     py = j0 * SUBPIXEL + SUBPIXEL // 2
-    e0 = A0 * px + B0 * py + C0
-    e1 = A1 * px + B1 * py + C1
-    e2 = A2 * px + B2 * py + C2
+    flip = np.int64(cw)
+    m = -flip                       # 0 or all ones: (v ^ m) - m negates where cw
+    A0, B0 = ((y1 - y2) ^ m) - m, ((x2 - x1) ^ m) - m
+    A1, B1 = ((y2 - y0) ^ m) - m, ((x0 - x2) ^ m) - m
+    A2, B2 = ((y0 - y1) ^ m) - m, ((x1 - x0) ^ m) - m
+    e0 = A0 * (px - x1) + B0 * (py - y1) - (edge_bias(x1, y1, x2, y2) ^ flip)
+    e1 = A1 * (px - x2) + B1 * (py - y2) - (edge_bias(x2, y2, x0, y0) ^ flip)
+    e2 = A2 * (px - x0) + B2 * (py - y0) - (edge_bias(x0, y0, x1, y1) ^ flip)
     dx0, dx1, dx2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL
     dy0, dy1, dy2 = B0 * SUBPIXEL, B1 * SUBPIXEL, B2 * SUBPIXEL
     c00 = (e0 | e1 | e2) >= 0

@@ -15,7 +15,7 @@ from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from ..core.runs import run_end
 from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
-from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_any_2x2, edge_functions
+from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_small_box, edge_functions
 
 WIDE = 16      # rows of at least this many pixels take the vectorised loop
 
@@ -96,12 +96,8 @@ def _bin_count(R, ntx, counts, ftile):
                 if i0 <= i1 and j0 <= j1 and i1 - i0 <= 1 and j1 - j0 <= 1:
                     # a small one (most of a dense mesh's): binned only if it covers a
                     # pixel centre, which most do not (the test setup makes, ``clip``)
-                    if area < 0:
-                        E = edge_functions(x0, y0, x2, y2, x1, y1)
-                    else:
-                        E = edge_functions(x0, y0, x1, y1, x2, y2)
-                    if not covers_any_2x2(i0, j0, i1 > i0, j1 > j0, E[0], E[1], E[2], E[3],
-                                          E[4], E[5], E[6], E[7], E[8]):
+                    if not covers_small_box(x0, y0, x1, y1, x2, y2, area < 0, i0, j0, i1 > i0,
+                                            j1 > j0):
                         continue
                 if i0 <= i1 and j0 <= j1:
                     tx, ty = i0 // TILE, j0 // TILE
@@ -258,7 +254,7 @@ def bin_triangles(R, ntx, nty, records=False):
 
 
 @kernel
-def fetchedge_functions(R, t, tx0, ty0, tile):
+def fetch_edges(R, t, tx0, ty0, tile):
     """The coverage half of ``fetch_triangle``: (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1,
     A2, B2, C2, x1, y1, x2, y2, area, face), with x1 .. area the snapped vertices 1, 2
     and doubled signed area as submitted (what ``triangle_plane`` takes)."""
@@ -308,7 +304,7 @@ def fetch_triangle(R, t, tx0, ty0, tile):
     z = zx * x + zy * y + zc in 1/256-pixel units (``clip.depth_plane``) and the face id.
     """
     (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, x1, y1, x2, y2, area,
-     face) = fetchedge_functions(R, t, tx0, ty0, tile)
+     face) = fetch_edges(R, t, tx0, ty0, tile)
     if i0 > i1 or j0 > j1:
         return (i0, i1, j0, j1, A0, B0, C0, A1, B1, C1, A2, B2, C2, 0.0, 0.0, 0.0, face)
     zx, zy, zc = triangle_plane(R, t, x1, y1, x2, y2, area)
