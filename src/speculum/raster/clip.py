@@ -22,7 +22,7 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
-from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, TILE_BITS, bbox, covers_small_box
+from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE_BITS, bbox, covers_small_box
 
 GUARD_BAND_PX = 8192.0
 MAX_POLY = 12           # a triangle clipped by 6 planes has at most 9 vertices
