@@ -11,7 +11,8 @@ shading included in the timed frame) and Mesa through PyOpenGL + OSMesa in a wor
 process (the mesh uploaded once into a VBO + IBO; a timed frame is glClear +
 glDrawElements + glFinish).  Fixed-function modes use GL's lighting on the Mesa side and
 the matching shading model here; per-pixel modes use a GLSL Blinn-Phong shader there and
-shading="phong" here.  Runs alternate between the two sides; the table gives medians,
+shading="phong" here.  Runs alternate between the two sides, each timing its frames after
+0.25 s of warm-up frames (``timed_frames``); the table gives medians,
 the ratio speculum / llvmpipe, speculum's peak memory for the frame (tracemalloc: NumPy
 and Numba arrays), and the mean absolute difference of the two images over pixels that
 both cover away from silhouettes, so that a fast wrong image cannot win.
@@ -152,6 +153,28 @@ def speculum_frame_fn(name, mode, w, h, threads=None):
     return frame
 
 
+# --------------------------------------------------------------------------- timing
+WARM_UP_S = 0.25
+
+
+def timed_frames(frame, n):
+    """Times (s) of n calls of frame(), after warm-up calls for at least WARM_UP_S (and
+    at least one), on either side.  On this kind of machine a core that has been idle,
+    while the other side ran, runs slow for tens of milliseconds of work after it wakes
+    (measured: 512x512 quad frames took 2-3x as long for the first ~50 ms); one warm-up
+    frame covers that for a large mesh but not for a 1 ms frame."""
+    t_end = time.perf_counter() + WARM_UP_S
+    frame()
+    while time.perf_counter() < t_end:
+        frame()
+    times = []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        frame()
+        times.append(time.perf_counter() - t0)
+    return times
+
+
 # --------------------------------------------------------------------------- Mesa side
 MESA_WORKER = r'''
 import json, os, sys, time
@@ -251,14 +274,11 @@ for mode in modes:
         gl.glEnableClientState(gl.GL_VERTEX_ARRAY); gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
         gl.glVertexPointer(3, gl.GL_FLOAT, 24, None); gl.glNormalPointer(gl.GL_FLOAT, 24, gl.GLvoidp(12))
     gl.glEnable(gl.GL_DEPTH_TEST); gl.glDepthFunc(gl.GL_LESS); gl.glClearColor(0, 0, 0, 1)
-    times = []
-    for r in range(repeats + 1):
-        t0 = time.perf_counter()
+    def draw():
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         gl.glDrawElements(gl.GL_TRIANGLES, f.size, gl.GL_UNSIGNED_INT, None)
         gl.glFinish()
-        if r:                                  # the first frame warms the JIT and caches
-            times.append(time.perf_counter() - t0)
+    times = bench.timed_frames(draw, repeats)
     gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
     img = np.frombuffer(bytes(gl.glReadPixels(0, 0, w, h, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)), np.uint8).reshape(h, w, 4)[::-1]
     np.save(out + "." + mode + ".npy", img)
@@ -320,15 +340,8 @@ def bench_rows(scenes, resolutions, modes, repeats, threads=None):
                     for m in row_modes:
                         mesa_times[m].append(statistics.median(t[m]))
                     for m in row_modes:
-                        # as on the Mesa side: a first frame that warms caches and
-                        # threads after the switch is not counted, then 3 frames
-                        ts = []
-                        for r in range(4):
-                            t0 = time.perf_counter()
-                            fns[m]()
-                            if r:
-                                ts.append(time.perf_counter() - t0)
-                        spec_times[m].append(statistics.median(ts))
+                        # as on the Mesa side (``timed_frames``)
+                        spec_times[m].append(statistics.median(timed_frames(fns[m], 3)))
                 for m in row_modes:
                     # the frame's whole footprint: with the workspace pool emptied first,
                     # every array the frame uses is allocated (and counted) again

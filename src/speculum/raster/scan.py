@@ -48,10 +48,11 @@ def _direct_plane(R, f, x1, y1, x2, y2, area):
     and its depth plane: -> (x1, y1, x2, y2, zx, zy, zc), vertices 1 and 2 swapped when it
     was clockwise."""
     faces, wxy, win = R[0], R[4], R[5]
-    a, b, c = faces[f, 0], faces[f, 1], faces[f, 2]
-    if area < 0:
-        b, c = c, b
-        x1, y1, x2, y2 = x2, y2, x1, y1
+    a, b, c = np.uint64(faces[f, 0]), np.uint64(faces[f, 1]), np.uint64(faces[f, 2])
+    # the swap by selects: a dense mesh's windings are as unpredictable as coin flips
+    cw = area < 0
+    b, c = (c if cw else b), (b if cw else c)
+    x1, y1, x2, y2 = (x2 if cw else x1), (y2 if cw else y1), (x1 if cw else x2), (y1 if cw else y2)
     zx, zy, zc = depth_plane(win[a, 2], win[b, 2], win[c, 2], win[a, 0], win[a, 1], win[b, 0],
                              win[b, 1], win[c, 0], win[c, 1], np.int64(wxy[a, 0]),
                              np.int64(wxy[a, 1]), x1, y1, x2, y2, abs(area))
