@@ -289,8 +289,10 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
                 r = _rasterize(geom, keep & ~exclude if len(exclude) else keep, None,
                                vp, rect, width, height, gx, gy, records=True)
             R, tile_start, (rxy, rz), ntx, nty = r
-            face_need = ws.zeros("draw.face_need", F, np.bool_)
+            # (its last entry: raster_visibility's spare)
+            face_need = ws.zeros("draw.face_need", F + 1, np.bool_)
             raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, face_need)
+            face_need = face_need[:F]
             vert_need = ws.zeros("draw.vert_need", V, np.bool_)
             glass = keep & geom.transparent if any_glass else np.zeros(F, np.bool_)
             mark_needed(geom.faces, glass, face_need, vert_need)

@@ -13,7 +13,6 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
-from ..core.runs import run_end
 from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
 from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_small_box, edge_functions
 
@@ -331,6 +330,32 @@ def _box_coverage(i0, i1, j0, j1, A, B, C):
     return 0
 
 
+@inline_kernel
+def _small_box(i0, j0, wide, tall, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc,
+               f, tz, tid):
+    """Face f over the box of at most 2 x 2 pixels from (i0, j0) (wide: 2 columns, tall:
+    2 rows) in the tile buffers tz, tid (from (tx0, ty0)).  A centre outside the box or
+    the face gets a test that fails, at the box's first pixel (always in the tile), so
+    every index is valid and nothing branches on coverage."""
+    px0 = i0 * SUBPIXEL + SUBPIXEL // 2
+    zstep = zx * SUBPIXEL
+    o00 = (j0 - ty0) * TILE + (i0 - tx0)
+    for dj in range(2):
+        py = (j0 + dj) * SUBPIXEL + SUBPIXEL // 2
+        e0 = A0 * px0 + B0 * py + C0
+        e1 = A1 * px0 + B1 * py + C1
+        e2 = A2 * px0 + B2 * py + C2
+        zrow = zx * px0 + zy * py + zc
+        for di in range(2):
+            inside = (((e0 + di * A0 * SUBPIXEL) | (e1 + di * A1 * SUBPIXEL)
+                       | (e2 + di * A2 * SUBPIXEL)) >= 0) & (di <= wide) & (dj <= tall)
+            o = o00 + dj * TILE + di if inside else o00
+            z = np.float32(zrow + di * zstep)
+            hit = inside & (z < tz[o])
+            tz[o] = z if hit else tz[o]
+            tid[o] = f if hit else tid[o]
+
+
 @kernel
 def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
     """Tile k's triangles (records of ``bin_triangles``), in submission order, into the
@@ -352,6 +377,15 @@ def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
         if i0 > i1 or j0 > j1:
             continue
         A0, B0, C0, A1, B1, C1, A2, B2, C2 = edge_functions(x0, y0, x1, y1, x2, y2)
+        zx, zy, zc = rz[q, 0], rz[q, 1], rz[q, 2]
+        f32 = rxy[q, 6]
+        if i1 - i0 <= 1 and j1 - j0 <= 1:
+            # a box of at most 2 x 2 pixels (a dense mesh's usual face): its centres tested
+            # and depth-tested without branches (which of them a face covers is not
+            # predictable); the same integers and depths as the row loops below
+            _small_box(i0, j0, i1 > i0, j1 > j0, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2,
+                       zx, zy, zc, f32, tz, tid)
+            continue
         n = i1 - i0 + 1
         full = False
         if n >= WIDE:
@@ -361,11 +395,9 @@ def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
             if c0 < 0 or c1 < 0 or c2 < 0:
                 continue
             full = c0 + c1 + c2 == 3
-        zx, zy, zc = rz[q, 0], rz[q, 1], rz[q, 2]
         px0 = i0 * SUBPIXEL + SUBPIXEL // 2
         step0, step1, step2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL
         zstep = zx * SUBPIXEL
-        f32 = rxy[q, 6]
         for j in range(j0, j1 + 1):
             py = j * SUBPIXEL + SUBPIXEL // 2
             e0 = A0 * px0 + B0 * py + C0
@@ -412,9 +444,10 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
     tile_start, rxy, rz: ``bin_triangles(..., records=True)``; rect: R[10].
     depth: (H, W) float32 window depth, out (1.0 where nothing is drawn; (0, 0): not
     written); ids: (H, W)
-    int32 face id, out (-1 = nothing), rows bottom first (GL window y); seen: (F,) bool,
-    cleared by the caller: set for every face left in ids (threads may store the same
-    True to the same byte: the result does not depend on the order).
+    int32 face id, out (-1 = nothing), rows bottom first (GL window y); seen: (F + 1,)
+    bool, cleared by the caller: set for every face left in ids (threads may store the
+    same True to the same byte: the result does not depend on the order), and the spare
+    last entry for any background pixel.
 
     Each tile is drawn into a tile-sized depth and id buffer (in cache, cleared there),
     then written out once, which also spares clearing the full-screen buffers.  Tiles are
@@ -422,6 +455,7 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
     """
     H, W = ids.shape
     keep_depth = depth.shape[0] > 0
+    spare = seen.shape[0] - 1
     n_tiles = ntx * nty
     n_groups = min(n_tiles, 64)
     for g in prange(n_groups):
@@ -445,14 +479,23 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
                     zr = tz[jj * TILE:jj * TILE + ni]
                     for i in range(ni):
                         drow[i] = zr[i]
-                # mark the faces shown, once per run of a face
-                i = 0
-                while i < ni:
+                # mark the faces shown: a row of one face (a large triangle's) once, after
+                # a vectorised test; any other row pixel by pixel with plain stores, the
+                # background's into the spare last entry (no branch per pixel: the
+                # runs of a dense mesh are a pixel or two, their ends unpredictable)
+                first = ir[0]
+                differ = 0
+                for i in range(ni):
+                    differ |= ir[i] ^ first
+                if differ == 0:
+                    if first >= 0 and first != last:
+                        seen[first] = True
+                        last = first
+                    continue
+                last = -1
+                for i in range(ni):
                     f = ir[i]
-                    if f != last and f >= 0:
-                        seen[f] = True
-                        last = f
-                    i = run_end(ir, i, f)
+                    seen[f if f >= 0 else spare] = True
 
 
 @parallel_kernel
