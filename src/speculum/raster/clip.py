@@ -22,7 +22,7 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
-from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE_BITS, bbox, covers_small_box
+from .edges import MANY_TILES, NO_TILE, SUBPIXEL, SUBPIXEL_BITS, TILE_BITS, bbox, covers_small_box
 
 GUARD_BAND_PX = 8192.0
 MAX_POLY = 12           # a triangle clipped by 6 planes has at most 9 vertices
@@ -213,6 +213,75 @@ def facing(clip, faces, f, mirrored):
     return (det > 0.0) != mirrored[f], valid
 
 
+BLOCK = 256             # faces decided together by ``_decide_block`` (its SoA stays in L1)
+B_X0, B_Y0, B_X1, B_Y1, B_X2, B_Y2, B_MIRRORED, B_SLOW = range(8)   # rows of its input
+B_KEEP, B_FRONT, B_TILE, B_ONE_TILE = range(4)                      # rows of its output
+
+
+@inline_kernel
+def _min(a, b):
+    return a if a < b else b
+
+
+@inline_kernel
+def _max(a, b):
+    return a if a > b else b
+
+
+@kernel
+def _decide_block(m, inp, out, cull, r0, r1, r2, r3, ntx):
+    """What setup decides for m faces inside the guard band from their snapped window
+    vertices: inp (8, BLOCK) int64 rows B_X0 .. B_MIRRORED; out (4, BLOCK) int64 rows
+    B_KEEP (drawn: it can cover a pixel centre of rect = (r0, r1, r2, r3) and is front-facing
+    if cull), B_FRONT, B_TILE (its first tile) and B_ONE_TILE (its box lies in that one tile).
+
+    One face's decision is a few hundred integer operations and the faces are
+    independent: over structure-of-arrays rows indexed from 0, with selects for every
+    choice (``_min``/``_max``; Python's n-ary min does not vectorise), the compiler
+    vectorises the loop (measured: 3x faster than one face at a time).  The tests are
+    those of ``edges``: the snapped area, the box, ``covers_small_box``."""
+    X0, Y0, X1, Y1 = inp[B_X0], inp[B_Y0], inp[B_X1], inp[B_Y1]
+    X2, Y2, MIR = inp[B_X2], inp[B_Y2], inp[B_MIRRORED]
+    KEEP, FRONT, TILE_, ONE = out[B_KEEP], out[B_FRONT], out[B_TILE], out[B_ONE_TILE]
+    half = SUBPIXEL // 2
+    for k in range(m):
+        x0, y0, x1, y1, x2, y2 = X0[k], Y0[k], X1[k], Y1[k], X2[k], Y2[k]
+        area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
+        # ``edges.bbox`` with two-operand selects
+        xmin, xmax = _min(_min(x0, x1), x2), _max(_max(x0, x1), x2)
+        ymin, ymax = _min(_min(y0, y1), y2), _max(_max(y0, y1), y2)
+        i0 = _max((xmin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, r0)
+        j0 = _max((ymin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, r1)
+        i1 = _min((xmax - half) >> SUBPIXEL_BITS, r2 - 1)
+        j1 = _min((ymax - half) >> SUBPIXEL_BITS, r3 - 1)
+        fr = (area > 0) != (MIR[k] != 0)
+        small = (i1 - i0 <= 1) & (j1 - j0 <= 1)
+        covered = covers_small_box(x0, y0, x1, y1, x2, y2, area < 0, i0, j0, i1 > i0, j1 > j0)
+        drop = ((area == 0) | (i0 > i1) | (j0 > j1) | (cull & (not fr))
+                | (small & (not covered)))
+        tx0, ty0, tx1, ty1 = i0 >> TILE_BITS, j0 >> TILE_BITS, i1 >> TILE_BITS, j1 >> TILE_BITS
+        KEEP[k] = 0 if drop else 1
+        FRONT[k] = 1 if fr else 0
+        TILE_[k] = ty0 * ntx + tx0
+        ONE[k] = 1 if (tx0 == tx1) & (ty0 == ty1) else 0
+
+
+@kernel
+def _store_block(m, b0, out, front, ok, codes, ftile):
+    """``_decide_block``'s decisions for faces b0 .. b0 + m - 1, into the per-face arrays
+    (views from b0: a loop that vectorises; the slow faces' entries are written again
+    after): ftile is the face's one tile, NO_TILE (dropped) or MANY_TILES."""
+    KEEP, FRONT, TILE_, ONE = out[B_KEEP], out[B_FRONT], out[B_TILE], out[B_ONE_TILE]
+    fr, okv, cv, tv = front[b0:b0 + m], ok[b0:b0 + m], codes[b0:b0 + m], ftile[b0:b0 + m]
+    for k in range(m):
+        keep = KEEP[k]
+        counted = ONE[k] * keep
+        fr[k] = FRONT[k] != 0
+        okv[k] = keep != 0
+        cv[k] = 2 - 2 * keep
+        tv[k] = TILE_[k] * counted + (1 - counted) * (NO_TILE - keep)
+
+
 @parallel_kernel
 def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, codes, partial,
                      front, ok, ntx, counts, ftile):
@@ -236,62 +305,66 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
     """
     K = faces.shape[0]
     any_excluded = exclude.shape[0] > 0
+    r0, r1, r2, r3 = rect[0], rect[1], rect[2], rect[3]
     for c in prange(N_CHUNKS):
+        inp = np.empty((8, BLOCK), np.int64)
+        out = np.empty((4, BLOCK), np.int64)
         n = 0
         start, stop = chunk_range(c, K)
-        for f in range(start, stop):
-            excluded = any_excluded and exclude[f]
-            code = 2 if excluded else _code(vcode, faces, f)
-            if code == 0:
-                # decided without branches on the data (which faces of a dense mesh are
-                # dropped, and their winding, are not predictable: mispredicted branches
-                # cost more than the arithmetic, measured); every test is computed and
-                # combined with & and |, selects written as arithmetic.  Unsigned vertex
-                # indices spare the negative-index checks.
+        for b0 in range(start, stop, BLOCK):
+            m = min(BLOCK, stop - b0)
+            # gather the block's vertices (unsigned indices: no negative-index checks);
+            # faces that need clipping, lie outside or are excluded are marked slow
+            for k in range(m):
+                f = b0 + k
                 a, b, d = np.uint64(faces[f, 0]), np.uint64(faces[f, 1]), np.uint64(faces[f, 2])
-                x0, y0 = np.int64(wxy[a, 0]), np.int64(wxy[a, 1])
-                x1, y1 = np.int64(wxy[b, 0]), np.int64(wxy[b, 1])
-                x2, y2 = np.int64(wxy[d, 0]), np.int64(wxy[d, 1])
-                area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
-                i0, j0, i1, j1 = bbox(x0, y0, x1, y1, x2, y2, rect)
-                fr = (area > 0) != mirrored[f]
-                small = (i1 - i0 <= 1) & (j1 - j0 <= 1)
-                covered = covers_small_box(x0, y0, x1, y1, x2, y2, area < 0, i0, j0, i1 > i0,
-                                           j1 > j0)
-                drop = ((area == 0) | (i0 > i1) | (j0 > j1) | (cull & (not fr))
-                        | (small & (not covered)))
+                inp[B_X0, k], inp[B_Y0, k] = wxy[a, 0], wxy[a, 1]
+                inp[B_X1, k], inp[B_Y1, k] = wxy[b, 0], wxy[b, 1]
+                inp[B_X2, k], inp[B_Y2, k] = wxy[d, 0], wxy[d, 1]
+                inp[B_MIRRORED, k] = mirrored[f]
+                inp[B_SLOW, k] = (vcode[a] | vcode[b] | vcode[d]) != 0 or (any_excluded and exclude[f])
+            _decide_block(m, inp, out, cull, r0, r1, r2, r3, ntx)
+            _store_block(m, b0, out, front, ok, codes, ftile)
+            for k in range(m):
+                f = b0 + k
+                if inp[B_SLOW, k] == 0:
+                    # its tile counted for binning (arithmetic: which faces are kept is
+                    # not predictable)
+                    keep = out[B_KEEP, k]
+                    counted = out[B_ONE_TILE, k] * keep
+                    counts[c, out[B_TILE, k] * counted] += counted
+                    if keep - counted != 0:
+                        _count_box_tiles(inp, k, rect, ntx, counts, c)
+                    continue
+                ftile[f] = NO_TILE
+                excluded = any_excluded and exclude[f]
+                code = 2 if excluded else _code(vcode, faces, f)
+                if code == 2 and not excluded:
+                    front[f] = True
+                    ok[f] = False
+                    codes[f] = 2
+                    continue
+                fr, valid = facing(clip, faces, f, mirrored)
                 front[f] = fr
-                ok[f] = not drop
-                keep = np.int64(not drop)
-                codes[f] = 2 - 2 * keep
-                tx0, ty0, tx1, ty1 = i0 >> TILE_BITS, j0 >> TILE_BITS, i1 >> TILE_BITS, j1 >> TILE_BITS
-                one = np.int64((tx0 == tx1) & (ty0 == ty1))
-                counted = one * keep
-                t = (ty0 * ntx + tx0) * counted
-                counts[c, t] += counted
-                # counted: its tile; dropped: NO_TILE (-1); in several tiles: MANY_TILES (-2)
-                ftile[f] = t + (1 - counted) * (NO_TILE - keep)
-                if keep - counted != 0:
-                    for ty in range(ty0, ty1 + 1):
-                        for tx in range(tx0, tx1 + 1):
-                            counts[c, ty * ntx + tx] += 1
-                continue
-            ftile[f] = NO_TILE
-            if code == 2 and not excluded:
-                front[f] = True
-                ok[f] = False
-                codes[f] = 2
-                continue
-            fr, valid = facing(clip, faces, f, mirrored)
-            front[f] = fr
-            ok[f] = valid
-            if excluded or not valid or (cull and not fr):
-                code = 2
-            codes[f] = code
-            if code == 1:
-                n += 1
-                ftile[f] = MANY_TILES
+                ok[f] = valid
+                if excluded or not valid or (cull and not fr):
+                    code = 2
+                codes[f] = code
+                if code == 1:
+                    n += 1
+                    ftile[f] = MANY_TILES
         partial[c] = n
+
+
+@kernel
+def _count_box_tiles(inp, k, rect, ntx, counts, c):
+    """Count face k of the block (``_decide_block``'s input) in every tile its box meets
+    (the few kept faces whose box crosses a tile border)."""
+    i0, j0, i1, j1 = bbox(inp[B_X0, k], inp[B_Y0, k], inp[B_X1, k], inp[B_Y1, k], inp[B_X2, k],
+                          inp[B_Y2, k], rect)
+    for ty in range(j0 >> TILE_BITS, (j1 >> TILE_BITS) + 1):
+        for tx in range(i0 >> TILE_BITS, (i1 >> TILE_BITS) + 1):
+            counts[c, ty * ntx + tx] += 1
 
 
 @parallel_kernel
