@@ -553,13 +553,13 @@ def test_sliver_with_singular_matrix_is_left_out(monkeypatch):
     the visible faces, leaves it out and draws visibility again (the quad behind shows)."""
     from speculum.raster import pipeline
     results = []
-    fn = pipeline.face_setup
+    fn = pipeline.setup_seen
 
     def counted(*a):
         r = fn(*a)
         results.append(r)
         return r
-    monkeypatch.setattr(pipeline, "face_setup", counted)
+    monkeypatch.setattr(pipeline, "setup_seen", counted)
     p0 = np.array([0.04959369, -0.47244089, 0.5])
     d = np.array([0.63926568, -0.76898595, 0.0])
     quad = np.array([[-2, -2, 0], [2, -2, 0], [2, 2, 0], [-2, 2, 0]], float)

@@ -8,7 +8,7 @@ state machine.  Stages, in the course's order:
    culling and degenerate faces;
 2. clipping and the per-vertex part of setup (``clip.prepare_triangles``), binning and
    scan conversion with a z-buffer (``scan``) into a visibility buffer for opaque faces;
-3. what shading needs, for the faces seen (``mark_needed``) and the transparent ones
+3. what shading needs, for the faces seen (``setup_seen``) and the transparent ones
    only, and their vertices: M^-1 for perspective-correct interpolation, and the shading
    model's lighting stage (``shading.vertex``): per vertex (Gouraud) or per face (flat);
    per pixel (Phong) happens in the fragment pass;
@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import workspace as ws
-from ..core.jit import parallel_kernel, prange, threads
+from ..core.jit import inline_kernel, parallel_kernel, prange, threads
 from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_FOG_MODE, P_LIGHTING,
                                 P_SEPARATE_SPECULAR, P_SHADE, P_SIZE, SHADE_FLAT,
                                 SHADE_GOURAUD, SHADE_PHONG)
@@ -155,17 +155,57 @@ def face_setup(clip, faces, mirrored, ndc, need, binv, front, ok):
             invalid += 1
         if not valid or not inverses:
             continue
-        inv = 1.0 / det
-        binv[f, 0] = (e * m - g * k) * inv
-        binv[f, 1] = (c * k - b * m) * inv
-        binv[f, 2] = (b * g - c * e) * inv
-        binv[f, 3] = (g * h - d * m) * inv
-        binv[f, 4] = (a * m - c * h) * inv
-        binv[f, 5] = (c * d - a * g) * inv
-        binv[f, 6] = (d * k - e * h) * inv
-        binv[f, 7] = (b * h - a * k) * inv
-        binv[f, 8] = (a * e - b * d) * inv
+        _inverse_into(binv, f, a, b, c, d, e, g, h, k, m, 1.0 / det)
     return invalid
+
+
+@parallel_kernel
+def setup_seen(clip, faces, mirrored, vcm, extra, face_need, vert_need, binv, ok, front, fflags):
+    """What shading needs of the faces it will read, in one walk over the faces (each walk
+    over a large mesh's faces costs milliseconds, most of it the unpredictable test of
+    whether a face is needed): face_need (F,) bool, set by the visibility pass for the
+    faces seen, gains extra (F,) bool (the transparent ones, drawn after); for each of
+    those faces, its vertices are marked in vert_need (V,) bool (cleared by the caller;
+    threads may store the same True to the same byte), its M^-1 written to binv (F, 9) and
+    its validity to ok (``face_setup``, perspective-correct), and fflags (F,) int32 =
+    FACE_FRONT if front (the facing the draw was decided with), | the colour-material
+    code of its first vertex << 8.  Returns the number of needed faces that are not
+    valid (a sliver whose matrix is singular: the draw leaves it out and runs again)."""
+    invalid = 0
+    for f in prange(faces.shape[0]):
+        if extra[f]:
+            face_need[f] = True
+        if not face_need[f]:
+            continue
+        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+        vert_need[i0] = True
+        vert_need[i1] = True
+        vert_need[i2] = True
+        fflags[f] = (FACE_FRONT if front[f] else 0) | (np.int32(vcm[i0]) << 8)
+        a, b, c = clip[i0, 0], clip[i1, 0], clip[i2, 0]
+        d, e, g = clip[i0, 1], clip[i1, 1], clip[i2, 1]
+        h, k, m = clip[i0, 3], clip[i1, 3], clip[i2, 3]
+        det, valid = det_validity(a, b, c, d, e, g, h, k, m)
+        ok[f] = valid
+        if not valid:
+            invalid += 1
+            continue
+        _inverse_into(binv, f, a, b, c, d, e, g, h, k, m, 1.0 / det)
+    return invalid
+
+
+@inline_kernel
+def _inverse_into(binv, f, a, b, c, d, e, g, h, k, m, inv):
+    """binv[f] = the inverse of [[a, b, c], [d, e, g], [h, k, m]] (inv: 1 / its det), row by row."""
+    binv[f, 0] = (e * m - g * k) * inv
+    binv[f, 1] = (c * k - b * m) * inv
+    binv[f, 2] = (b * g - c * e) * inv
+    binv[f, 3] = (g * h - d * m) * inv
+    binv[f, 4] = (a * m - c * h) * inv
+    binv[f, 5] = (c * d - a * g) * inv
+    binv[f, 6] = (d * k - e * h) * inv
+    binv[f, 7] = (b * h - a * k) * inv
+    binv[f, 8] = (a * e - b * d) * inv
 
 
 @parallel_kernel
@@ -295,15 +335,21 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             face_need = face_need[:F]
             vert_need = ws.zeros("draw.vert_need", V, np.bool_)
             glass = keep & geom.transparent if any_glass else np.zeros(F, np.bool_)
-            mark_needed(geom.faces, glass, face_need, vert_need)
+            fflags = ws.empty("draw.fflags", F, np.int32)
             # M^-1 of the faces seen; one whose matrix is singular (a sliver whose snapped
             # vertices are apart while the true ones are collinear: rare) cannot be
             # interpolated: it is left out and visibility drawn again without it
-            if face_setup(geom.clip, geom.faces, geom.mirrored, ndc, face_need, binv, front, ok) == 0:
+            if perspective_correct:
+                invalid = setup_seen(geom.clip, geom.faces, geom.mirrored, geom.vcm, glass,
+                                     face_need, vert_need, binv, ok, front, fflags)
+            else:
+                mark_needed(geom.faces, glass, face_need, vert_need)
+                invalid = face_setup(geom.clip, geom.faces, geom.mirrored, ndc, face_need, binv,
+                                     front, ok)
+                face_flags(front, geom.vcm, geom.faces, face_need, fflags)
+            if invalid == 0:
                 break
             exclude = (exclude if len(exclude) else np.zeros(F, np.bool_)) | (face_need & ~ok)
-        fflags = ws.empty("draw.fflags", F, np.int32)
-        face_flags(front, geom.vcm, geom.faces, face_need, fflags)
 
         # face normals in eye space (flat shading, and the aux normal buffer for flat)
         p = geom.p_eye
