@@ -11,8 +11,9 @@ shading included in the timed frame) and Mesa through PyOpenGL + OSMesa in a wor
 process (the mesh uploaded once into a VBO + IBO; a timed frame is glClear +
 glDrawElements + glFinish).  Fixed-function modes use GL's lighting on the Mesa side and
 the matching shading model here; per-pixel modes use a GLSL Blinn-Phong shader there and
-shading="phong" here.  Runs alternate between the two sides, each timing its frames after
-0.25 s of warm-up frames (``timed_frames``); the table gives medians,
+shading="phong" here.  Runs alternate between the two sides, each timing its frames (at
+least 3, and for 0.1 s) after 0.25 s of warm-up frames (``timed_frames``); the table gives
+medians,
 the ratio speculum / llvmpipe, speculum's peak memory for the frame (tracemalloc: NumPy
 and Numba arrays), and the mean absolute difference of the two images over pixels that
 both cover away from silhouettes, so that a fast wrong image cannot win.
@@ -155,20 +156,23 @@ def speculum_frame_fn(name, mode, w, h, threads=None):
 
 # --------------------------------------------------------------------------- timing
 WARM_UP_S = 0.25
+TIMED_S = 0.1
 
 
 def timed_frames(frame, n):
-    """Times (s) of n calls of frame(), after warm-up calls for at least WARM_UP_S (and
-    at least one), on either side.  On this kind of machine a core that has been idle,
-    while the other side ran, runs slow for tens of milliseconds of work after it wakes
-    (measured: 512x512 quad frames took 2-3x as long for the first ~50 ms); one warm-up
-    frame covers that for a large mesh but not for a 1 ms frame."""
+    """Times (s) of at least n calls of frame() and as many as fit in TIMED_S, after
+    warm-up calls for at least WARM_UP_S (and at least one), on either side.  On this kind
+    of machine a core that has been idle, while the other side ran, runs slow for tens of
+    milliseconds of work after it wakes (measured: 512x512 quad frames took 2-3x as long
+    for the first ~50 ms); one warm-up frame covers that for a large mesh but not for a
+    1 ms frame, and three timed 1 ms frames are one interruption from a wrong median."""
     t_end = time.perf_counter() + WARM_UP_S
     frame()
     while time.perf_counter() < t_end:
         frame()
     times = []
-    for _ in range(n):
+    t_end = time.perf_counter() + TIMED_S
+    while len(times) < n or time.perf_counter() < t_end:
         t0 = time.perf_counter()
         frame()
         times.append(time.perf_counter() - t0)
