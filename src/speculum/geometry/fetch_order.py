@@ -7,8 +7,9 @@ makes each of those reads a cache miss: a Loop-subdivided mesh numbers the new e
 vertices after all the old ones, so consecutive faces of the benchmark's 1.6M-triangle
 dragon refer to vertices ~200,000 rows apart (median).  Renumbering by first use (the
 "vertex fetch" optimisation of mesh optimisers) puts the vertices of neighbouring faces
-next to each other.  The mesh keeps its vertex arrays in that order too (made once:
-gathering them per frame cost as much as it saved), so the vertex stage reads them in
+next to each other.  The mesh keeps its vertex arrays in that order too (made once, a
+second copy of them: gathering them per frame cost as much as it saved), so the vertex
+stage reads them in
 sequence and every later pass reads nearby rows.  Measured: the dragon's frame 10 %
 faster.  Faces keep their order and their numbers, so images, face ids and
 depth ties are unchanged.
