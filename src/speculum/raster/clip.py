@@ -22,7 +22,7 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
-from .edges import MANY_TILES, NO_TILE, SUBPIXEL, SUBPIXEL_BITS, TILE_BITS, bbox, covers_small_box
+from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE_BITS, bbox, covers_small_box, pixel_box
 
 GUARD_BAND_PX = 8192.0
 MAX_POLY = 12           # a triangle clipped by 6 planes has at most 9 vertices
@@ -218,16 +218,6 @@ B_X0, B_Y0, B_X1, B_Y1, B_X2, B_Y2, B_MIRRORED, B_SLOW = range(8)   # rows of it
 B_KEEP, B_FRONT, B_TILE, B_ONE_TILE = range(4)                      # rows of its output
 
 
-@inline_kernel
-def _min(a, b):
-    return a if a < b else b
-
-
-@inline_kernel
-def _max(a, b):
-    return a if a > b else b
-
-
 @kernel
 def _decide_block(m, inp, out, cull, r0, r1, r2, r3, ntx):
     """What setup decides for m faces inside the guard band from their snapped window
@@ -237,23 +227,16 @@ def _decide_block(m, inp, out, cull, r0, r1, r2, r3, ntx):
 
     One face's decision is a few hundred integer operations and the faces are
     independent: over structure-of-arrays rows indexed from 0, with selects for every
-    choice (``_min``/``_max``; Python's n-ary min does not vectorise), the compiler
-    vectorises the loop (measured: 3x faster than one face at a time).  The tests are
-    those of ``edges``: the snapped area, the box, ``covers_small_box``."""
+    choice, the compiler vectorises the loop (measured: 3x faster than one face at a
+    time).  The tests are those of ``edges``: the snapped area, ``pixel_box``,
+    ``covers_small_box``."""
     X0, Y0, X1, Y1 = inp[B_X0], inp[B_Y0], inp[B_X1], inp[B_Y1]
     X2, Y2, MIR = inp[B_X2], inp[B_Y2], inp[B_MIRRORED]
     KEEP, FRONT, TILE_, ONE = out[B_KEEP], out[B_FRONT], out[B_TILE], out[B_ONE_TILE]
-    half = SUBPIXEL // 2
     for k in range(m):
         x0, y0, x1, y1, x2, y2 = X0[k], Y0[k], X1[k], Y1[k], X2[k], Y2[k]
         area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
-        # ``edges.bbox`` with two-operand selects
-        xmin, xmax = _min(_min(x0, x1), x2), _max(_max(x0, x1), x2)
-        ymin, ymax = _min(_min(y0, y1), y2), _max(_max(y0, y1), y2)
-        i0 = _max((xmin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, r0)
-        j0 = _max((ymin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, r1)
-        i1 = _min((xmax - half) >> SUBPIXEL_BITS, r2 - 1)
-        j1 = _min((ymax - half) >> SUBPIXEL_BITS, r3 - 1)
+        i0, j0, i1, j1 = pixel_box(x0, y0, x1, y1, x2, y2, r0, r1, r2, r3)
         fr = (area > 0) != (MIR[k] != 0)
         small = (i1 - i0 <= 1) & (j1 - j0 <= 1)
         covered = covers_small_box(x0, y0, x1, y1, x2, y2, area < 0, i0, j0, i1 > i0, j1 > j0)

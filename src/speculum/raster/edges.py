@@ -33,15 +33,33 @@ def edge_bias(xa, ya, xb, yb):
 
 
 @inline_kernel
-def bbox(x0, y0, x1, y1, x2, y2, rect):
-    """Pixels (i0, j0, i1, j1) whose centre i*256 + 128 can be inside, within rect."""
+def select_min(a, b):
+    return a if a < b else b
+
+
+@inline_kernel
+def select_max(a, b):
+    return a if a > b else b
+
+
+@inline_kernel
+def pixel_box(x0, y0, x1, y1, x2, y2, r0, r1, r2, r3):
+    """Pixels (i0, j0, i1, j1) whose centre i*256 + 128 can be inside, within the pixel
+    rectangle (r0, r1, r2, r3) (r2, r3 exclusive).  Two-operand selects: a loop over
+    faces that calls it vectorises (Python's n-ary min and max do not)."""
     half = SUBPIXEL // 2
-    xmin, xmax = min(x0, x1, x2), max(x0, x1, x2)
-    ymin, ymax = min(y0, y1, y2), max(y0, y1, y2)
-    return (max((xmin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[0]),
-            max((ymin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, rect[1]),
-            min((xmax - half) >> SUBPIXEL_BITS, rect[2] - 1),
-            min((ymax - half) >> SUBPIXEL_BITS, rect[3] - 1))
+    xmin, xmax = select_min(select_min(x0, x1), x2), select_max(select_max(x0, x1), x2)
+    ymin, ymax = select_min(select_min(y0, y1), y2), select_max(select_max(y0, y1), y2)
+    return (select_max((xmin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, r0),
+            select_max((ymin - half + SUBPIXEL - 1) >> SUBPIXEL_BITS, r1),
+            select_min((xmax - half) >> SUBPIXEL_BITS, r2 - 1),
+            select_min((ymax - half) >> SUBPIXEL_BITS, r3 - 1))
+
+
+@inline_kernel
+def bbox(x0, y0, x1, y1, x2, y2, rect):
+    """``pixel_box`` within rect (4,) int64."""
+    return pixel_box(x0, y0, x1, y1, x2, y2, rect[0], rect[1], rect[2], rect[3])
 
 
 @inline_kernel

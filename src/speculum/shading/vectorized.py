@@ -44,6 +44,7 @@ from ..lighting.models import SPECULAR_BLINN
 from .fragment import (FACE_FRONT, P_AMBIENT, P_FOG_MODE, P_LIGHTING, P_LOCAL_VIEWER,
                        P_N_LIGHTS, P_SEPARATE_SPECULAR, P_SHADE, P_SPECULAR, P_TWO_SIDED,
                        SHADE_PHONG)
+from .vertex import front_to_back
 
 SPAN = 128              # fragments per span: the scratch (16 rows) stays in L1
 MAX_EXPONENT = 128      # GL's range of GL_SHININESS and GL_SPOT_EXPONENT (8 bits)
@@ -430,11 +431,8 @@ def _light_vertex_span(sc, n, vs, p_eye, n_eye, m, sides, local_viewer, blinn, s
                     vcol[v, side, c] = min(max(p + s, zero), one)
                     vsec[v, side, c] = 0.0
             vcol[v, side, 3] = alpha
-            if sides == 1:               # one-sided: the back colour is the front one
-                for c in range(4):
-                    vcol[v, 1, c] = vcol[v, 0, c]
-                for c in range(3):
-                    vsec[v, 1, c] = vsec[v, 0, c]
+            if sides == 1:
+                front_to_back(vcol, vsec, v)
 
 
 @parallel_kernel

@@ -56,6 +56,15 @@ def _light_point(px, py, pz, nx, ny, nz, m, side, cm, cr, cg, cb, ca,
     col[3] = min(max(mat[M_ALPHA], 0.0), 1.0)
 
 
+@inline_kernel
+def front_to_back(vcol, vsec, v):
+    """One-sided lighting: vertex v's back colours (side 1) are its front ones."""
+    for c in range(4):
+        vcol[v, 1, c] = vcol[v, 0, c]
+    for c in range(3):
+        vsec[v, 1, c] = vsec[v, 0, c]
+
+
 @parallel_kernel
 def light_vertices(p_eye, n_eye, vcolor, vcm, vmat, materials, lights, params,
                    vcol, vsec, need):
@@ -83,11 +92,8 @@ def light_vertices(p_eye, n_eye, vcolor, vcm, vmat, materials, lights, params,
                              n_eye[v, 0], n_eye[v, 1], n_eye[v, 2], vmat[v], side, vcm[v],
                              vcolor[v, 0], vcolor[v, 1], vcolor[v, 2], vcolor[v, 3],
                              materials, lights, params, mat, lit, vcol[v, side], vsec[v, side])
-            if sides == 1:                 # one-sided: the back colour is the front one
-                for c in range(4):
-                    vcol[v, 1, c] = vcol[v, 0, c]
-                for c in range(3):
-                    vsec[v, 1, c] = vsec[v, 0, c]
+            if sides == 1:
+                front_to_back(vcol, vsec, v)
 
 
 @parallel_kernel
