@@ -125,6 +125,93 @@ def eye_lights(mode, name):
     return out
 
 
+# --------------------------------------------------------------------------- immediate mode
+# The GL immediate-mode row: a sphere of 20,000 triangles sent with glBegin/glEnd every
+# frame (one triangle strip per stack, glNormal3f + glVertex3f per vertex), the same
+# program on both sides: speculum.gl, and PyOpenGL on Mesa.
+IMMEDIATE = "sphere_immediate"
+IMMEDIATE_STACKS = IMMEDIATE_SLICES = 100       # 2 * 100 * 100 triangles
+
+
+def immediate_rings():
+    """(STACKS + 1) rings of (SLICES + 1) unit vectors, Python tuples: the per-frame work
+    is the GL calls, as in a course program with its vertices precomputed."""
+    rings = []
+    for i in range(IMMEDIATE_STACKS + 1):
+        t = math.pi * i / IMMEDIATE_STACKS
+        rings.append([(math.sin(t) * math.cos(2 * math.pi * j / IMMEDIATE_SLICES), math.cos(t),
+                       math.sin(t) * math.sin(2 * math.pi * j / IMMEDIATE_SLICES))
+                      for j in range(IMMEDIATE_SLICES + 1)])
+    return rings
+
+
+def immediate_setup(gl, w, h):
+    """The bunny's camera, light and material (Gouraud, one directional light)."""
+    gl.glViewport(0, 0, w, h)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadMatrixd(projection(IMMEDIATE, w, h).T.copy())
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, [AMBIENT] * 3 + [1.0])
+    (pos, dif, spe), = eye_lights("ff_dir1", IMMEDIATE)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, list(pos))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, [*dif, 1.0])
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, [*spe, 1.0])
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, [0, 0, 0, 1])
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLoadMatrixd(view_matrix(IMMEDIATE).T.copy())
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_AMBIENT, [*MAT_AMB, 1.0])
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, [*MAT_DIF, 1.0])
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, [*MAT_SPE, 1.0])
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, MAT_SHI)
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_LESS)
+    gl.glClearColor(0, 0, 0, 1)
+
+
+def immediate_frame(gl, rings):
+    """One frame: clear, the sphere in immediate mode, glFinish."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    for i in range(IMMEDIATE_STACKS):
+        a, b = rings[i], rings[i + 1]
+        gl.glBegin(gl.GL_TRIANGLE_STRIP)
+        for j in range(IMMEDIATE_SLICES + 1):
+            x, y, z = a[j]
+            gl.glNormal3f(x, y, z)
+            gl.glVertex3f(x, y, z)
+            x, y, z = b[j]
+            gl.glNormal3f(x, y, z)
+            gl.glVertex3f(x, y, z)
+        gl.glEnd()
+    gl.glFinish()
+
+
+class _GLFrame:
+    """What a speculum.gl frame returns: the image read back on access."""
+
+    @property
+    def rgba(self):
+        import speculum.gl as sgl
+        return sgl.read_image()
+
+
+def speculum_immediate_fn(w, h, threads=None):
+    import speculum.gl as sgl
+    from speculum.core.jit import threads as jit_threads
+    ctx = sgl.create_context(w, h)
+    immediate_setup(sgl, w, h)
+    rings = immediate_rings()
+
+    def frame():
+        sgl.make_current(ctx)
+        with jit_threads(threads):
+            immediate_frame(sgl, rings)
+        return _GLFrame()
+    return frame
+
+
 # --------------------------------------------------------------------------- speculum side
 def speculum_frame_fn(name, mode, w, h, threads=None):
     """A zero-argument function rendering one frame (returns the Frame; its 8-bit image is
@@ -191,7 +278,7 @@ from OpenGL.GL import shaders
 sys.path.insert(0, sys.argv[1])
 import bench
 name, w, h, repeats, modes, out = sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5]), sys.argv[6].split(","), sys.argv[7]
-v, n, f = bench.mesh_arrays(name)
+v, n, f = bench.mesh_arrays(name) if name != bench.IMMEDIATE else (None, None, None)
 ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 0, 0, None)
 buf = np.zeros((h, w, 4), np.uint8)
 osmesa.OSMesaMakeCurrent(ctx, buf, gl.GL_UNSIGNED_BYTE, w, h)
@@ -200,6 +287,17 @@ vn = np.ascontiguousarray(np.hstack([v, n]).astype(np.float32))
 vbo, ibo = gl.glGenBuffers(2)
 gl.glBindBuffer(gl.GL_ARRAY_BUFFER, vbo); gl.glBufferData(gl.GL_ARRAY_BUFFER, vn.nbytes, vn, gl.GL_STATIC_DRAW)
 gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, ibo); gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, f.nbytes, np.ascontiguousarray(f), gl.GL_STATIC_DRAW)
+if name == bench.IMMEDIATE:
+    bench.immediate_setup(gl, w, h)
+    rings = bench.immediate_rings()
+    results = {}
+    for mode in modes:
+        results[mode] = bench.timed_frames(lambda: bench.immediate_frame(gl, rings), repeats)
+        gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+        img = np.frombuffer(bytes(gl.glReadPixels(0, 0, w, h, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)), np.uint8).reshape(h, w, 4)[::-1]
+        np.save(out + "." + mode + ".npy", img)
+    json.dump(results, open(out, "w"))
+    sys.exit(0)
 V = bench.view_matrix(name); P = bench.projection(name, w, h)
 VS = """#version 130
 in vec3 position; in vec3 normal;
@@ -329,8 +427,11 @@ def bench_rows(scenes, resolutions, modes, repeats, threads=None):
     with tempfile.TemporaryDirectory() as workdir:
         for name in scenes:
             for (w, h) in resolutions:
-                row_modes = ["glsl_pt8"] if name == "overdraw" else modes
-                fns = {m: speculum_frame_fn(name, m, w, h, threads) for m in row_modes}
+                row_modes = {"overdraw": ["glsl_pt8"], IMMEDIATE: ["ff_dir1"]}.get(name, modes)
+                if name == IMMEDIATE:
+                    fns = {m: speculum_immediate_fn(w, h, threads) for m in row_modes}
+                else:
+                    fns = {m: speculum_frame_fn(name, m, w, h, threads) for m in row_modes}
                 for fn in fns.values():            # compile and warm caches outside the timing
                     fn()
                 spec_times = {m: [] for m in row_modes}
@@ -384,7 +485,7 @@ def startup_times():
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--scenes", default="bunny,dragon1p6m,quad,overdraw")
+    ap.add_argument("--scenes", default=f"bunny,dragon1p6m,quad,overdraw,{IMMEDIATE}")
     ap.add_argument("--res", default="512x512,1920x1080")
     ap.add_argument("--modes", default=",".join(MODES))
     ap.add_argument("--repeats", type=int, default=3)

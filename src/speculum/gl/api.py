@@ -8,12 +8,14 @@ recorded instead of (or as well as) executed while a display list is being compi
 """
 import functools
 import re
+import sys
 
 import numpy as np
 
 from . import constants as C
 from .draw import BLEND_FACTORS, PRIMITIVES, draw
 from .errors import GLError, GLNotSupported
+from .immediate import Batch, fast_color, fast_normal, fast_texcoord, fast_vertex
 from .state import (CAPABILITIES, CLIENT_ARRAYS, MAX_ATTRIB_STACK_DEPTH, MAX_CLIP_PLANES,
                     MAX_LIGHTS, MAX_LIST_NESTING, MAX_MODELVIEW_STACK_DEPTH,
                     MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_SIZE, MAX_TEXTURE_STACK_DEPTH,
@@ -95,24 +97,25 @@ _NO_FLUSH = re.compile(r"gl(Vertex|Color|SecondaryColor|Normal|TexCoord)[1-4](b|
 
 
 def _flush(ctx):
-    """Draw the queued immediate-mode primitives (one pipeline pass per class)."""
-    pending, ctx.pending = ctx.pending, []
-    if not pending:
+    """Draw the batch of immediate-mode primitives (one pipeline pass); a primitive still
+    open (glBegin without glEnd) stays for its glEnd."""
+    batch = ctx.batch
+    if batch is None or ctx.begin_mode is not None:
         return
-    parts = [(mode, len(a[0])) for mode, a in pending]
-    arrays = [np.concatenate([a[k] for _, a in pending]) for k in range(6)]
-    draw(ctx, pending[0][0], *arrays[:5], parts=parts, edge_flags=arrays[5])
+    ctx.batch = None
+    if not batch.parts:
+        return
+    pos, nrm, col, sec, tex, edge, mat = batch.arrays()
+    states = batch.material_states
+    if len(states) > 1:                # glMaterial between glBegin and glEnd: per vertex
+        draw(ctx, batch.parts[0][0], pos, nrm, col, sec, tex, mat, states, parts=batch.parts,
+             edge_flags=edge)
+    else:
+        draw(ctx, batch.parts[0][0], pos, nrm, col, sec, tex, parts=batch.parts, edge_flags=edge)
 
 
 _CLASS = {C.GL_POINTS: 0, C.GL_LINES: 1, C.GL_LINE_STRIP: 1, C.GL_LINE_LOOP: 1}
-
-
-def _queue(ctx, mode, arrays):
-    if ctx.pending and _CLASS.get(ctx.pending[0][0], 2) != _CLASS.get(mode, 2):
-        _flush(ctx)
-    ctx.pending.append((mode, arrays))
-    if sum(len(a[0]) for _, a in ctx.pending) > 1 << 20:
-        _flush(ctx)
+MAX_BATCH_VERTICES = 1 << 20
 
 
 def flush():
@@ -134,7 +137,7 @@ def entry(fn=None, *, name=None):
     @functools.wraps(fn)
     def call(*args):
         ctx = _ctx()
-        if ctx.pending and flushes and ctx.begin_mode is None:
+        if ctx.batch is not None and flushes and ctx.begin_mode is None:
             _flush(ctx)
         if ctx.compiling is not None and compiled:
             ctx.compiling[2].append((call, _snapshot(args)))
@@ -168,6 +171,11 @@ def _record(ctx, code, name, args, defer=False):
 def _snapshot(args):
     return tuple(np.array(a, copy=True) if isinstance(a, np.ndarray) else
                  (list(a) if isinstance(a, list) else a) for a in args)
+
+
+def _named(fn, name):
+    fn.__name__ = fn.__qualname__ = name
+    return fn
 
 
 def _alias(name, fn):
@@ -624,10 +632,18 @@ for _n, _f in (("glTranslated", glTranslatef), ("glScaled", glScalef), ("glRotat
 # --------------------------------------------------------------------------- vertices
 @entry
 def glBegin(ctx, mode):
-    ctx.begin_mode = _enum(mode, PRIMITIVES)
-    # positions, normals, colours, secondary, texcoords, material, edge flags
-    ctx.vertices = ([], [], [], [], [], [], [])
-    ctx.begin_materials = [(ctx.front, ctx.back)]
+    mode = _enum(mode, PRIMITIVES)
+    klass = _CLASS.get(mode, 2)
+    if ctx.batch is not None and ctx.batch.klass != klass:
+        _flush(ctx)
+    if ctx.batch is None:
+        ctx.batch = Batch(klass, (ctx.front, ctx.back))
+    ctx.begin_mode = mode
+    ctx.batch.begin(mode, ctx.current_normal, ctx.current_color, ctx.current_secondary,
+                    ctx.current_texcoord, ctx.current_edge_flag)
+    ctx.primitive = ctx.batch
+    # while a list is compiled every call must go through its entry point to be recorded
+    ctx.recording = ctx.batch if ctx.compiling is None else None
 
 
 def _track_color_material(ctx):
@@ -651,41 +667,27 @@ def _track_color_material(ctx):
             m.emission = c.copy()
 
 
-def _emit_vertex(ctx, x, y, z, w):
-    pos, nrm, col, sec, tex, mat, edge = ctx.vertices
-    mat.append(len(ctx.begin_materials) - 1)
-    edge.append(ctx.current_edge_flag)
-    pos.append((x, y, z, w))
-    nrm.append(ctx.current_normal)
-    col.append(ctx.current_color)
-    sec.append(ctx.current_secondary)
-    tex.append(ctx.current_texcoord)
-
-
 @entry
 def glEnd(ctx):
-    mode = ctx.begin_mode
-    if mode is None:
+    if ctx.begin_mode is None:
         _fail(C.GL_INVALID_OPERATION)
-    pos, nrm, col, sec, tex, mat, edge = ctx.vertices
-    states = ctx.begin_materials
+    batch = ctx.primitive
     ctx.begin_mode = None
-    ctx.vertices = None
-    ctx.begin_materials = None
+    ctx.primitive = ctx.recording = None
     if ctx.error != C.GL_NO_ERROR and ctx.raise_errors:
         # an error recorded between glBegin and glEnd surfaces here, as with PyOpenGL
+        batch.discard()
         _fail(ctx.error)
-    if pos:
-        _check_supported(ctx)
-        arrays = (np.array(pos, dtype=np.float64), np.array(nrm, dtype=np.float64),
-                  np.array(col, dtype=np.float64), np.array(sec, dtype=np.float64),
-                  np.array(tex, dtype=np.float64), np.array(edge, dtype=np.bool_))
-        if len(states) > 1:            # glMaterial between glBegin and glEnd: per vertex
-            _flush(ctx)
-            draw(ctx, mode, *arrays[:5], np.array(mat, np.int32), states, edge_flags=arrays[5])
-        else:
-            _queue(ctx, mode, arrays)
-    # queued primitives take the tracked colours from their vertices, so bringing the
+    if batch.open_vertices():
+        try:
+            _check_supported(ctx)
+        except GLNotSupported:
+            batch.discard()
+            raise
+    batch.end()
+    if len(batch) > MAX_BATCH_VERTICES:
+        _flush(ctx)
+    # batched primitives take the tracked colours from their vertices, so bringing the
     # material up to date here does not change them
     _track_color_material(ctx)
 
@@ -719,7 +721,7 @@ def _vertex(n, t):
         v = _floats(args, n, "glVertex")
         if ctx.begin_mode is None:
             return     # GL: a vertex outside glBegin/glEnd has undefined effect; ignore
-        _emit_vertex(ctx, v[0], v[1], v[2] if n >= 3 else 0.0, v[3] if n >= 4 else 1.0)
+        ctx.primitive.vertex(v[0], v[1], v[2] if n >= 3 else 0.0, v[3] if n >= 4 else 1.0)
     return impl
 
 
@@ -729,7 +731,9 @@ def _color(n, t):
         if t in _INT_SCALE:
             v = tuple(_normalize_ints(np.array(v), t))
         ctx.current_color = v if n == 4 else (v[0], v[1], v[2], 1.0)
-        if ctx.begin_mode is None and ctx.enabled[C.GL_COLOR_MATERIAL]:
+        if ctx.begin_mode is not None:
+            ctx.primitive.color(ctx.current_color)
+        elif ctx.enabled[C.GL_COLOR_MATERIAL]:
             _track_color_material(ctx)
     return impl
 
@@ -740,6 +744,8 @@ def _secondary(t):
         if t in _INT_SCALE:
             v = tuple(_normalize_ints(np.array(v), t))
         ctx.current_secondary = (v[0], v[1], v[2], 1.0)
+        if ctx.begin_mode is not None:
+            ctx.primitive.secondary(ctx.current_secondary)
     return impl
 
 
@@ -749,6 +755,8 @@ def _normal(t):
         if t in ("b", "s", "i"):
             v = tuple(_normalize_ints(np.array(v), t))
         ctx.current_normal = v
+        if ctx.begin_mode is not None:
+            ctx.primitive.normal(v)
     return impl
 
 
@@ -756,6 +764,8 @@ def _texcoord(n):
     def impl(ctx, *args):
         v = _floats(args, n, "glTexCoord")
         ctx.current_texcoord = v + (0.0, 0.0, 0.0, 1.0)[n:]
+        if ctx.begin_mode is not None:
+            ctx.primitive.texcoord(ctx.current_texcoord)
     return impl
 
 
@@ -778,9 +788,31 @@ for _t in ("f", "d", "i", "s"):
             entry(_texcoord(_n), name=f"glTexCoord{_n}{_t}{_v}")
 
 
+# the plain calls between glBegin and glEnd take a fast path (``immediate``); the entry
+# points above remain their fallback for everything else
+_module = sys.modules[__name__]
+for _v in ("", "v"):
+    for _n in (2, 3, 4):
+        for _t in ("f", "d", "i", "s"):
+            _name = f"glVertex{_n}{_t}{_v}"
+            _EXPORTS[_name] = _named(fast_vertex(_n, _EXPORTS[_name], _module), _name)
+    for _t in ("f", "d"):
+        _name = f"glNormal3{_t}{_v}"
+        _EXPORTS[_name] = _named(fast_normal(_EXPORTS[_name], _module), _name)
+        for _n in (3, 4):
+            _name = f"glColor{_n}{_t}{_v}"
+            _EXPORTS[_name] = _named(fast_color(_n, _EXPORTS[_name], _module), _name)
+    for _n in (1, 2, 3, 4):
+        for _t in ("f", "d", "i", "s"):
+            _name = f"glTexCoord{_n}{_t}{_v}"
+            _EXPORTS[_name] = _named(fast_texcoord(_n, _EXPORTS[_name], _module), _name)
+
+
 @entry
 def glEdgeFlag(ctx, flag):
     ctx.current_edge_flag = bool(flag)
+    if ctx.begin_mode is not None:
+        ctx.primitive.edge_flag(ctx.current_edge_flag)
 
 
 _alias("glEdgeFlagv", glEdgeFlag)
@@ -1032,7 +1064,12 @@ def glArrayElement(ctx, i):
     if ctx.client_enabled[C.GL_COLOR_ARRAY]:
         ctx.current_color = tuple(col[0])
     if ctx.begin_mode is not None:
-        _emit_vertex(ctx, *pos[0])
+        prim = ctx.primitive
+        prim.normal(ctx.current_normal)
+        prim.secondary(ctx.current_secondary)
+        prim.texcoord(ctx.current_texcoord)
+        prim.color(ctx.current_color)
+        prim.vertex(*(float(c) for c in pos[0]))
 
 
 # --------------------------------------------------------------------------- display lists
@@ -1240,7 +1277,7 @@ def _set_material(ctx, face, pname, v, ints):
     if ctx.begin_mode is not None:
         # inside glBegin/glEnd the following vertices get the new material: copy on write
         ctx.front, ctx.back = ctx.front.copy(), ctx.back.copy()
-        ctx.begin_materials.append((ctx.front, ctx.back))
+        ctx.primitive.material(ctx.front, ctx.back)
     targets = [m for f, m in ((C.GL_FRONT, ctx.front), (C.GL_BACK, ctx.back))
                if face in (f, C.GL_FRONT_AND_BACK)]
     tracked, tracked_faces = set(), []

@@ -27,7 +27,7 @@ from ..raster.fragment_ops import (F_ALPHA_REF, F_BLEND_COLOR, O_ALPHA_FUNC,
                                    O_STENCIL_TEST, O_STENCIL_VALUE_MASK, O_STENCIL_WRITE_MASK,
                                    O_STENCIL_ZFAIL, O_STENCIL_ZPASS, O_STIPPLE_FACTOR,
                                    O_STIPPLE_PATTERN, OPS_SIZE, OPSF_SIZE,
-                                   raster_gl)
+                                   raster_gl, raster_gl_opaque)
 from ..raster.pipeline import face_setup
 from ..raster.scan import TILE, bin_triangles
 from ..shading.fog import FOG_EXP, FOG_EXP2, FOG_LINEAR
@@ -286,6 +286,20 @@ def fragment_ops(ctx):
     return ops, opsf
 
 
+# Opaque triangles in the plain fragment state take the visibility-buffer path
+# (``raster_gl_opaque``): the same image, depths and ids as ``raster_gl``, which the tests
+# check by switching this off.
+OPAQUE_PATH = True
+
+
+def _plain(ops):
+    """The fragment state ``raster_gl_opaque`` implements: depth test GL_LESS with the
+    depth written, every colour channel written, no blending, alpha or stencil test."""
+    return bool(ops[O_DEPTH_TEST] and ops[O_DEPTH_FUNC] == C.GL_LESS - C.GL_NEVER
+                and ops[O_DEPTH_MASK] and not ops[O_BLEND] and not ops[O_ALPHA_TEST]
+                and not ops[O_STENCIL_TEST] and ops[O_MASK_R:O_MASK_R + 4].all())
+
+
 def _raster_rect(ctx):
     x, y, w, h = ctx.viewport
     x0, y0, x1, y1 = max(x, 0), max(y, 0), min(x + w, ctx.width), min(y + h, ctx.height)
@@ -480,9 +494,6 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
                           gx, gy, rect)
     ntx = (ctx.width + TILE - 1) // TILE
     nty = (ctx.height + TILE - 1) // TILE
-    tile_start, tile_tris = bin_triangles(R, ntx, nty)
-    if len(tile_tris) == 0:
-        return
     ops, opsf = fragment_ops(ctx)
     if polygon_offset is None and ctx.enabled[C.GL_POLYGON_OFFSET_FILL]:
         offset = np.array(ctx.polygon_offset, dtype=np.float64)
@@ -491,6 +502,14 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     planes = [ctx.clip_planes[i] for i in range(len(ctx.clip_planes))
               if ctx.enabled[C.GL_CLIP_PLANE0 + i]]
     planes = np.array(planes, dtype=np.float64).reshape(-1, 4)
+    if OPAQUE_PATH and stipple is None and not offset.any() and len(planes) == 0 and _plain(ops):
+        tile_start, rxy, rz = bin_triangles(R, ntx, nty, records=True)
+        if len(rxy):
+            raster_gl_opaque(tile_start, rxy, rz, R[10], ntx, nty, vp, ctx.depth, ctx.color, S)
+        return
+    tile_start, tile_tris = bin_triangles(R, ntx, nty)
+    if len(tile_tris) == 0:
+        return
     if stipple is None:
         stipple = np.zeros((0, 4))
     else:

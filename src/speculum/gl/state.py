@@ -194,9 +194,9 @@ class Context:
         self.list_depth = 0
         # glBegin/glEnd
         self.begin_mode = None
-        self.vertices = None
-        self.begin_materials = None
-        self.pending = []                # immediate-mode primitives queued for one batched draw
+        self.batch = None                # immediate.Batch: primitives queued for one draw
+        self.primitive = None            # the batch, between glBegin and glEnd
+        self.recording = None            # the same while the fast entry points may fill it
         # attribute stacks
         self.attrib_stack = []
         self.client_attrib_stack = []

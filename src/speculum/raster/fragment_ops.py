@@ -12,7 +12,7 @@ import numpy as np
 from ..core.jit import kernel, parallel_kernel, prange
 from ..shading.fragment import barycentric, shade_span, span_scratch
 from .edges import SUBPIXEL
-from .scan import fetch_triangle
+from .scan import TILE, fetch_triangle, visibility_records, window_depth
 
 # ops: (OPS_SIZE,) int64
 O_DEPTH_TEST = 0
@@ -221,17 +221,20 @@ def raster_gl(R, tile_start, tile_tris, tile, ntx, nty, vp, ops, opsf, offset, p
                 continue
             zoff = offset[0] * (max(abs(zx), abs(zy)) * SUBPIXEL) + offset[1] / float(1 << 24)
             px0 = i0 * SUBPIXEL + SUBPIXEL // 2
+            zstep = zx * SUBPIXEL
             for j in range(j0, j1 + 1):
                 py = j * SUBPIXEL + SUBPIXEL // 2
                 e0 = A0 * px0 + B0 * py + C0
                 e1 = A1 * px0 + B1 * py + C1
                 e2 = A2 * px0 + B2 * py + C2
+                zrow = zx * px0 + zy * py + zc
                 yn = (j + 0.5 - vp[1]) * dyn - 1.0
                 n = 0
                 for i in range(i0, i1 + 1):
                     if (e0 | e1 | e2) >= 0:
-                        zf = zx * (px0 + (i - i0) * SUBPIXEL) + zy * py + zc + zoff
-                        z = np.float32(min(max(zf, 0.0), 1.0))
+                        # the depth the visibility pass gives the same fragment (without
+                        # an offset), so a draw on either path depth-tests against the other
+                        z = window_depth(zrow + (i - i0) * zstep + zoff)
                         # early depth rejection: a fragment that cannot survive is not shaded
                         keep = not early_z or compare(ops[O_DEPTH_FUNC], z, depth[j, i])
                         if keep and stipple.shape[0] > 0:
@@ -257,3 +260,61 @@ def raster_gl(R, tile_start, tile_tris, tile, ntx, nty, vp, ops, opsf, offset, p
                         for c in range(4):
                             src[c] = out[q2, c]
                         write_fragment(j, xs[q2], zs[q2], src, dst, ops, opsf, depth, color, stencil)
+
+
+@parallel_kernel
+def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S):
+    """``raster_gl`` for the plain state of an opaque draw: depth test GL_LESS with the
+    depth written, all colour channels written, no alpha or stencil test, blending,
+    stipple, user clip planes or polygon offset.  The same pixels, depths and colours,
+    faster: each tile's triangles (records of ``bin_triangles``) are drawn into a
+    tile-sized depth and id buffer loaded from the depth buffer (the visibility pass of the
+    scene path, ``visibility_records``), and then only the fragments left visible are
+    shaded, a row of the tile per ``shade_span``, and stored.  Tiles no triangle touches
+    are not visited, so a small draw costs what it covers.
+
+    depth: (H, W) float32; color: (H, W, 4) uint8; rows bottom first.
+    """
+    H, W = depth.shape
+    n_tiles = ntx * nty
+    n_groups = min(n_tiles, 64)
+    for g in prange(n_groups):
+        tz = np.empty(TILE * TILE, np.float32)
+        tid = np.empty(TILE * TILE, np.int32)
+        fids = np.empty(TILE, np.int32)
+        xs = np.empty(TILE, np.int64)
+        scr = span_scratch(TILE)
+        out = scr[0]
+        for k in range(g * n_tiles // n_groups, (g + 1) * n_tiles // n_groups):
+            if tile_start[k] == tile_start[k + 1]:
+                continue
+            ty0 = (k // ntx) * TILE
+            tx0 = (k % ntx) * TILE
+            nj = min(TILE, H - ty0)
+            ni = min(TILE, W - tx0)
+            # pixels of the tile outside the framebuffer are never covered (the
+            # triangles' boxes are cut to the raster rectangle)
+            tz[:] = np.float32(1.0)
+            tid[:] = np.int32(-1)
+            for jj in range(nj):
+                drow = depth[ty0 + jj, tx0:tx0 + ni]
+                zr = tz[jj * TILE:jj * TILE + ni]
+                for i in range(ni):
+                    zr[i] = drow[i]
+            visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid)
+            for jj in range(nj):
+                j = ty0 + jj
+                n = 0
+                for i in range(ni):
+                    f = tid[jj * TILE + i]
+                    if f >= 0:
+                        depth[j, tx0 + i] = tz[jj * TILE + i]
+                        fids[n] = f
+                        xs[n] = tx0 + i
+                        n += 1
+                if n:
+                    shade_span(n, fids, xs, j, vp, scr, S)
+                    for q in range(n):
+                        for c in range(4):
+                            v = min(max(out[q, c], 0.0), 1.0)
+                            color[j, xs[q], c] = np.uint8(np.floor(v * 255.0 + 0.5))

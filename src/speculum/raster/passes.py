@@ -15,7 +15,7 @@ from ..core.runs import fill_run, run_end
 from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_SHADE, P_TWO_SIDED, SHADE_FLAT,
                                 shade_span, span_scratch, surface_aux)
 from .edges import SUBPIXEL
-from .scan import fetch_triangle
+from .scan import fetch_triangle, window_depth
 
 
 SHORT_RUN = 8   # runs shorter than this are shaded straight into the buffer
@@ -214,15 +214,17 @@ def raster_forward(R, tile_start, tile_tris, tile, ntx, nty, vp, depth, depth_wr
             if i0 > i1 or j0 > j1:
                 continue
             px0 = i0 * SUBPIXEL + SUBPIXEL // 2
+            zstep = zx * SUBPIXEL
             for j in range(j0, j1 + 1):
                 py = j * SUBPIXEL + SUBPIXEL // 2
                 e0 = A0 * px0 + B0 * py + C0
                 e1 = A1 * px0 + B1 * py + C1
                 e2 = A2 * px0 + B2 * py + C2
+                zrow = zx * px0 + zy * py + zc
                 n = 0
                 for i in range(i0, i1 + 1):
                     if (e0 | e1 | e2) >= 0:
-                        z = np.float32(zx * (px0 + (i - i0) * SUBPIXEL) + zy * py + zc)
+                        z = window_depth(zrow + (i - i0) * zstep)   # as the visibility pass
                         if z < depth[j, i]:
                             if depth_write:
                                 depth[j, i] = z

@@ -350,24 +350,41 @@ def _small_box(i0, j0, wide, tall, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2,
             inside = (((e0 + di * A0 * SUBPIXEL) | (e1 + di * A1 * SUBPIXEL)
                        | (e2 + di * A2 * SUBPIXEL)) >= 0) & (di <= wide) & (dj <= tall)
             o = o00 + dj * TILE + di if inside else o00
-            z = np.float32(zrow + di * zstep)
+            z = window_depth(zrow + di * zstep)
             hit = inside & (z < tz[o])
             tz[o] = z if hit else tz[o]
             tid[o] = f if hit else tid[o]
+
+
+@inline_kernel
+def window_depth(z):
+    """A fragment's stored depth: z (float64, from the depth plane) clamped to [0, 1]
+    (GL clamps window z; clipped geometry can overshoot by a rounding) in float32.  Every
+    pass evaluates the plane as zrow + k * zstep, zrow at the box's first column, so a
+    face gets the same depth bits in each (GL_EQUAL and multipass depend on it)."""
+    return np.float32(min(max(z, 0.0), 1.0))
 
 
 @kernel
 def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
     """Tile k's triangles (records of ``bin_triangles``), in submission order, into the
     tile's own depth tz and ids tid (TILE * TILE, row-major from (tx0, ty0)), cleared
-    here.
+    here (``visibility_records`` draws them)."""
+    tz[:] = np.float32(1.0)
+    tid[:] = np.int32(-1)
+    visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid)
+
+
+@kernel
+def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
+    """Tile k's triangles (records of ``bin_triangles``), in submission order, into the
+    tile's depth tz and ids tid (TILE * TILE, row-major from (tx0, ty0)) as they are:
+    depth test LESS, depth written.
 
     A triangle is first classified against its box in the tile (llvmpipe's trivial
     accept and reject): one that misses every pixel centre of the box is skipped, one that
     covers them all takes a loop with no edge tests (a large triangle covers most of its
     tiles), and only the tiles along its edges are walked with the edge functions."""
-    tz[:] = np.float32(1.0)
-    tid[:] = np.int32(-1)
     for q in range(tile_start[k], tile_start[k + 1]):
         x0, y0, x1, y1 = np.int64(rxy[q, 0]), np.int64(rxy[q, 1]), np.int64(rxy[q, 2]), np.int64(rxy[q, 3])
         x2, y2 = np.int64(rxy[q, 4]), np.int64(rxy[q, 5])
@@ -410,7 +427,7 @@ def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
                 zr = tz[o:o + n]
                 ir = tid[o:o + n]
                 for i in range(n):
-                    z = np.float32(zrow + i * zstep)
+                    z = window_depth(zrow + i * zstep)
                     hit = z < zr[i]
                     zr[i] = z if hit else zr[i]
                     ir[i] = f32 if hit else ir[i]
@@ -419,7 +436,7 @@ def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
                 zr = tz[o:o + n]
                 ir = tid[o:o + n]
                 for i in range(n):
-                    z = np.float32(zrow + i * zstep)
+                    z = window_depth(zrow + i * zstep)
                     hit = ((e0 + i * step0) | (e1 + i * step1) | (e2 + i * step2)) >= 0
                     hit = hit and z < zr[i]
                     zr[i] = z if hit else zr[i]
@@ -428,7 +445,7 @@ def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
                 # a short one (small triangles): a plain loop costs less to enter
                 for i in range(n):
                     if (e0 | e1 | e2) >= 0:
-                        z = np.float32(zrow + i * zstep)
+                        z = window_depth(zrow + i * zstep)
                         if z < tz[o + i]:
                             tz[o + i] = z
                             tid[o + i] = f32

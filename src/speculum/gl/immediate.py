@@ -1,0 +1,237 @@
+"""The record of immediate-mode primitives, and the fast entry points that fill it.
+
+Immediate mode is the hot path of a course program: a sphere of 20k triangles is 40k
+Python calls per frame, so the cost of one glVertex or glNormal call is the frame rate.
+A call is kept to a float conversion and one list append, and the record is turned into
+arrays once per batch, not once per glEnd:
+
+- glVertex appends its position (x, y, z, w) to ``Batch.positions``, a flat float list;
+- the other attributes are recorded as *changes*: the length of ``positions`` at the
+  change (4 per vertex emitted so far), then the new value, flat in a float list
+  (``Batch.normals`` etc.).  A vertex takes the last change recorded before it.  glBegin
+  records every current value, so most programs (a colour per primitive, a normal per
+  vertex or per face) cost one append per call and nothing per vertex for the rest;
+- a batch holds the consecutive primitives of one class (triangles, lines or points)
+  drawn between two state changes, as ``parts`` [(mode, vertex count), ...], and is drawn
+  in one pass of the pipeline (``api._flush``).
+
+The fast entry points (``fast_vertex`` etc.) handle the plain case, a call between
+glBegin and glEnd while no display list is being compiled, with float arguments; any
+other call (outside glBegin, while compiling a list, integer colours or normals that GL
+normalises, malformed arguments) goes to the full entry point, which records the call,
+the GL error or raises exactly as before.
+"""
+import numpy as np
+
+
+class Batch:
+    """Consecutive immediate-mode primitives of one class, with their attributes.
+
+    klass: 0 points, 1 lines, 2 triangles (``api._CLASS``); material: the (front, back)
+    material states current when the batch starts (a state change flushes the batch, so
+    they stay current, except for glMaterial between glBegin and glEnd: ``material``).
+    """
+    __slots__ = ("klass", "positions", "normals", "colors", "secondaries", "texcoords",
+                 "edge_flags", "material_changes", "material_states", "parts", "_mark")
+
+    def __init__(self, klass, material):
+        self.klass = klass
+        self.positions = []
+        self.normals = []
+        self.colors = []
+        self.secondaries = []
+        self.texcoords = []
+        self.edge_flags = []
+        self.material_changes = [0.0, 0.0]
+        self.material_states = [material]
+        self.parts = []
+        self._mark = None
+
+    def _logs(self):
+        return (self.positions, self.normals, self.colors, self.secondaries, self.texcoords,
+                self.edge_flags, self.material_changes)
+
+    def begin(self, mode, normal, color, secondary, texcoord, edge_flag):
+        """glBegin(mode) with these current values (3-, 4-, 4-, 4-tuples and a bool)."""
+        self._mark = (mode, tuple(len(log) for log in self._logs()))
+        at = len(self.positions)
+        self.normals.extend((at,) + tuple(normal))
+        self.colors.extend((at,) + tuple(color))
+        self.secondaries.extend((at,) + tuple(secondary))
+        self.texcoords.extend((at,) + tuple(texcoord))
+        self.edge_flags.extend((at, float(bool(edge_flag))))
+
+    def open_vertices(self):
+        """Vertices of the primitive begun last, so far."""
+        return (len(self.positions) - self._mark[1][0]) // 4
+
+    def end(self):
+        """glEnd: the primitive begun last joins the batch; returns its vertex count."""
+        mode = self._mark[0]
+        n = self.open_vertices()
+        if n:
+            self.parts.append((mode, n))
+        self._mark = None
+        return n
+
+    def discard(self):
+        """Drop the primitive begun last (its glEnd raised)."""
+        for log, n in zip(self._logs(), self._mark[1]):
+            del log[n:]
+        self._mark = None
+
+    # the full entry points record through these; the fast ones inline the appends
+    def vertex(self, x, y, z, w):
+        self.positions.extend((x, y, z, w))
+
+    def normal(self, n):
+        self.normals.extend((len(self.positions), n[0], n[1], n[2]))
+
+    def color(self, c):
+        self.colors.extend((len(self.positions), c[0], c[1], c[2], c[3]))
+
+    def secondary(self, c):
+        self.secondaries.extend((len(self.positions), c[0], c[1], c[2], c[3]))
+
+    def texcoord(self, t):
+        self.texcoords.extend((len(self.positions), t[0], t[1], t[2], t[3]))
+
+    def edge_flag(self, flag):
+        self.edge_flags.extend((len(self.positions), float(bool(flag))))
+
+    def material(self, front, back):
+        """glMaterial between glBegin and glEnd: the following vertices use (front, back)."""
+        self.material_states.append((front, back))
+        self.material_changes.extend((len(self.positions), float(len(self.material_states) - 1)))
+
+    def __len__(self):
+        """Vertices recorded."""
+        return len(self.positions) // 4
+
+    def arrays(self):
+        """(pos (N, 4), nrm (N, 3), col (N, 4), sec (N, 4), tex (N, 4) float64,
+        edge (N,) bool, mat (N,) int32 index into ``material_states``)."""
+        n = len(self)
+        pos = np.fromiter(self.positions, np.float64, 4 * n).reshape(n, 4)
+        stamps = 4 * np.arange(n)
+        nrm = _per_vertex(self.normals, 3, stamps)
+        col = _per_vertex(self.colors, 4, stamps)
+        sec = _per_vertex(self.secondaries, 4, stamps)
+        tex = _per_vertex(self.texcoords, 4, stamps)
+        edge = _per_vertex(self.edge_flags, 1, stamps)[:, 0] != 0.0
+        mat = _per_vertex(self.material_changes, 1, stamps)[:, 0].astype(np.int32)
+        return pos, nrm, col, sec, tex, edge, mat
+
+
+def _per_vertex(changes, k, stamps):
+    """(n, k) values of an attribute at the vertices stamped ``stamps`` (the length of
+    ``positions`` when each was emitted): each takes the last change stamped at or
+    before it.  changes: flat [stamp, v_1..v_k, stamp, v_1..v_k, ...], the first stamped 0
+    or earlier than every vertex."""
+    rows = np.fromiter(changes, np.float64, len(changes)).reshape(-1, k + 1)
+    # changes are recorded in order, so the stamps are sorted; side="right" makes the
+    # last of several changes before one vertex win
+    which = np.searchsorted(rows[:, 0], stamps, side="right") - 1
+    return np.ascontiguousarray(rows[which, 1:])
+
+
+# --------------------------------------------------------------------------- fast entry points
+# Each takes the GL call's arguments, as the full entry point ``slow`` does: n scalars,
+# or one sequence for the "v" forms (PyOpenGL accepts both for either name).
+
+def _components(args, n):
+    a = args[0] if len(args) == 1 else args
+    if n == 2:
+        return float(a[0]), float(a[1])
+    if n == 3:
+        return float(a[0]), float(a[1]), float(a[2])
+    if n == 4:
+        return float(a[0]), float(a[1]), float(a[2]), float(a[3])
+    return (float(a[0]),)
+
+
+def fast_vertex(n, slow, state):
+    """glVertex{n}; ``state._current`` is the current context or None (the API module)."""
+    tail = (0.0, 1.0)[n - 2:] if n < 4 else ()
+
+    if n == 3:
+        def glVertex(*args):
+            ctx = state._current
+            if ctx is not None and ctx.recording is not None:
+                a = args[0] if len(args) == 1 else args
+                try:
+                    p = (float(a[0]), float(a[1]), float(a[2]), 1.0)
+                except (TypeError, ValueError, IndexError):
+                    return slow(*args)
+                ctx.recording.positions.extend(p)
+                return None
+            return slow(*args)
+    else:
+        def glVertex(*args):
+            ctx = state._current
+            if ctx is not None and ctx.recording is not None:
+                try:
+                    p = _components(args, n) + tail
+                except (TypeError, ValueError, IndexError):
+                    return slow(*args)
+                ctx.recording.positions.extend(p)
+                return None
+            return slow(*args)
+    return glVertex
+
+
+def fast_normal(slow, state):
+    """glNormal3f / glNormal3d (the integer forms are normalised by the slow path)."""
+    def glNormal(*args):
+        ctx = state._current
+        if ctx is not None and ctx.recording is not None:
+            a = args[0] if len(args) == 1 else args
+            try:
+                x, y, z = float(a[0]), float(a[1]), float(a[2])
+            except (TypeError, ValueError, IndexError):
+                return slow(*args)
+            ctx.current_normal = (x, y, z)
+            rec = ctx.recording
+            rec.normals.extend((len(rec.positions), x, y, z))
+            return None
+        return slow(*args)
+    return glNormal
+
+
+def fast_color(n, slow, state):
+    """glColor{3,4}{f,d}: the current colour and, in glBegin, a change of the vertices'
+    colour (colour-material tracking is applied to the material at glEnd)."""
+    def glColor(*args):
+        ctx = state._current
+        if ctx is not None and ctx.recording is not None:
+            try:
+                c = _components(args, n)
+            except (TypeError, ValueError, IndexError):
+                return slow(*args)
+            if n == 3:
+                c = c + (1.0,)
+            ctx.current_color = c
+            rec = ctx.recording
+            rec.colors.extend((len(rec.positions),) + c)
+            return None
+        return slow(*args)
+    return glColor
+
+
+def fast_texcoord(n, slow, state):
+    """glTexCoord{1,2,3,4}{f,d,i,s} (texture coordinates are not normalised)."""
+    tail = (0.0, 0.0, 0.0, 1.0)[n:]
+
+    def glTexCoord(*args):
+        ctx = state._current
+        if ctx is not None and ctx.recording is not None:
+            try:
+                t = _components(args, n) + tail
+            except (TypeError, ValueError, IndexError):
+                return slow(*args)
+            ctx.current_texcoord = t
+            rec = ctx.recording
+            rec.texcoords.extend((len(rec.positions),) + t)
+            return None
+        return slow(*args)
+    return glTexCoord

@@ -1,0 +1,255 @@
+"""Immediate mode's record (``gl.immediate``) and the GL path's two triangle rasterizers.
+
+- glBegin/glEnd primitives are recorded as positions plus attribute *changes* and drawn in
+  batches: what reaches the pipeline must be what the same vertices give through vertex
+  arrays, whatever the pattern of attribute calls (before, between and inside primitives,
+  several before one vertex, none at all), and an erroneous primitive must drop alone.
+- Opaque triangles in the plain fragment state take ``raster_gl_opaque`` (visibility per
+  tile, then shading of the visible fragments); every other state takes ``raster_gl``.
+  The two must give the same colour and depth bits: every conformance program is run
+  through both.
+"""
+import importlib.util
+import glob
+import os
+
+import numpy as np
+import pytest
+
+import speculum.gl as gl
+import speculum.glu as glu
+import speculum.glut as glut
+from speculum.gl import draw as gl_draw
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PROGRAMS = sorted(glob.glob(os.path.join(HERE, "conformance", "programs", "*.py")))
+SIZE = 48
+
+
+@pytest.fixture(autouse=True)
+def context():
+    ctx = gl.create_context(SIZE, SIZE)
+    yield ctx
+    gl.make_current(None)
+
+
+def _lit_scene():
+    gl.glViewport(0, 0, SIZE, SIZE)
+    gl.glClearColor(0, 0, 0, 0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [0.3, 0.5, 1.0, 0.0])
+    gl.glShadeModel(gl.GL_SMOOTH)
+
+
+def _buffers():
+    gl.glFinish()
+    ctx = gl.get_current_context()
+    return ctx.color.copy(), ctx.depth.copy()
+
+
+def _random_triangles(rng, n):
+    """n triangles: positions (n, 3, 3) in [-1, 1] (z too), unit normals, RGBA colours."""
+    pos = rng.uniform(-1, 1, (n, 3, 3))
+    nrm = rng.normal(size=(n, 3, 3))
+    nrm /= np.linalg.norm(nrm, axis=2, keepdims=True)
+    col = rng.uniform(0, 1, (n, 3, 4))
+    return pos, nrm, col
+
+
+def test_immediate_mode_matches_vertex_arrays():
+    """Attribute calls in every position: the image equals the vertex-array draw of the
+    attributes each vertex should have."""
+    rng = np.random.default_rng(7)
+    pos, nrm, col = _random_triangles(rng, 40)
+    # what each vertex must get, built by the rules of GL's current values
+    want_n = np.empty_like(nrm)
+    want_c = np.empty_like(col)
+    _lit_scene()
+    current_n, current_c = np.array([0.0, 0.0, 1.0]), np.array([1.0, 1.0, 1.0, 1.0])
+    for t in range(len(pos)):
+        kind = t % 4
+        if kind == 1:                       # colour set between primitives
+            gl.glColor4fv(col[t, 0])
+            current_c = col[t, 0]
+        gl.glBegin(gl.GL_TRIANGLES)
+        for k in range(3):
+            if kind == 0 or (kind == 2 and k == 1):
+                gl.glNormal3f(*nrm[t, k])
+                current_n = nrm[t, k]
+            if kind == 2:
+                gl.glNormal3d(0.0, 0.0, 1.0)  # overridden before the vertex: the last wins
+                gl.glNormal3dv(nrm[t, k])
+                current_n = nrm[t, k]
+            if kind == 3 and k != 2:
+                gl.glColor3f(*col[t, k, :3])
+                current_c = np.r_[col[t, k, :3], 1.0]
+            want_n[t, k], want_c[t, k] = current_n, current_c
+            gl.glVertex3fv(pos[t, k])
+        gl.glEnd()
+    immediate = _buffers()
+    np.testing.assert_allclose(gl.glGetFloatv(gl.GL_CURRENT_NORMAL), current_n, atol=1e-7)
+    np.testing.assert_allclose(gl.glGetFloatv(gl.GL_CURRENT_COLOR), current_c, atol=1e-7)
+
+    gl.create_context(SIZE, SIZE)
+    _lit_scene()
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    v = np.ascontiguousarray(pos.reshape(-1, 3))
+    n = np.ascontiguousarray(want_n.reshape(-1, 3))
+    c = np.ascontiguousarray(want_c.reshape(-1, 4))
+    gl.glVertexPointer(3, gl.GL_DOUBLE, 0, v)
+    gl.glNormalPointer(gl.GL_DOUBLE, 0, n)
+    gl.glColorPointer(4, gl.GL_DOUBLE, 0, c)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, len(v))
+    arrays = _buffers()
+    assert immediate[0].any()
+    np.testing.assert_array_equal(immediate[0], arrays[0])
+    np.testing.assert_array_equal(immediate[1], arrays[1])
+
+
+def test_slow_and_fast_entry_points_record_the_same():
+    """Integer colours (normalised by the full entry point) and float ones, and other
+    argument forms, mixed in one primitive give the vertices the same attributes as
+    all-float calls."""
+    def draw(ints):
+        gl.create_context(SIZE, SIZE)
+        _lit_scene()
+        gl.glBegin(gl.GL_TRIANGLE_STRIP)
+        for k, (x, y) in enumerate([(-0.9, -0.9), (0.9, -0.9), (-0.9, 0.9), (0.9, 0.9)]):
+            if ints and k % 2:
+                gl.glColor3ub(255, 51 * k, 0)
+                gl.glNormal3fv(np.array([0.0, 0.0, 1.0], np.float32))
+            else:
+                gl.glColor3f(1.0, 51 * k / 255.0, 0.0)
+                gl.glNormal3f(0.0, 0.0, 1.0)
+            gl.glTexCoord2f(x, y)
+            gl.glVertex2d(x, y)
+        gl.glEnd()
+        return _buffers()
+
+    a, b = draw(False), draw(True)
+    assert a[0].any()
+    np.testing.assert_array_equal(a[0], b[0])
+
+
+def test_erroneous_primitive_is_dropped_alone():
+    """A primitive whose glEnd raises is not drawn; those batched before it are."""
+    _lit_scene()
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glColor3f(1, 0, 0)
+    gl.glBegin(gl.GL_TRIANGLES)              # left half, kept
+    for x, y in [(-1, -1), (0, -1), (-1, 1)]:
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glBegin(gl.GL_TRIANGLES)              # right half, with an error inside
+    gl.glVertex2f(0.2, -1)
+    gl.glEnable(gl.GL_FOG)                   # not allowed between glBegin and glEnd
+    gl.glVertex2f(1, -1)
+    gl.glVertex2f(1, 1)
+    with pytest.raises(gl.GLError):
+        gl.glEnd()
+    color, _ = _buffers()
+    assert color[SIZE // 2, 2, 0] == 255                  # the first triangle
+    assert not color[SIZE // 2, SIZE - 3].any()           # not the second
+    gl.glBegin(gl.GL_LINES)                  # a new class after the discarded primitive
+    gl.glVertex2f(-1, 0.5)
+    gl.glVertex2f(1, 0.5)
+    gl.glEnd()
+    assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def test_compiled_immediate_mode_replays_the_same():
+    """While a list is compiled the calls take the full entry points (to be recorded);
+    GL_COMPILE_AND_EXECUTE draws now, and the replay draws the same."""
+    def primitive():
+        gl.glBegin(gl.GL_QUADS)
+        gl.glColor3f(0.2, 0.8, 0.4)
+        gl.glNormal3f(0, 0, 1)
+        for x, y in [(-0.8, -0.8), (0.8, -0.8), (0.8, 0.8), (-0.8, 0.8)]:
+            gl.glVertex3f(x, y, 0.0)
+            gl.glColor3f(0.9, 0.1, 0.3)
+        gl.glEnd()
+
+    _lit_scene()
+    primitive()
+    direct = _buffers()
+    gl.create_context(SIZE, SIZE)
+    _lit_scene()
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE_AND_EXECUTE)
+    primitive()
+    gl.glEndList()
+    executed = _buffers()
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glCallList(lst)
+    replayed = _buffers()
+    np.testing.assert_array_equal(direct[0], executed[0])
+    np.testing.assert_array_equal(direct[0], replayed[0])
+
+
+def _run_program(path, opaque_path):
+    spec = importlib.util.spec_from_file_location("paths_prog", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    w, h = getattr(mod, "SIZE", (64, 64))
+    gl_draw.OPAQUE_PATH = opaque_path
+    try:
+        gl.create_context(w, h)
+        gl.glViewport(0, 0, w, h)
+        gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+        try:
+            mod.draw(gl, glu, glut)
+        except TypeError:
+            mod.draw(gl, glu)
+        return _buffers()
+    finally:
+        gl_draw.OPAQUE_PATH = True
+
+
+@pytest.mark.parametrize("path", PROGRAMS, ids=[os.path.basename(p)[:-3] for p in PROGRAMS])
+def test_opaque_path_matches_general_rasterizer(path):
+    """The visibility-buffer path gives raster_gl's colour and depth bits."""
+    fast = _run_program(path, True)
+    general = _run_program(path, False)
+    np.testing.assert_array_equal(fast[0], general[0])
+    np.testing.assert_array_equal(fast[1], general[1])
+
+
+def test_opaque_path_matches_on_dense_overlapping_draws():
+    """Many overlapping lit triangles over several draws (state changes between them), in
+    perspective, some crossing the near plane: equal colour and depth bits."""
+    results = []
+    for opaque in (True, False):
+        gl_draw.OPAQUE_PATH = opaque
+        try:
+            gl.create_context(97, 61)
+            _lit_scene()
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glLoadIdentity()
+            glu.gluPerspective(50.0, 97 / 61, 0.5, 6.0)
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+            gl.glLoadIdentity()
+            gl.glTranslatef(0, 0, -2.0)
+            pos, nrm, col = _random_triangles(np.random.default_rng(3), 600)
+            pos[:, :, 2] *= 1.6                           # some in front of the near plane
+            for d in range(3):
+                gl.glShadeModel((gl.GL_SMOOTH, gl.GL_FLAT, gl.GL_SMOOTH)[d])
+                gl.glBegin(gl.GL_TRIANGLES)
+                for t in range(d * 200, (d + 1) * 200):
+                    for k in range(3):
+                        gl.glColor4fv(col[t, k])
+                        gl.glNormal3fv(nrm[t, k])
+                        gl.glVertex3fv(pos[t, k])
+                gl.glEnd()
+            results.append(_buffers())
+        finally:
+            gl_draw.OPAQUE_PATH = True
+    assert (results[0][1] < 1).mean() > 0.3
+    np.testing.assert_array_equal(results[0][0], results[1][0])
+    np.testing.assert_array_equal(results[0][1], results[1][1])
