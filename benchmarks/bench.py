@@ -278,15 +278,10 @@ from OpenGL.GL import shaders
 sys.path.insert(0, sys.argv[1])
 import bench
 name, w, h, repeats, modes, out = sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5]), sys.argv[6].split(","), sys.argv[7]
-v, n, f = bench.mesh_arrays(name) if name != bench.IMMEDIATE else (None, None, None)
 ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 0, 0, None)
 buf = np.zeros((h, w, 4), np.uint8)
 osmesa.OSMesaMakeCurrent(ctx, buf, gl.GL_UNSIGNED_BYTE, w, h)
 gl.glViewport(0, 0, w, h)
-vn = np.ascontiguousarray(np.hstack([v, n]).astype(np.float32))
-vbo, ibo = gl.glGenBuffers(2)
-gl.glBindBuffer(gl.GL_ARRAY_BUFFER, vbo); gl.glBufferData(gl.GL_ARRAY_BUFFER, vn.nbytes, vn, gl.GL_STATIC_DRAW)
-gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, ibo); gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, f.nbytes, np.ascontiguousarray(f), gl.GL_STATIC_DRAW)
 if name == bench.IMMEDIATE:
     bench.immediate_setup(gl, w, h)
     rings = bench.immediate_rings()
@@ -298,6 +293,11 @@ if name == bench.IMMEDIATE:
         np.save(out + "." + mode + ".npy", img)
     json.dump(results, open(out, "w"))
     sys.exit(0)
+v, n, f = bench.mesh_arrays(name)
+vn = np.ascontiguousarray(np.hstack([v, n]).astype(np.float32))
+vbo, ibo = gl.glGenBuffers(2)
+gl.glBindBuffer(gl.GL_ARRAY_BUFFER, vbo); gl.glBufferData(gl.GL_ARRAY_BUFFER, vn.nbytes, vn, gl.GL_STATIC_DRAW)
+gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, ibo); gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, f.nbytes, np.ascontiguousarray(f), gl.GL_STATIC_DRAW)
 V = bench.view_matrix(name); P = bench.projection(name, w, h)
 VS = """#version 130
 in vec3 position; in vec3 normal;

@@ -347,9 +347,12 @@ def glClear(ctx, mask):
     if mask & C.GL_COLOR_BUFFER_BIT:
         c = np.floor(ctx.clear_color * 255.0 + 0.5).astype(np.uint8)
         region = ctx.color[y0:y1, x0:x1]
-        for k in range(4):
-            if ctx.color_mask[k]:
-                region[:, :, k] = c[k]
+        if all(ctx.color_mask):
+            region.view(np.uint32)[...] = c.view(np.uint32)[0]   # one pass, 4 bytes a pixel
+        else:
+            for k in range(4):
+                if ctx.color_mask[k]:
+                    region[:, :, k] = c[k]
     if mask & C.GL_DEPTH_BUFFER_BIT and ctx.depth_mask:
         ctx.depth[y0:y1, x0:x1] = ctx.clear_depth
     if mask & C.GL_STENCIL_BUFFER_BIT:

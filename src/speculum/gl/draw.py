@@ -10,6 +10,8 @@ lines and points; lines and points become screen-aligned quads (width / size in 
 so that one triangle rasterizer with one fill rule serves everything.  Fragments then go
 through ``raster.fragment_ops`` on the context's framebuffer.
 """
+import functools
+
 import numpy as np
 
 from ..lighting.lights import (L_AMBIENT, L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT,
@@ -311,14 +313,32 @@ def _raster_rect(ctx):
 
 # --------------------------------------------------------------------------- the draw
 def _batched_triangles(parts, quads_13=False):
-    """Triangles and provoking vertices of consecutive primitives [(mode, n), ...]."""
+    """Triangles and provoking vertices of consecutive primitives [(mode, n), ...]
+    (read-only arrays: a program that draws the same primitives every frame gets them
+    from a cache)."""
+    parts = tuple(parts)
+    if sum(n for _, n in parts) <= _CACHED_VERTICES:
+        return _assembled_cached(parts, quads_13)
+    return _assembled(parts, quads_13)
+
+
+_CACHED_VERTICES = 1 << 16      # a cache entry is then at most ~2 MB
+
+
+def _assembled(parts, quads_13):
     faces, prov, off = [np.zeros((0, 3), np.int64)], [np.zeros(0, np.int64)], 0
     for mode, n in parts:
         f, p = assemble_triangles(mode, n, quads_13)
         faces.append(f + off)
         prov.append(p + off)
         off += n
-    return np.concatenate(faces), np.concatenate(prov)
+    faces, prov = np.concatenate(faces), np.concatenate(prov)
+    faces.flags.writeable = False
+    prov.flags.writeable = False
+    return faces, prov
+
+
+_assembled_cached = functools.lru_cache(maxsize=8)(_assembled)
 
 
 def _batched_lines(parts):
@@ -472,15 +492,16 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
         if ctx.enabled[C.GL_COLOR_MATERIAL]:
             cm_code = _CM_MODES[ctx.color_material_mode] | _CM_FACES[ctx.color_material_face]
         fflags |= np.int32(cm_code) << 8
-    p = p_eye
-    fn = np.cross(p[faces[:, 1]] - p[faces[:, 0]], p[faces[:, 2]] - p[faces[:, 0]])
-    nl = np.linalg.norm(fn, axis=1, keepdims=True)
-    fnormal = np.divide(fn, nl, out=np.zeros_like(fn), where=nl > 0)
+    # GL's flat shading takes the provoking vertex's colour, so face normals are not
+    # needed (shading reads them only for the scene API's auxiliary buffers)
+    fnormal = np.zeros((1, 3))
     if flat_colors is not None:
         fcol, fsec = flat_colors
-    else:
+    elif params[P_SHADE] == SHADE_FLAT:
         fcol = np.ascontiguousarray(vcol[prov])
         fsec = np.ascontiguousarray(vsec[prov])
+    else:                              # read only by flat shading
+        fcol, fsec = np.zeros((1, 2, 4)), np.zeros((1, 2, 3))
     textures = [texture] if texture is not None else []
     texels, levels, tinfo, tparams = pack_textures(textures)
     fmat = np.zeros(F, np.int32) if fmat is None else np.ascontiguousarray(fmat, dtype=np.int32)
@@ -505,7 +526,13 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     if OPAQUE_PATH and stipple is None and not offset.any() and len(planes) == 0 and _plain(ops):
         tile_start, rxy, rz = bin_triangles(R, ntx, nty, records=True)
         if len(rxy):
-            raster_gl_opaque(tile_start, rxy, rz, R[10], ntx, nty, vp, ctx.depth, ctx.color, S)
+            # colours only interpolated or copied: the secondary colour (separate specular,
+            # glSecondaryColor with GL_COLOR_SUM) is then zero everywhere
+            interpolated_only = bool(
+                (params[P_SHADE] != SHADE_PHONG or not params[P_LIGHTING]) and texture is None
+                and params[P_FOG_MODE] == 0 and not (fsec if params[P_SHADE] == SHADE_FLAT else vsec).any())
+            raster_gl_opaque(tile_start, rxy, rz, R[10], ntx, nty, vp, ctx.depth, ctx.color, S,
+                             interpolated_only)
         return
     tile_start, tile_tris = bin_triangles(R, ntx, nty)
     if len(tile_tris) == 0:

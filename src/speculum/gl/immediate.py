@@ -55,11 +55,15 @@ class Batch:
         """glBegin(mode) with these current values (3-, 4-, 4-, 4-tuples and a bool)."""
         self._mark = (mode, tuple(len(log) for log in self._logs()))
         at = len(self.positions)
-        self.normals.extend((at,) + tuple(normal))
-        self.colors.extend((at,) + tuple(color))
-        self.secondaries.extend((at,) + tuple(secondary))
-        self.texcoords.extend((at,) + tuple(texcoord))
-        self.edge_flags.extend((at, float(bool(edge_flag))))
+        for log, value in ((self.normals, normal), (self.colors, color),
+                           (self.secondaries, secondary), (self.texcoords, texcoord),
+                           (self.edge_flags, (float(bool(edge_flag)),))):
+            value = [float(v) for v in value]
+            # a value that has not changed since the last record needs none (an attribute
+            # constant over the batch is then one record: no search per vertex)
+            if not log or log[-len(value):] != value:
+                log.append(at)
+                log.extend(value)
 
     def open_vertices(self):
         """Vertices of the primitive begun last, so far."""
@@ -129,6 +133,10 @@ def _per_vertex(changes, k, stamps):
     before it.  changes: flat [stamp, v_1..v_k, stamp, v_1..v_k, ...], the first stamped 0
     or earlier than every vertex."""
     rows = np.fromiter(changes, np.float64, len(changes)).reshape(-1, k + 1)
+    if len(rows) == 1:
+        out = np.empty((len(stamps), k))
+        out[:] = rows[0, 1:]
+        return out
     # changes are recorded in order, so the stamps are sorted; side="right" makes the
     # last of several changes before one vertex win
     which = np.searchsorted(rows[:, 0], stamps, side="right") - 1

@@ -9,8 +9,9 @@ on the thread count.
 """
 import numpy as np
 
-from ..core.jit import kernel, parallel_kernel, prange
-from ..shading.fragment import barycentric, shade_span, span_scratch
+from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
+from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_SHADE, P_TWO_SIDED, SHADE_FLAT,
+                                barycentric, shade_span, span_scratch)
 from .edges import SUBPIXEL
 from .scan import TILE, fetch_triangle, visibility_records, window_depth
 
@@ -262,8 +263,86 @@ def raster_gl(R, tile_start, tile_tris, tile, ntx, nty, vp, ops, opsf, offset, p
                         write_fragment(j, xs[q2], zs[q2], src, dst, ops, opsf, depth, color, stencil)
 
 
+@inline_kernel
+def _rgba8(v):
+    """A colour channel as the framebuffer stores it: clamped to [0, 1], then
+    floor(255 v + 0.5) (``write_fragment``'s conversion)."""
+    return np.uint8(np.floor(min(max(v, 0.0), 1.0) * 255.0 + 0.5))
+
+
+@kernel
+def _opaque_row_interpolated(tid, i_first, j, vp, crow, S):
+    """The visible fragments of one tile row whose colours are only interpolated
+    (Gouraud) or copied (flat): no per-pixel lighting, texture, fog or colour sum in the
+    draw.  tid: (n,) the row's face ids (-1: not drawn), from column i_first; crow: the
+    colour buffer's row j as one flat (W * 4,) uint8 array.
+
+    The arithmetic is ``shade_span``'s, operation for operation (barycentric(), then
+    v0 + b1 (v1 - v0) + b2 (v2 - v0), the colour sum with a zero secondary colour and the
+    clamps), so the bits are raster_gl's; it only runs over a run of one face's pixels
+    with the face's data in locals, a loop the compiler vectorises."""
+    faces, binv, fflags, vcol, fcol, params = S[0], S[1], S[2], S[9], S[11], S[15]
+    dxn = 2.0 / vp[2]
+    dyn = 2.0 / vp[3]
+    vp0 = vp[0]
+    yn = (j + 0.5 - vp[1]) * dyn - 1.0
+    two_sided = params[P_TWO_SIDED] != 0.0
+    flat = int(params[P_SHADE]) == SHADE_FLAT
+    flat_vertex = params[P_FLAT_VERTEX] != 0.0
+    n = tid.shape[0]
+    i = 0
+    while i < n:
+        f = tid[i]
+        i_end = i + 1
+        while i_end < n and tid[i_end] == f:
+            i_end += 1
+        if f < 0:
+            i = i_end
+            continue
+        side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
+        x0 = i_first + i
+        out = crow[4 * x0:4 * (i_first + i_end)]
+        if flat:
+            src = faces[f, 2] if flat_vertex else f
+            r = _rgba8(min(fcol[src, side, 0] + 0.0, 1.0))
+            g = _rgba8(min(fcol[src, side, 1] + 0.0, 1.0))
+            b = _rgba8(min(fcol[src, side, 2] + 0.0, 1.0))
+            a = _rgba8(fcol[src, side, 3])
+            for k in range(i_end - i):
+                out[4 * k] = r
+                out[4 * k + 1] = g
+                out[4 * k + 2] = b
+                out[4 * k + 3] = a
+            i = i_end
+            continue
+        m0, m1, m2 = binv[f, 0], binv[f, 1], binv[f, 2]
+        m3, m4, m5 = binv[f, 3], binv[f, 4], binv[f, 5]
+        m6, m7, m8 = binv[f, 6], binv[f, 7], binv[f, 8]
+        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+        r0, g0, u0, a0 = vcol[i0, side, 0], vcol[i0, side, 1], vcol[i0, side, 2], vcol[i0, side, 3]
+        r1, g1, u1, a1 = vcol[i1, side, 0], vcol[i1, side, 1], vcol[i1, side, 2], vcol[i1, side, 3]
+        r2, g2, u2, a2 = vcol[i2, side, 0], vcol[i2, side, 1], vcol[i2, side, 2], vcol[i2, side, 3]
+        dr1, dg1, du1, da1 = r1 - r0, g1 - g0, u1 - u0, a1 - a0
+        dr2, dg2, du2, da2 = r2 - r0, g2 - g0, u2 - u0, a2 - a0
+        for k in range(i_end - i):
+            xn = (x0 + k + 0.5 - vp0) * dxn - 1.0
+            b0 = m0 * xn + m1 * yn + m2
+            b1 = m3 * xn + m4 * yn + m5
+            b2 = m6 * xn + m7 * yn + m8
+            s = b0 + b1 + b2
+            inv = 1.0 / s if s != 0.0 else 1.0
+            b1 = b1 * inv
+            b2 = b2 * inv
+            out[4 * k] = _rgba8(min(r0 + b1 * dr1 + b2 * dr2 + 0.0, 1.0))
+            out[4 * k + 1] = _rgba8(min(g0 + b1 * dg1 + b2 * dg2 + 0.0, 1.0))
+            out[4 * k + 2] = _rgba8(min(u0 + b1 * du1 + b2 * du2 + 0.0, 1.0))
+            out[4 * k + 3] = _rgba8(a0 + b1 * da1 + b2 * da2)
+        i = i_end
+
+
 @parallel_kernel
-def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S):
+def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
+                     interpolated_only):
     """``raster_gl`` for the plain state of an opaque draw: depth test GL_LESS with the
     depth written, all colour channels written, no alpha or stencil test, blending,
     stipple, user clip planes or polygon offset.  The same pixels, depths and colours,
@@ -274,8 +353,11 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S):
     are not visited, so a small draw costs what it covers.
 
     depth: (H, W) float32; color: (H, W, 4) uint8; rows bottom first.
+    interpolated_only: no per-pixel lighting, texture, fog or secondary colour in the draw
+    (``_opaque_row_interpolated``).
     """
     H, W = depth.shape
+    rgba = color.reshape(-1)
     n_tiles = ntx * nty
     n_groups = min(n_tiles, 64)
     for g in prange(n_groups):
@@ -302,6 +384,17 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S):
                 for i in range(ni):
                     zr[i] = drow[i]
             visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid)
+            if interpolated_only:
+                for jj in range(nj):
+                    j = ty0 + jj
+                    # tz is the depth buffer wherever nothing was drawn: all of it goes back
+                    drow = depth[j, tx0:tx0 + ni]
+                    zr = tz[jj * TILE:jj * TILE + ni]
+                    for i in range(ni):
+                        drow[i] = zr[i]
+                    _opaque_row_interpolated(tid[jj * TILE:jj * TILE + ni], tx0, j, vp,
+                                             rgba[j * W * 4:(j + 1) * W * 4], S)
+                continue
             for jj in range(nj):
                 j = ty0 + jj
                 n = 0
@@ -316,5 +409,4 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S):
                     shade_span(n, fids, xs, j, vp, scr, S)
                     for q in range(n):
                         for c in range(4):
-                            v = min(max(out[q, c], 0.0), 1.0)
-                            color[j, xs[q], c] = np.uint8(np.floor(v * 255.0 + 0.5))
+                            color[j, xs[q], c] = _rgba8(out[q, c])
