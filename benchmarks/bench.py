@@ -17,6 +17,10 @@ medians,
 the ratio speculum / llvmpipe, speculum's peak memory for the frame (tracemalloc: NumPy
 and Numba arrays), and the mean absolute difference of the two images over pixels that
 both cover away from silhouettes, so that a fast wrong image cannot win.
+
+The ``sphere_immediate`` row is the GL immediate-mode path: the same program
+(``immediate_frame``: a 20,000-triangle sphere in glBegin/glEnd triangle strips, glNormal3f
+and glVertex3f per vertex, every frame) through speculum.gl and through PyOpenGL on Mesa.
 """
 import argparse
 import json

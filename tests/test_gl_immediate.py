@@ -253,3 +253,30 @@ def test_opaque_path_matches_on_dense_overlapping_draws():
     assert (results[0][1] < 1).mean() > 0.3
     np.testing.assert_array_equal(results[0][0], results[1][0])
     np.testing.assert_array_equal(results[0][1], results[1][1])
+
+
+def test_array_element_takes_the_recorded_current_values():
+    """glArrayElement inside glBegin reads the current normal and colour set by the fast
+    entry points (which only record them until glEnd)."""
+    v = np.array([[-0.9, -0.9, 0.0], [0.9, -0.9, 0.0], [0.0, 0.9, 0.0]])
+
+    def draw(elements):
+        gl.create_context(SIZE, SIZE)
+        _lit_scene()
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glVertexPointer(3, gl.GL_DOUBLE, 0, v)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glNormal3f(0.6, 0.0, 0.8)
+        gl.glColor3f(0.9, 0.5, 0.1)
+        for k in range(3):
+            if elements:
+                gl.glArrayElement(k)
+            else:
+                gl.glVertex3dv(v[k])
+        gl.glEnd()
+        return _buffers()
+
+    a, b = draw(True), draw(False)
+    assert a[0][SIZE // 2, SIZE // 2, 0] > 0
+    np.testing.assert_array_equal(a[0], b[0])
+    np.testing.assert_allclose(gl.glGetFloatv(gl.GL_CURRENT_NORMAL), [0.6, 0.0, 0.8], atol=1e-7)

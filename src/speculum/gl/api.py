@@ -675,6 +675,7 @@ def glEnd(ctx):
     if ctx.begin_mode is None:
         _fail(C.GL_INVALID_OPERATION)
     batch = ctx.primitive
+    batch.sync(ctx)
     ctx.begin_mode = None
     ctx.primitive = ctx.recording = None
     if ctx.error != C.GL_NO_ERROR and ctx.raise_errors:
@@ -1062,6 +1063,8 @@ _EXPORTS["glDrawRangeElements"] = glDrawRangeElements
 def glArrayElement(ctx, i):
     if not ctx.client_enabled[C.GL_VERTEX_ARRAY] or C.GL_VERTEX_ARRAY not in ctx.pointers:
         return
+    if ctx.begin_mode is not None:
+        ctx.primitive.sync(ctx)        # the current values the element does not replace
     pos, nrm, col, sec, tex = _array_attributes(ctx, np.array([int(i)]))
     ctx.current_normal, ctx.current_secondary, ctx.current_texcoord = tuple(nrm[0]), tuple(sec[0]), tuple(tex[0])
     if ctx.client_enabled[C.GL_COLOR_ARRAY]:

@@ -16,7 +16,10 @@ arrays once per batch, not once per glEnd:
   in one pass of the pipeline (``api._flush``).
 
 The fast entry points (``fast_vertex`` etc.) handle the plain case, a call between
-glBegin and glEnd while no display list is being compiled, with float arguments; any
+glBegin and glEnd while no display list is being compiled, with float arguments.  They
+only record: the context's current normal, colour and texture coordinates are set from
+the record at glEnd (``Batch.sync``), since nothing reads them in between (glGet is an
+error there; glArrayElement syncs first).  Any
 other call (outside glBegin, while compiling a list, integer colours or normals that GL
 normalises, malformed arguments) goes to the full entry point, which records the call,
 the GL error or raises exactly as before.
@@ -108,6 +111,13 @@ class Batch:
         self.material_states.append((front, back))
         self.material_changes.extend((len(self.positions), float(len(self.material_states) - 1)))
 
+    def sync(self, ctx):
+        """Bring ctx's current normal, colour and texture coordinates up to date with the
+        last changes recorded (the fast entry points only record them)."""
+        ctx.current_normal = tuple(self.normals[-3:])
+        ctx.current_color = tuple(self.colors[-4:])
+        ctx.current_texcoord = tuple(self.texcoords[-4:])
+
     def __len__(self):
         """Vertices recorded."""
         return len(self.positions) // 4
@@ -189,45 +199,62 @@ def fast_vertex(n, slow, state):
 
 
 def fast_normal(slow, state):
-    """glNormal3f / glNormal3d (the integer forms are normalised by the slow path)."""
+    """glNormal3f / glNormal3d (the integer forms are normalised by the slow path).  The
+    change is only recorded: the context's current normal is brought up to date from the
+    record at glEnd (``Batch.sync``), nothing reading it in between."""
     def glNormal(*args):
         ctx = state._current
-        if ctx is not None and ctx.recording is not None:
-            a = args[0] if len(args) == 1 else args
-            try:
-                x, y, z = float(a[0]), float(a[1]), float(a[2])
-            except (TypeError, ValueError, IndexError):
-                return slow(*args)
-            ctx.current_normal = (x, y, z)
+        if ctx is not None:
             rec = ctx.recording
-            rec.normals.extend((len(rec.positions), x, y, z))
-            return None
+            if rec is not None:
+                a = args[0] if len(args) == 1 else args
+                try:
+                    rec.normals.extend((len(rec.positions), float(a[0]), float(a[1]),
+                                        float(a[2])))
+                except (TypeError, ValueError, IndexError):
+                    return slow(*args)
+                return None
         return slow(*args)
     return glNormal
 
 
 def fast_color(n, slow, state):
-    """glColor{3,4}{f,d}: the current colour and, in glBegin, a change of the vertices'
-    colour (colour-material tracking is applied to the material at glEnd)."""
-    def glColor(*args):
-        ctx = state._current
-        if ctx is not None and ctx.recording is not None:
-            try:
-                c = _components(args, n)
-            except (TypeError, ValueError, IndexError):
-                return slow(*args)
-            if n == 3:
-                c = c + (1.0,)
-            ctx.current_color = c
-            rec = ctx.recording
-            rec.colors.extend((len(rec.positions),) + c)
-            return None
-        return slow(*args)
+    """glColor{3,4}{f,d}: recorded as a change of the vertices' colour (the current colour
+    follows at glEnd, and with it colour-material tracking)."""
+    if n == 3:
+        def glColor(*args):
+            ctx = state._current
+            if ctx is not None:
+                rec = ctx.recording
+                if rec is not None:
+                    a = args[0] if len(args) == 1 else args
+                    try:
+                        rec.colors.extend((len(rec.positions), float(a[0]), float(a[1]),
+                                           float(a[2]), 1.0))
+                    except (TypeError, ValueError, IndexError):
+                        return slow(*args)
+                    return None
+            return slow(*args)
+    else:
+        def glColor(*args):
+            ctx = state._current
+            if ctx is not None:
+                rec = ctx.recording
+                if rec is not None:
+                    a = args[0] if len(args) == 1 else args
+                    try:
+                        rec.colors.extend((len(rec.positions), float(a[0]), float(a[1]),
+                                           float(a[2]), float(a[3])))
+                    except (TypeError, ValueError, IndexError):
+                        return slow(*args)
+                    return None
+            return slow(*args)
     return glColor
 
 
 def fast_texcoord(n, slow, state):
-    """glTexCoord{1,2,3,4}{f,d,i,s} (texture coordinates are not normalised)."""
+    """glTexCoord{1,2,3,4}{f,d,i,s} (texture coordinates are not normalised); the current
+    texture coordinates follow at glEnd."""
     tail = (0.0, 0.0, 0.0, 1.0)[n:]
 
     def glTexCoord(*args):
@@ -237,7 +264,6 @@ def fast_texcoord(n, slow, state):
                 t = _components(args, n) + tail
             except (TypeError, ValueError, IndexError):
                 return slow(*args)
-            ctx.current_texcoord = t
             rec = ctx.recording
             rec.texcoords.extend((len(rec.positions),) + t)
             return None
