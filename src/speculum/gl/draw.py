@@ -30,7 +30,9 @@ from ..raster.fragment_ops import (F_ALPHA_REF, F_BLEND_COLOR, O_ALPHA_FUNC,
                                    O_STENCIL_ZFAIL, O_STENCIL_ZPASS, O_STIPPLE_FACTOR,
                                    O_STIPPLE_PATTERN, OPS_SIZE, OPSF_SIZE,
                                    raster_gl, raster_gl_opaque)
+from ..raster import pipeline
 from ..raster.pipeline import face_setup
+from ..shading import vectorized
 from ..raster.scan import TILE, bin_triangles
 from ..shading.fog import FOG_EXP, FOG_EXP2, FOG_LINEAR
 from ..shading.fragment import (FACE_FRONT, P_AMBIENT, P_FOG_COLOR, P_FOG_DENSITY, P_FOG_END,
@@ -414,8 +416,16 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     col = np.ascontiguousarray(col)
     vcol = np.zeros((n, 2, 4))
     vsec = np.zeros((n, 2, 3))
-    light_vertices(np.ascontiguousarray(p_eye), np.ascontiguousarray(n_eye), col, vcm, vmat,
-                   materials, lights, params, vcol, vsec, np.zeros(0, np.bool_))
+    fast = None
+    if pipeline.VECTORIZED and lighting and not ctx.enabled[C.GL_COLOR_MATERIAL]:
+        fast = vectorized.tables(params, lights, materials)
+    if fast is not None:
+        # the light loop written to vectorise (as the scene API's Gouraud draws)
+        vectorized.light_vertices(np.ascontiguousarray(p_eye), np.ascontiguousarray(n_eye), vmat,
+                                  np.zeros(0, np.bool_), params, *fast, vcol, vsec)
+    else:
+        light_vertices(np.ascontiguousarray(p_eye), np.ascontiguousarray(n_eye), col, vcm, vmat,
+                       materials, lights, params, vcol, vsec, np.zeros(0, np.bool_))
     if (not lighting or not params[P_SEPARATE_SPECULAR]) and ctx.enabled[C.GL_COLOR_SUM]:
         vsec[:] = np.clip(sec[:, None, :3], 0.0, 1.0)     # glSecondaryColor
     tq = tex @ ctx.stacks[C.GL_TEXTURE][-1].T
