@@ -9,8 +9,9 @@ arrays once per batch, not once per glEnd:
 - the other attributes are recorded as *changes*: the length of ``positions`` at the
   change (4 per vertex emitted so far), then the new value, flat in a float list
   (``Batch.normals`` etc.).  A vertex takes the last change recorded before it.  glBegin
-  records every current value, so most programs (a colour per primitive, a normal per
-  vertex or per face) cost one append per call and nothing per vertex for the rest;
+  records the current values that changed since the batch last recorded them, so most
+  programs (a colour per primitive, a normal per vertex or per face) cost one append per
+  call and nothing per vertex for the rest;
 - a batch holds the consecutive primitives of one class (triangles, lines or points)
   drawn between two state changes, as ``parts`` [(mode, vertex count), ...], and is drawn
   in one pass of the pipeline (``api._flush``).
@@ -19,10 +20,10 @@ The fast entry points (``fast_vertex`` etc.) handle the plain case, a call betwe
 glBegin and glEnd while no display list is being compiled, with float arguments.  They
 only record: the context's current normal, colour and texture coordinates are set from
 the record at glEnd (``Batch.sync``), since nothing reads them in between (glGet is an
-error there; glArrayElement syncs first).  Any
-other call (outside glBegin, while compiling a list, integer colours or normals that GL
-normalises, malformed arguments) goes to the full entry point, which records the call,
-the GL error or raises exactly as before.
+error there; glArrayElement syncs first).  Any other call (outside glBegin, while
+compiling a list, integer colours or normals that GL normalises, malformed arguments)
+goes to the full entry point, which records the call, the GL error or raises exactly as
+before.
 """
 import numpy as np
 
