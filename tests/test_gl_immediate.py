@@ -280,3 +280,111 @@ def test_array_element_takes_the_recorded_current_values():
     assert a[0][SIZE // 2, SIZE // 2, 0] > 0
     np.testing.assert_array_equal(a[0], b[0])
     np.testing.assert_allclose(gl.glGetFloatv(gl.GL_CURRENT_NORMAL), [0.6, 0.0, 0.8], atol=1e-7)
+
+
+# --------------------------------------------------------------------------- display lists
+def _list_program(gl_):
+    """Primitives of every class with attributes set in, between and before them, some
+    left to the values current at the call; and one primitive with glMaterial inside
+    (which stays a list of calls)."""
+    gl_.glColor3f(0.2, 0.9, 0.3)                        # set in the list, before a primitive
+    gl_.glBegin(gl_.GL_TRIANGLES)
+    for x, y in [(-0.9, -0.9), (0.0, -0.9), (-0.9, 0.0)]:
+        gl_.glVertex2f(x, y)                            # normal: the one current at the call
+    gl_.glEnd()
+    gl_.glBegin(gl_.GL_QUADS)
+    for k, (x, y) in enumerate([(0.1, -0.9), (0.9, -0.9), (0.9, -0.1), (0.1, -0.1)]):
+        gl_.glNormal3f(0.3 * k, 0.2, 1.0)
+        gl_.glColor4ub(255, 40 * k, 10, 255)
+        gl_.glVertex3f(x, y, -0.2 * k)
+    gl_.glEnd()
+    gl_.glVertex2f(5.0, 5.0)                            # outside glBegin: does nothing
+    gl_.glBegin(gl_.GL_LINES)                           # another class
+    gl_.glVertex2f(-0.9, 0.5)
+    gl_.glVertex2f(0.9, 0.6)
+    gl_.glEnd()
+    gl_.glBegin(gl_.GL_TRIANGLE_FAN)                    # glMaterial inside: stays calls
+    gl_.glMaterialfv(gl_.GL_FRONT_AND_BACK, gl_.GL_DIFFUSE, [0.9, 0.2, 0.2, 1.0])
+    for x, y in [(-0.8, 0.1), (-0.1, 0.1), (-0.1, 0.4), (-0.8, 0.4)]:
+        gl_.glVertex2f(x, y)
+    gl_.glEnd()
+    gl_.glBegin(gl_.GL_POINTS)
+    gl_.glTexCoord2f(0.5, 0.5)
+    gl_.glVertex2f(0.5, 0.5)
+    gl_.glEnd()
+    gl_.glNormal3f(0.0, 0.6, 0.8)                       # left current after the list
+
+
+def _list_scene(before):
+    _lit_scene()
+    gl.glPointSize(3.0)
+    gl.glLineWidth(2.0)
+    gl.glNormal3f(*before)                              # the values current at the call
+
+
+def test_compiled_display_list_matches_direct_execution():
+    """A list's immediate-mode runs are compiled to arrays at glEndList: calling it draws
+    what executing its calls draws, with the unset attributes taken at the call, and leaves
+    the same current values."""
+    results = []
+    for via_list in (False, True):
+        gl.create_context(SIZE, SIZE)
+        lst = None
+        if via_list:
+            lst = gl.glGenLists(1)
+            gl.glNewList(lst, gl.GL_COMPILE)
+            _list_program(gl)
+            gl.glEndList()
+        images = []
+        for before in [(0.0, 0.0, 1.0), (0.7, 0.0, 0.7)]:   # two calls, different state
+            _list_scene(before)
+            if via_list:
+                gl.glCallList(lst)
+            else:
+                _list_program(gl)
+            images.append(_buffers())
+        state = [tuple(np.round(gl.glGetFloatv(q), 6)) for q in
+                 (gl.GL_CURRENT_NORMAL, gl.GL_CURRENT_COLOR, gl.GL_CURRENT_TEXTURE_COORDS)]
+        results.append((images, state))
+    (direct, s_direct), (listed, s_listed) = results
+    assert not np.array_equal(direct[0][0], direct[1][0])   # the call-time normal matters
+    for a, b in zip(direct, listed):
+        np.testing.assert_array_equal(a[0], b[0])
+        np.testing.assert_array_equal(a[1], b[1])
+    assert s_direct == s_listed
+
+
+def test_display_list_is_compiled_into_replays():
+    """The runs become compiled replays; the primitive with glMaterial inside stays calls,
+    as does a primitive the list leaves open."""
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    _list_program(gl)
+    gl.glBegin(gl.GL_TRIANGLES)                          # left open: glEnd comes later
+    gl.glVertex2f(0, 0)
+    gl.glEndList()
+    calls = gl.get_current_context().lists[lst]
+    names = [fn.__name__ for fn, _ in calls]
+    # triangles and quads; lines (another class); points and the last normal
+    assert names.count("compiled immediate mode") == 3
+    assert "glMaterialfv" in names and names[-2:] == ["glBegin", "glVertex2f"]
+    _lit_scene()
+    gl.glCallList(lst)
+    gl.glVertex2f(1, 0)
+    gl.glVertex2f(0, 1)
+    gl.glEnd()
+    assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def test_display_list_errors_still_come_at_the_call():
+    """A run that cannot be compiled (an invalid primitive) stays calls: the error is
+    reported when the list is called, as before."""
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glBegin(0x7777)
+    gl.glVertex2f(0, 0)
+    gl.glEnd()
+    gl.glEndList()
+    with pytest.raises(gl.GLError) as e:
+        gl.glCallList(lst)
+    assert e.value.err == gl.GL_INVALID_ENUM

@@ -15,7 +15,7 @@ import numpy as np
 from . import constants as C
 from .draw import BLEND_FACTORS, PRIMITIVES, draw
 from .errors import GLError, GLNotSupported
-from .immediate import Batch, fast_color, fast_normal, fast_texcoord, fast_vertex
+from .immediate import Batch, CompiledBatch, fast_color, fast_normal, fast_texcoord, fast_vertex
 from .state import (CAPABILITIES, CLIENT_ARRAYS, MAX_ATTRIB_STACK_DEPTH, MAX_CLIP_PLANES,
                     MAX_LIGHTS, MAX_LIST_NESTING, MAX_MODELVIEW_STACK_DEPTH,
                     MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_SIZE, MAX_TEXTURE_STACK_DEPTH,
@@ -1109,7 +1109,133 @@ def glEndList(ctx):
         _fail(C.GL_INVALID_OPERATION)
     name, _, calls = ctx.compiling
     ctx.compiling = None
-    ctx.lists[name] = calls
+    ctx.lists[name] = _compile_list(calls)
+
+
+# the calls of a display list that a compiled run may contain, besides glBegin and glEnd
+_RUN_CALL = re.compile(r"gl(Vertex[234]|Normal3|Color[34]|SecondaryColor3|TexCoord[1-4])"
+                       r"(b|s|i|f|d|ub|us|ui)v?|glEdgeFlagv?")
+_CURRENT = ("current_normal", "current_color", "current_secondary", "current_texcoord",
+            "current_edge_flag")
+
+
+class _Recorder:
+    """The stand-in context a display list's immediate-mode calls run against at
+    glEndList, through their own entry points' bodies: they record into a CompiledBatch.
+    begin_mode is never None, so that every attribute call is recorded (in or out of a
+    primitive); current values start unknown (None) and end as the run leaves them."""
+
+    def __init__(self):
+        self.begin_mode = 0
+        self.primitive = CompiledBatch(None, None)
+        for attr in _CURRENT:
+            setattr(self, attr, None)
+
+
+def _compile_list(calls):
+    """A display list's calls with each run of immediate-mode calls (whole glBegin/glEnd
+    primitives and the attribute calls between them) replaced by compiled replays
+    (``immediate.CompiledBatch``).  Anything else, and any primitive that has another
+    call inside (glMaterial, glCallList, ...) or does not end in the list, stays a call."""
+    out, run = [], []
+    closed = 0          # run[:closed] ends outside a primitive
+    inside = False      # in a primitive of the run
+    raw = False         # in a primitive that stays calls (up to its glEnd)
+
+    def finish():
+        nonlocal run, closed
+        out.extend(_compiled_runs(run[:closed]))
+        out.extend(run[closed:])
+        run, closed = [], 0
+
+    for fn, args in calls:
+        name = getattr(fn, "__name__", "")
+        if raw:
+            out.append((fn, args))
+            raw = name != "glEnd"
+        elif name == "glBegin" and not inside:
+            run.append((fn, args))
+            inside = True
+        elif name == "glEnd" and inside:
+            run.append((fn, args))
+            inside = False
+            closed = len(run)
+        elif _RUN_CALL.fullmatch(name) and hasattr(fn, "__wrapped__"):
+            run.append((fn, args))
+            if not inside:
+                closed = len(run)
+        else:
+            raw = inside and name != "glEnd"
+            inside = False
+            finish()
+            out.append((fn, args))
+    finish()
+    return out
+
+
+def _compiled_runs(calls):
+    """[(replay, ())] for a run of immediate-mode calls, one replay per class of
+    primitive (points, lines, triangles) in order; the calls as they are where one of them
+    fails (the error then comes, as before, when the list is called)."""
+    if not any(fn.__name__ == "glBegin" for fn, _ in calls):
+        return calls
+    out, rec, start, inside = [], None, 0, False
+    try:
+        for i, (fn, args) in enumerate(calls):
+            name = fn.__name__
+            if name == "glBegin":
+                mode = _enum(args[0], PRIMITIVES)
+                klass = _CLASS.get(mode, 2)
+                if rec is not None and rec.primitive.klass not in (None, klass):
+                    out.append(_freeze(rec, calls[start:i]))
+                    rec, start = None, i
+                rec = rec or _Recorder()
+                rec.primitive.klass = klass
+                rec.primitive.open(mode)
+                inside = True
+            elif name == "glEnd":
+                rec.primitive.end()
+                inside = False
+            else:
+                rec = rec or _Recorder()
+                if name.startswith("glVertex") and not inside:
+                    continue            # a vertex outside glBegin/glEnd does nothing
+                fn.__wrapped__(rec, *args)
+        out.append(_freeze(rec, calls[start:]))
+    except (_Error, TypeError, ValueError, IndexError, OverflowError):
+        return calls
+    return out
+
+
+def _freeze(rec, calls):
+    cb = rec.primitive
+    cb.freeze(calls, {attr: getattr(rec, attr) for attr in _CURRENT
+                      if getattr(rec, attr) is not None})
+
+    def replay():
+        _run_compiled(_ctx(), cb)
+    replay.__name__ = "compiled immediate mode"
+    return (replay, ())
+
+
+def _run_compiled(ctx, cb):
+    """Call a compiled run: its primitives in one draw, with the attributes it does not
+    set taken from the current values; then the current values it leaves."""
+    if ctx.begin_mode is not None:
+        # called between glBegin and glEnd (glCallList is allowed there): as calls
+        for fn, args in cb.calls:
+            fn(*args)
+        return
+    _flush(ctx)
+    if cb.parts:
+        _check_supported(ctx)
+        initial = (ctx.current_normal, ctx.current_color, ctx.current_secondary,
+                   ctx.current_texcoord, (float(ctx.current_edge_flag),))
+        pos, nrm, col, sec, tex, edge = cb.arrays(initial)
+        draw(ctx, cb.parts[0][0], pos, nrm, col, sec, tex, parts=cb.parts, edge_flags=edge)
+    for attr, value in cb.finals.items():
+        setattr(ctx, attr, value)
+    _track_color_material(ctx)
 
 
 def _call_list(ctx, name):

@@ -154,6 +154,67 @@ def _per_vertex(changes, k, stamps):
     return np.ascontiguousarray(rows[which, 1:])
 
 
+class CompiledBatch(Batch):
+    """Immediate-mode primitives of a display list, recorded once at glEndList and
+    replayed as arrays (``api._compile_list``): a glCallList of a 20k-triangle list is
+    then one draw, not 40k calls.
+
+    Recorded like a live batch, except that glBegin records no current values: those are
+    the values current when the list is *called*, which ``arrays`` takes.  ``freeze``
+    turns the record into arrays and, per attribute set in the run, the index of the
+    value each vertex takes (0: the one current at the call).  ``finals`` are the current
+    values the run leaves behind, as executing its calls would.
+    """
+    __slots__ = ("calls", "pos", "tables", "finals")
+
+    def open(self, mode):
+        """glBegin(mode) inside the run (no current values recorded)."""
+        self._mark = (mode, tuple(len(log) for log in self._logs()))
+
+    def freeze(self, calls, finals):
+        """calls: the recorded (entry point, args) the run replaces (replayed as they are
+        when the list is called between glBegin and glEnd); finals: {context attribute:
+        value} of the current values set in the run."""
+        n = len(self)
+        self.calls = calls
+        self.finals = finals
+        self.pos = np.fromiter(self.positions, np.float64, 4 * n).reshape(n, 4)
+        stamps = 4 * np.arange(n)
+        self.tables = []
+        for log, k in ((self.normals, 3), (self.colors, 4), (self.secondaries, 4),
+                       (self.texcoords, 4), (self.edge_flags, 1)):
+            if not log:
+                self.tables.append(None)
+                continue
+            rows = np.fromiter(log, np.float64, len(log)).reshape(-1, k + 1)
+            # 0: no change before the vertex (the value current at the call), else 1 + the
+            # last change at or before it
+            which = np.searchsorted(rows[:, 0], stamps, side="right")
+            self.tables.append((which, np.ascontiguousarray(rows[:, 1:])))
+        self.positions = self.normals = self.colors = self.secondaries = None
+        self.texcoords = self.edge_flags = None
+
+    def arrays(self, initial):
+        """(pos, nrm, col, sec, tex, edge) as ``Batch.arrays`` gives them, with initial =
+        (normal, colour, secondary, texcoord, (edge flag,)) current at the call."""
+        n = len(self.pos)
+        out = []
+        for table, value in zip(self.tables, initial):
+            value = np.asarray(value, dtype=np.float64)
+            if table is None:
+                a = np.empty((n, len(value)))
+                a[:] = value
+            else:
+                which, values = table
+                a = np.concatenate([value[None, :], values])[which]
+            out.append(a)
+        nrm, col, sec, tex, edge = out
+        return self.pos, nrm, col, sec, tex, edge[:, 0] != 0.0
+
+    def __len__(self):
+        return len(self.positions) // 4 if self.positions is not None else len(self.pos)
+
+
 # --------------------------------------------------------------------------- fast entry points
 # Each takes the GL call's arguments, as the full entry point ``slow`` does: n scalars,
 # or one sequence for the "v" forms (PyOpenGL accepts both for either name).
