@@ -20,7 +20,9 @@ both cover away from silhouettes, so that a fast wrong image cannot win.
 
 The ``sphere_immediate`` row is the GL immediate-mode path: the same program
 (``immediate_frame``: a 20,000-triangle sphere in glBegin/glEnd triangle strips, glNormal3f
-and glVertex3f per vertex, every frame) through speculum.gl and through PyOpenGL on Mesa.
+and glVertex3f per vertex, every frame) through speculum.gl and through PyOpenGL on Mesa;
+``sphere_list`` draws the same sphere from a display list compiled once (glCallList per
+frame), which the issue's list does not name but a course program often does.
 """
 import argparse
 import json
@@ -134,6 +136,7 @@ def eye_lights(mode, name):
 # frame (one triangle strip per stack, glNormal3f + glVertex3f per vertex), the same
 # program on both sides: speculum.gl, and PyOpenGL on Mesa.
 IMMEDIATE = "sphere_immediate"
+DISPLAY_LIST = "sphere_list"        # the same sphere compiled once into a display list
 IMMEDIATE_STACKS = IMMEDIATE_SLICES = 100       # 2 * 100 * 100 triangles
 
 
@@ -192,6 +195,32 @@ def immediate_frame(gl, rings):
     gl.glFinish()
 
 
+def immediate_list(gl, rings):
+    """The sphere compiled into a display list (GL_COMPILE, outside the timed frames)."""
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    for i in range(IMMEDIATE_STACKS):
+        a, b = rings[i], rings[i + 1]
+        gl.glBegin(gl.GL_TRIANGLE_STRIP)
+        for j in range(IMMEDIATE_SLICES + 1):
+            x, y, z = a[j]
+            gl.glNormal3f(x, y, z)
+            gl.glVertex3f(x, y, z)
+            x, y, z = b[j]
+            gl.glNormal3f(x, y, z)
+            gl.glVertex3f(x, y, z)
+        gl.glEnd()
+    gl.glEndList()
+    return lst
+
+
+def list_frame(gl, lst):
+    """One frame of the display-list row: clear, glCallList, glFinish."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glCallList(lst)
+    gl.glFinish()
+
+
 class _GLFrame:
     """What a speculum.gl frame returns: the image read back on access."""
 
@@ -201,17 +230,21 @@ class _GLFrame:
         return sgl.read_image()
 
 
-def speculum_immediate_fn(w, h, threads=None):
+def speculum_immediate_fn(w, h, threads=None, display_list=False):
     import speculum.gl as sgl
     from speculum.core.jit import threads as jit_threads
     ctx = sgl.create_context(w, h)
     immediate_setup(sgl, w, h)
     rings = immediate_rings()
+    lst = immediate_list(sgl, rings) if display_list else None
 
     def frame():
         sgl.make_current(ctx)
         with jit_threads(threads):
-            immediate_frame(sgl, rings)
+            if display_list:
+                list_frame(sgl, lst)
+            else:
+                immediate_frame(sgl, rings)
         return _GLFrame()
     return frame
 
@@ -286,12 +319,17 @@ ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 0, 0, None)
 buf = np.zeros((h, w, 4), np.uint8)
 osmesa.OSMesaMakeCurrent(ctx, buf, gl.GL_UNSIGNED_BYTE, w, h)
 gl.glViewport(0, 0, w, h)
-if name == bench.IMMEDIATE:
+if name in (bench.IMMEDIATE, bench.DISPLAY_LIST):
     bench.immediate_setup(gl, w, h)
     rings = bench.immediate_rings()
+    if name == bench.DISPLAY_LIST:
+        lst = bench.immediate_list(gl, rings)
+        frame = lambda: bench.list_frame(gl, lst)
+    else:
+        frame = lambda: bench.immediate_frame(gl, rings)
     results = {}
     for mode in modes:
-        results[mode] = bench.timed_frames(lambda: bench.immediate_frame(gl, rings), repeats)
+        results[mode] = bench.timed_frames(frame, repeats)
         gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
         img = np.frombuffer(bytes(gl.glReadPixels(0, 0, w, h, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)), np.uint8).reshape(h, w, 4)[::-1]
         np.save(out + "." + mode + ".npy", img)
@@ -431,9 +469,11 @@ def bench_rows(scenes, resolutions, modes, repeats, threads=None):
     with tempfile.TemporaryDirectory() as workdir:
         for name in scenes:
             for (w, h) in resolutions:
-                row_modes = {"overdraw": ["glsl_pt8"], IMMEDIATE: ["ff_dir1"]}.get(name, modes)
-                if name == IMMEDIATE:
-                    fns = {m: speculum_immediate_fn(w, h, threads) for m in row_modes}
+                row_modes = {"overdraw": ["glsl_pt8"], IMMEDIATE: ["ff_dir1"],
+                             DISPLAY_LIST: ["ff_dir1"]}.get(name, modes)
+                if name in (IMMEDIATE, DISPLAY_LIST):
+                    fns = {m: speculum_immediate_fn(w, h, threads, name == DISPLAY_LIST)
+                           for m in row_modes}
                 else:
                     fns = {m: speculum_frame_fn(name, m, w, h, threads) for m in row_modes}
                 for fn in fns.values():            # compile and warm caches outside the timing
@@ -489,7 +529,7 @@ def startup_times():
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--scenes", default=f"bunny,dragon1p6m,quad,overdraw,{IMMEDIATE}")
+    ap.add_argument("--scenes", default=f"bunny,dragon1p6m,quad,overdraw,{IMMEDIATE},{DISPLAY_LIST}")
     ap.add_argument("--res", default="512x512,1920x1080")
     ap.add_argument("--modes", default=",".join(MODES))
     ap.add_argument("--repeats", type=int, default=3)

@@ -39,7 +39,7 @@ from ..shading.fragment import (FACE_FRONT, P_AMBIENT, P_FOG_COLOR, P_FOG_DENSIT
                                 P_FOG_MODE, P_FOG_START, P_LIGHTING, P_LOCAL_VIEWER,
                                 P_N_LIGHTS, P_SEPARATE_SPECULAR, P_SHADE, P_SIZE, P_SPECULAR,
                                 P_TWO_SIDED, SHADE_FLAT, SHADE_GOURAUD, SHADE_PHONG)
-from ..shading.vertex import light_vertices
+from ..shading.vertex import light_vertices, transform_homogeneous
 from ..texture import Texture, pack_textures
 from . import constants as C
 from .state import cos_cutoff
@@ -374,24 +374,28 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     rect = _raster_rect(ctx)
     if rect[2] <= rect[0] or rect[3] <= rect[1]:
         return
-    MV = ctx.modelview
-    P = ctx.projection
-    p_eye4 = pos @ MV.T
-    w = p_eye4[:, 3:4]
-    p_eye = np.divide(p_eye4[:, :3], w, out=np.zeros((n, 3)), where=w != 0)
+    MV = np.ascontiguousarray(ctx.modelview, dtype=np.float64)
+    P = np.ascontiguousarray(ctx.projection, dtype=np.float64)
     try:
         Minv = np.linalg.inv(MV[:3, :3])
     except np.linalg.LinAlgError:
         Minv = np.linalg.pinv(MV[:3, :3])
-    n_eye = nrm @ Minv                       # row vectors: n^T M^-1 = (M^-T n)^T
+    normal_mode, rescale = 0, 1.0
     if ctx.enabled[C.GL_NORMALIZE]:
-        ln = np.linalg.norm(n_eye, axis=1, keepdims=True)
-        n_eye = np.divide(n_eye, ln, out=np.zeros_like(n_eye), where=ln > 0)
+        normal_mode = 1
     elif ctx.enabled[C.GL_RESCALE_NORMAL]:
         s = np.sqrt(Minv[2, 0] ** 2 + Minv[2, 1] ** 2 + Minv[2, 2] ** 2)
         if s > 0:
-            n_eye = n_eye / s
-    clip = np.ascontiguousarray(p_eye4 @ P.T)
+            normal_mode, rescale = 2, float(s)
+    p_eye = np.empty((n, 3))
+    n_eye = np.empty((n, 3))
+    clip = np.empty((n, 4))
+    uv = np.empty((n, 2))
+    transform_homogeneous(np.ascontiguousarray(pos, dtype=np.float64),
+                          np.ascontiguousarray(nrm, dtype=np.float64),
+                          np.ascontiguousarray(tex, dtype=np.float64), MV, np.ascontiguousarray(Minv), P,
+                          np.ascontiguousarray(ctx.stacks[C.GL_TEXTURE][-1], dtype=np.float64),
+                          normal_mode, rescale, p_eye, n_eye, clip, uv)
 
     lighting = ctx.enabled[C.GL_LIGHTING]
     lights, n_lights = packed_lights(ctx)
@@ -428,9 +432,6 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
                        materials, lights, params, vcol, vsec, np.zeros(0, np.bool_))
     if (not lighting or not params[P_SEPARATE_SPECULAR]) and ctx.enabled[C.GL_COLOR_SUM]:
         vsec[:] = np.clip(sec[:, None, :3], 0.0, 1.0)     # glSecondaryColor
-    tq = tex @ ctx.stacks[C.GL_TEXTURE][-1].T
-    q = tq[:, 3:4]
-    uv = np.ascontiguousarray(np.divide(tq[:, :2], q, out=tq[:, :2].copy(), where=q != 0))
 
     if mode in TRIANGLE_MODES:
         quads_13 = indexed
@@ -439,7 +440,7 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
             quads_13 = bool((np.abs(clip[:, :3]) > wc).any() or (wc <= 0).any())
             for i in range(len(ctx.clip_planes)):
                 if not quads_13 and ctx.enabled[C.GL_CLIP_PLANE0 + i]:
-                    quads_13 = bool(((p_eye4 @ ctx.clip_planes[i]) < 0).any())
+                    quads_13 = bool(((pos @ MV.T @ ctx.clip_planes[i]) < 0).any())
         faces, prov = _batched_triangles(parts, quads_13)
         fill_front, fill_back = ctx.polygon_mode
         if fill_front != C.GL_FILL or fill_back != C.GL_FILL:

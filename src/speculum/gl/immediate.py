@@ -165,7 +165,7 @@ class CompiledBatch(Batch):
     value each vertex takes (0: the one current at the call).  ``finals`` are the current
     values the run leaves behind, as executing its calls would.
     """
-    __slots__ = ("calls", "pos", "tables", "finals")
+    __slots__ = ("calls", "pos", "tables", "finals", "_last")
 
     def open(self, mode):
         """glBegin(mode) inside the run (no current values recorded)."""
@@ -193,10 +193,17 @@ class CompiledBatch(Batch):
             self.tables.append((which, np.ascontiguousarray(rows[:, 1:])))
         self.positions = self.normals = self.colors = self.secondaries = None
         self.texcoords = self.edge_flags = None
+        self.pos.flags.writeable = False
+        self._last = None
 
     def arrays(self, initial):
         """(pos, nrm, col, sec, tex, edge) as ``Batch.arrays`` gives them, with initial =
-        (normal, colour, secondary, texcoord, (edge flag,)) current at the call."""
+        (normal, colour, secondary, texcoord, (edge flag,)) current at the call.  The
+        arrays are read-only, and kept for the next call with the same values (a list is
+        usually called in the same state frame after frame)."""
+        key = tuple(tuple(float(c) for c in v) for v in initial)
+        if self._last is not None and self._last[0] == key:
+            return self._last[1]
         n = len(self.pos)
         out = []
         for table, value in zip(self.tables, initial):
@@ -209,7 +216,11 @@ class CompiledBatch(Batch):
                 a = np.concatenate([value[None, :], values])[which]
             out.append(a)
         nrm, col, sec, tex, edge = out
-        return self.pos, nrm, col, sec, tex, edge[:, 0] != 0.0
+        result = (self.pos, nrm, col, sec, tex, edge[:, 0] != 0.0)
+        for a in result:
+            a.flags.writeable = False
+        self._last = (key, result)
+        return result
 
     def __len__(self):
         return len(self.positions) // 4 if self.positions is not None else len(self.pos)

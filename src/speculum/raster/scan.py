@@ -16,7 +16,12 @@ from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
 from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_small_box, edge_functions
 
-WIDE = 16      # rows of at least this many pixels take the vectorised loop
+WIDE = 16      # boxes at least this wide are first classified against the tile
+# rows of at least this many pixels are tested with branch-free selects (a loop that
+# vectorises), shorter ones with branches (cheaper to enter for a dense mesh's 1-3 pixel
+# rows); measured: 8 rather than 16 took 8-10 % off a 20k-triangle sphere's visibility
+# (rows of ~6 pixels) and changed neither the bunny's nor the dragon's
+SELECT_MIN = 8
 
 
 @inline_kernel
@@ -431,8 +436,9 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
                     hit = z < zr[i]
                     zr[i] = z if hit else zr[i]
                     ir[i] = f32 if hit else ir[i]
-            elif n >= WIDE:
-                # a long row: branch-free selects over a view indexed from 0 (vectorises)
+            elif n >= SELECT_MIN:
+                # a row of SELECT_MIN pixels or more: branch-free selects over a view
+                # indexed from 0 (vectorises)
                 zr = tz[o:o + n]
                 ir = tid[o:o + n]
                 for i in range(n):

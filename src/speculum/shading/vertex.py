@@ -159,3 +159,49 @@ def transform_vertices(positions, normals, eye_from_object, normal_matrix, clip_
         ln = math.sqrt(nx * nx + ny * ny + nz * nz)
         inv = 1.0 / ln if ln > 0.0 else 0.0
         n_eye[o, 0], n_eye[o, 1], n_eye[o, 2] = nx * inv, ny * inv, nz * inv
+
+
+@parallel_kernel
+def transform_homogeneous(pos, nrm, tex, MV, Minv, P, T, normal_mode, rescale,
+                          p_eye, n_eye, clip, uv):
+    """The GL vertex stage's transforms, for homogeneous object-space positions:
+    p4 = MV pos, p_eye = p4.xyz / p4.w (0 where w = 0), clip = P p4; n_eye = n^T Minv
+    (Minv the inverse of MV's upper 3x3), then normalised (normal_mode 1: GL_NORMALIZE;
+    zero stays zero) or divided by rescale (2: GL_RESCALE_NORMAL); texture coordinates
+    (T tex).st / q (as they are where q = 0).
+
+    pos, tex: (N, 4); nrm: (N, 3); MV, P, T: (4, 4); Minv: (3, 3); out: p_eye, n_eye
+    (N, 3), clip (N, 4), uv (N, 2), float64.
+    """
+    for v in prange(pos.shape[0]):
+        x, y, z, w = pos[v, 0], pos[v, 1], pos[v, 2], pos[v, 3]
+        ex = MV[0, 0] * x + MV[0, 1] * y + MV[0, 2] * z + MV[0, 3] * w
+        ey = MV[1, 0] * x + MV[1, 1] * y + MV[1, 2] * z + MV[1, 3] * w
+        ez = MV[2, 0] * x + MV[2, 1] * y + MV[2, 2] * z + MV[2, 3] * w
+        ew = MV[3, 0] * x + MV[3, 1] * y + MV[3, 2] * z + MV[3, 3] * w
+        if ew != 0.0:
+            p_eye[v, 0], p_eye[v, 1], p_eye[v, 2] = ex / ew, ey / ew, ez / ew
+        else:
+            p_eye[v, 0], p_eye[v, 1], p_eye[v, 2] = 0.0, 0.0, 0.0
+        for r in range(4):
+            clip[v, r] = P[r, 0] * ex + P[r, 1] * ey + P[r, 2] * ez + P[r, 3] * ew
+        a, b, c = nrm[v, 0], nrm[v, 1], nrm[v, 2]
+        nx = a * Minv[0, 0] + b * Minv[1, 0] + c * Minv[2, 0]
+        ny = a * Minv[0, 1] + b * Minv[1, 1] + c * Minv[2, 1]
+        nz = a * Minv[0, 2] + b * Minv[1, 2] + c * Minv[2, 2]
+        if normal_mode == 1:
+            ln = math.sqrt(nx * nx + ny * ny + nz * nz)
+            if ln > 0.0:
+                nx, ny, nz = nx / ln, ny / ln, nz / ln
+            else:
+                nx, ny, nz = 0.0, 0.0, 0.0
+        elif normal_mode == 2:
+            nx, ny, nz = nx / rescale, ny / rescale, nz / rescale
+        n_eye[v, 0], n_eye[v, 1], n_eye[v, 2] = nx, ny, nz
+        s0, t0, r0, q0 = tex[v, 0], tex[v, 1], tex[v, 2], tex[v, 3]
+        ts = T[0, 0] * s0 + T[0, 1] * t0 + T[0, 2] * r0 + T[0, 3] * q0
+        tt = T[1, 0] * s0 + T[1, 1] * t0 + T[1, 2] * r0 + T[1, 3] * q0
+        tq = T[3, 0] * s0 + T[3, 1] * t0 + T[3, 2] * r0 + T[3, 3] * q0
+        if tq != 0.0:
+            ts, tt = ts / tq, tt / tq
+        uv[v, 0], uv[v, 1] = ts, tt
