@@ -222,8 +222,9 @@ def test_opaque_path_matches_general_rasterizer(path):
 
 
 def test_opaque_path_matches_on_dense_overlapping_draws():
-    """Many overlapping lit triangles over several draws (state changes between them), in
-    perspective, some crossing the near plane: equal colour and depth bits."""
+    """Many overlapping lit triangles over several draws (state changes between them, every
+    depth function the visibility path takes), in perspective, some crossing the near
+    plane: equal colour and depth bits."""
     results = []
     for opaque in (True, False):
         gl_draw.OPAQUE_PATH = opaque
@@ -238,12 +239,22 @@ def test_opaque_path_matches_on_dense_overlapping_draws():
             gl.glTranslatef(0, 0, -2.0)
             pos, nrm, col = _random_triangles(np.random.default_rng(3), 600)
             pos[:, :, 2] *= 1.6                           # some in front of the near plane
-            for d in range(3):
-                gl.glShadeModel((gl.GL_SMOOTH, gl.GL_FLAT, gl.GL_SMOOTH)[d])
+            # depth functions the visibility path takes: LESS, LEQUAL (then the same
+            # triangles again: equal depths, the later wins), ALWAYS, and no depth test
+            # (the last fragment wins, the depth buffer untouched)
+            for d, (func, shade, span) in enumerate([
+                    (gl.GL_LESS, gl.GL_SMOOTH, (0, 200)), (gl.GL_LEQUAL, gl.GL_FLAT, (200, 400)),
+                    (gl.GL_LEQUAL, gl.GL_SMOOTH, (200, 400)), (gl.GL_ALWAYS, gl.GL_SMOOTH, (400, 450)),
+                    (None, gl.GL_SMOOTH, (450, 600))]):
+                gl.glShadeModel(shade)
+                if func is None:
+                    gl.glDisable(gl.GL_DEPTH_TEST)
+                else:
+                    gl.glDepthFunc(func)
                 gl.glBegin(gl.GL_TRIANGLES)
-                for t in range(d * 200, (d + 1) * 200):
+                for t in range(*span):
                     for k in range(3):
-                        gl.glColor4fv(col[t, k])
+                        gl.glColor4fv(col[t, k] if d != 2 else col[t, k, ::-1])
                         gl.glNormal3fv(nrm[t, k])
                         gl.glVertex3fv(pos[t, k])
                 gl.glEnd()

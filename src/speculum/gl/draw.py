@@ -33,7 +33,7 @@ from ..raster.fragment_ops import (F_ALPHA_REF, F_BLEND_COLOR, O_ALPHA_FUNC,
 from ..raster import pipeline
 from ..raster.pipeline import face_setup
 from ..shading import vectorized
-from ..raster.scan import TILE, bin_triangles
+from ..raster.scan import DEPTH_ALWAYS, DEPTH_LEQUAL, DEPTH_LESS, TILE, bin_triangles
 from ..shading.fog import FOG_EXP, FOG_EXP2, FOG_LINEAR
 from ..shading.fragment import (FACE_FRONT, P_AMBIENT, P_FOG_COLOR, P_FOG_DENSITY, P_FOG_END,
                                 P_FOG_MODE, P_FOG_START, P_LIGHTING, P_LOCAL_VIEWER,
@@ -296,12 +296,23 @@ def fragment_ops(ctx):
 OPAQUE_PATH = True
 
 
+_OPAQUE_FUNCS = {C.GL_LESS - C.GL_NEVER: DEPTH_LESS, C.GL_LEQUAL - C.GL_NEVER: DEPTH_LEQUAL,
+                 C.GL_ALWAYS - C.GL_NEVER: DEPTH_ALWAYS}
+
+
 def _plain(ops):
-    """The fragment state ``raster_gl_opaque`` implements: depth test GL_LESS with the
-    depth written, every colour channel written, no blending, alpha or stencil test."""
-    return bool(ops[O_DEPTH_TEST] and ops[O_DEPTH_FUNC] == C.GL_LESS - C.GL_NEVER
-                and ops[O_DEPTH_MASK] and not ops[O_BLEND] and not ops[O_ALPHA_TEST]
-                and not ops[O_STENCIL_TEST] and ops[O_MASK_R:O_MASK_R + 4].all())
+    """The visibility pass's depth function (``scan.DEPTH_*``) for the fragment state
+    ``raster_gl_opaque`` implements, or None: every colour channel written, no blending,
+    alpha or stencil test, and either no depth test (the last fragment wins, depth
+    untouched) or GL_LESS, GL_LEQUAL or GL_ALWAYS with the depth written (a test without
+    writes lets a farther fragment of the same draw win: not a visibility pass)."""
+    if ops[O_BLEND] or ops[O_ALPHA_TEST] or ops[O_STENCIL_TEST] or not ops[O_MASK_R:O_MASK_R + 4].all():
+        return None
+    if not ops[O_DEPTH_TEST]:
+        return DEPTH_ALWAYS
+    if not ops[O_DEPTH_MASK]:
+        return None
+    return _OPAQUE_FUNCS.get(int(ops[O_DEPTH_FUNC]))
 
 
 def _raster_rect(ctx):
@@ -534,7 +545,8 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     planes = [ctx.clip_planes[i] for i in range(len(ctx.clip_planes))
               if ctx.enabled[C.GL_CLIP_PLANE0 + i]]
     planes = np.array(planes, dtype=np.float64).reshape(-1, 4)
-    if OPAQUE_PATH and stipple is None and not offset.any() and len(planes) == 0 and _plain(ops):
+    func = _plain(ops)
+    if OPAQUE_PATH and stipple is None and not offset.any() and len(planes) == 0 and func is not None:
         tile_start, rxy, rz = bin_triangles(R, ntx, nty, records=True)
         if len(rxy):
             # colours only interpolated or copied: the secondary colour (separate specular,
@@ -543,7 +555,7 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
                 (params[P_SHADE] != SHADE_PHONG or not params[P_LIGHTING]) and texture is None
                 and params[P_FOG_MODE] == 0 and not (fsec if params[P_SHADE] == SHADE_FLAT else vsec).any())
             raster_gl_opaque(tile_start, rxy, rz, R[10], ntx, nty, vp, ctx.depth, ctx.color, S,
-                             interpolated_only)
+                             interpolated_only, func, bool(ops[O_DEPTH_TEST]))
         return
     tile_start, tile_tris = bin_triangles(R, ntx, nty)
     if len(tile_tris) == 0:

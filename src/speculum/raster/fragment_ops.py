@@ -342,10 +342,11 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S):
 
 @parallel_kernel
 def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
-                     interpolated_only):
-    """``raster_gl`` for the plain state of an opaque draw: depth test GL_LESS with the
-    depth written, all colour channels written, no alpha or stencil test, blending,
-    stipple, user clip planes or polygon offset.  The same pixels, depths and colours,
+                     interpolated_only, func, write_depth):
+    """``raster_gl`` for the plain state of an opaque draw: depth test GL_LESS, GL_LEQUAL
+    or GL_ALWAYS with the depth written, or no depth test (``func``: ``scan.DEPTH_*``;
+    write_depth False for no test), all colour channels written, no alpha or stencil
+    test, blending, stipple, user clip planes or polygon offset.  The same pixels, depths and colours,
     faster: each tile's triangles (records of ``bin_triangles``) are drawn into a
     tile-sized depth and id buffer loaded from the depth buffer (the visibility pass of the
     scene path, ``visibility_records``), and then only the fragments left visible are
@@ -383,15 +384,16 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
                 zr = tz[jj * TILE:jj * TILE + ni]
                 for i in range(ni):
                     zr[i] = drow[i]
-            visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid)
+            visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func)
             if interpolated_only:
                 for jj in range(nj):
                     j = ty0 + jj
                     # tz is the depth buffer wherever nothing was drawn: all of it goes back
-                    drow = depth[j, tx0:tx0 + ni]
-                    zr = tz[jj * TILE:jj * TILE + ni]
-                    for i in range(ni):
-                        drow[i] = zr[i]
+                    if write_depth:
+                        drow = depth[j, tx0:tx0 + ni]
+                        zr = tz[jj * TILE:jj * TILE + ni]
+                        for i in range(ni):
+                            drow[i] = zr[i]
                     _opaque_row_interpolated(tid[jj * TILE:jj * TILE + ni], tx0, j, vp,
                                              rgba[j * W * 4:(j + 1) * W * 4], S)
                 continue
@@ -401,7 +403,8 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
                 for i in range(ni):
                     f = tid[jj * TILE + i]
                     if f >= 0:
-                        depth[j, tx0 + i] = tz[jj * TILE + i]
+                        if write_depth:
+                            depth[j, tx0 + i] = tz[jj * TILE + i]
                         fids[n] = f
                         xs[n] = tx0 + i
                         n += 1

@@ -337,7 +337,7 @@ def _box_coverage(i0, i1, j0, j1, A, B, C):
 
 @inline_kernel
 def _small_box(i0, j0, wide, tall, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc,
-               f, tz, tid):
+               f, tz, tid, func):
     """Face f over the box of at most 2 x 2 pixels from (i0, j0) (wide: 2 columns, tall:
     2 rows) in the tile buffers tz, tid (from (tx0, ty0)).  A centre outside the box or
     the face gets a test that fails, at the box's first pixel (always in the tile), so
@@ -356,7 +356,7 @@ def _small_box(i0, j0, wide, tall, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2,
                        | (e2 + di * A2 * SUBPIXEL)) >= 0) & (di <= wide) & (dj <= tall)
             o = o00 + dj * TILE + di if inside else o00
             z = window_depth(zrow + di * zstep)
-            hit = inside & (z < tz[o])
+            hit = inside & depth_passes(z, tz[o], func)
             tz[o] = z if hit else tz[o]
             tid[o] = f if hit else tid[o]
 
@@ -370,6 +370,17 @@ def window_depth(z):
     return np.float32(min(max(z, 0.0), 1.0))
 
 
+DEPTH_LESS, DEPTH_LEQUAL, DEPTH_ALWAYS = 0, 1, 2
+
+
+@inline_kernel
+def depth_passes(z, stored, func):
+    """The visibility pass's depth test, without branches: func DEPTH_LESS (the scene
+    API; GL's default), DEPTH_LEQUAL, or DEPTH_ALWAYS (GL_ALWAYS, or the depth test
+    disabled: the last fragment wins)."""
+    return (z < stored) | ((func == DEPTH_LEQUAL) & (z == stored)) | (func == DEPTH_ALWAYS)
+
+
 @kernel
 def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
     """Tile k's triangles (records of ``bin_triangles``), in submission order, into the
@@ -377,14 +388,14 @@ def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
     here (``visibility_records`` draws them)."""
     tz[:] = np.float32(1.0)
     tid[:] = np.int32(-1)
-    visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid)
+    visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, DEPTH_LESS)
 
 
 @kernel
-def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
+def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
     """Tile k's triangles (records of ``bin_triangles``), in submission order, into the
     tile's depth tz and ids tid (TILE * TILE, row-major from (tx0, ty0)) as they are:
-    depth test LESS, depth written.
+    depth test ``func`` (``depth_passes``), tz updated.
 
     A triangle is first classified against its box in the tile (llvmpipe's trivial
     accept and reject): one that misses every pixel centre of the box is skipped, one that
@@ -406,7 +417,7 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
             # and depth-tested without branches (which of them a face covers is not
             # predictable); the same integers and depths as the row loops below
             _small_box(i0, j0, i1 > i0, j1 > j0, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2,
-                       zx, zy, zc, f32, tz, tid)
+                       zx, zy, zc, f32, tz, tid, func)
             continue
         n = i1 - i0 + 1
         full = False
@@ -433,7 +444,7 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
                 ir = tid[o:o + n]
                 for i in range(n):
                     z = window_depth(zrow + i * zstep)
-                    hit = z < zr[i]
+                    hit = depth_passes(z, zr[i], func)
                     zr[i] = z if hit else zr[i]
                     ir[i] = f32 if hit else ir[i]
             elif n >= SELECT_MIN:
@@ -444,7 +455,7 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
                 for i in range(n):
                     z = window_depth(zrow + i * zstep)
                     hit = ((e0 + i * step0) | (e1 + i * step1) | (e2 + i * step2)) >= 0
-                    hit = hit and z < zr[i]
+                    hit = hit & depth_passes(z, zr[i], func)
                     zr[i] = z if hit else zr[i]
                     ir[i] = f32 if hit else ir[i]
             else:
@@ -452,7 +463,7 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
                 for i in range(n):
                     if (e0 | e1 | e2) >= 0:
                         z = window_depth(zrow + i * zstep)
-                        if z < tz[o + i]:
+                        if depth_passes(z, tz[o + i], func):
                             tz[o + i] = z
                             tid[o + i] = f32
                     e0 += step0
