@@ -25,6 +25,7 @@ and glVertex3f per vertex, every frame) through speculum.gl and through PyOpenGL
 frame), which the issue's list does not name but a course program often does.
 """
 import argparse
+import gc
 import json
 import math
 import os
@@ -469,6 +470,11 @@ def bench_rows(scenes, resolutions, modes, repeats, threads=None):
     with tempfile.TemporaryDirectory() as workdir:
         for name in scenes:
             for (w, h) in resolutions:
+                # each scene starts as the Mesa side does, in a fresh state: not with the
+                # memory pool holding the previous scene's frames (after the dragon, 380
+                # MB; measured: the display-list sphere's frames then took 1.5x as long)
+                release_memory()
+                gc.collect()
                 row_modes = {"overdraw": ["glsl_pt8"], IMMEDIATE: ["ff_dir1"],
                              DISPLAY_LIST: ["ff_dir1"]}.get(name, modes)
                 if name in (IMMEDIATE, DISPLAY_LIST):
