@@ -14,6 +14,7 @@ import functools
 
 import numpy as np
 
+from ..core import workspace as ws
 from ..lighting.lights import (L_AMBIENT, L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT,
                                L_POSITION, L_SPECULAR, L_SPOT_DIR, LIGHT_SIZE)
 from ..lighting.material import (CM_AMBIENT, CM_AMBIENT_AND_DIFFUSE, CM_BACK, CM_DIFFUSE,
@@ -398,10 +399,12 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
         s = np.sqrt(Minv[2, 0] ** 2 + Minv[2, 1] ** 2 + Minv[2, 2] ** 2)
         if s > 0:
             normal_mode, rescale = 2, float(s)
-    p_eye = np.empty((n, 3))
-    n_eye = np.empty((n, 3))
-    clip = np.empty((n, 4))
-    uv = np.empty((n, 2))
+    # per-draw arrays from the frame pool (``core.workspace``): memory of earlier draws,
+    # not fresh pages to fault in
+    p_eye = ws.empty("gl.p_eye", (n, 3))
+    n_eye = ws.empty("gl.n_eye", (n, 3))
+    clip = ws.empty("gl.clip", (n, 4))
+    uv = ws.empty("gl.uv", (n, 2))
     transform_homogeneous(np.ascontiguousarray(pos, dtype=np.float64),
                           np.ascontiguousarray(nrm, dtype=np.float64),
                           np.ascontiguousarray(tex, dtype=np.float64), MV, np.ascontiguousarray(Minv), P,
@@ -426,11 +429,11 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
         cm = CM_AMBIENT_AND_DIFFUSE | CM_FRONT | CM_BACK     # unlit: the vertex colour
     shade = {C.GL_FLAT: SHADE_FLAT, C.GL_SMOOTH: SHADE_GOURAUD}.get(ctx.shade_model, SHADE_PHONG)
     params = render_params(ctx, n_lights, shade)
-    vcm = np.full(n, cm, np.int8)
-    vmat = np.zeros(n, np.int32) if vmat is None else np.ascontiguousarray(vmat, dtype=np.int32)
+    vcm = ws.full("gl.vcm", n, cm, np.int8)
+    vmat = ws.zeros("gl.vmat", n, np.int32) if vmat is None else np.ascontiguousarray(vmat, dtype=np.int32)
     col = np.ascontiguousarray(col)
-    vcol = np.zeros((n, 2, 4))
-    vsec = np.zeros((n, 2, 3))
+    vcol = ws.zeros("gl.vcol", (n, 2, 4))
+    vsec = ws.zeros("gl.vsec", (n, 2, 3))
     fast = None
     if pipeline.VECTORIZED and lighting and not ctx.enabled[C.GL_COLOR_MATERIAL]:
         fast = vectorized.tables(params, lights, materials)
@@ -491,10 +494,11 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     if F == 0:
         return
     faces = np.ascontiguousarray(faces, dtype=np.int32)
-    binv = np.zeros((F, 9))
-    front = np.empty(F, np.bool_)
-    ok = np.empty(F, np.bool_)
-    mirrored = np.full(F, ctx.front_face == C.GL_CW)
+    # (binv is read only for the faces drawn, whose rows face_setup writes)
+    binv = ws.empty("gl.binv", (F, 9))
+    front = ws.empty("gl.front", F, np.bool_)
+    ok = ws.empty("gl.ok", F, np.bool_)
+    mirrored = ws.full("gl.mirrored", F, ctx.front_face == C.GL_CW, np.bool_)
     face_setup(clip, faces, mirrored, np.zeros((0, 2)), np.zeros(0, np.bool_), binv, front, ok)
     keep = ok.copy()
     if cull and ctx.enabled[C.GL_CULL_FACE]:
@@ -526,7 +530,7 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
         fcol, fsec = np.zeros((1, 2, 4)), np.zeros((1, 2, 3))
     textures = [texture] if texture is not None else []
     texels, levels, tinfo, tparams = pack_textures(textures)
-    fmat = np.zeros(F, np.int32) if fmat is None else np.ascontiguousarray(fmat, dtype=np.int32)
+    fmat = ws.zeros("gl.fmat", F, np.int32) if fmat is None else np.ascontiguousarray(fmat, dtype=np.int32)
     S = (faces, binv, fflags, fmat, fnormal, np.ascontiguousarray(p_eye), np.ascontiguousarray(n_eye),
          uv, col, vcol, vsec, fcol, fsec, materials, lights, params, texels, levels, tinfo, tparams)
     x, y, w, h = ctx.viewport
