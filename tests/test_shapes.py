@@ -354,7 +354,10 @@ def test_teapot_uvs_are_patch_parameters():
 def test_teapot_patch_orientation_check():
     raw = shapes._read_teapot_data() @ shapes._Z_UP_TO_Y_UP.T
     assert raw.shape == (32, 4, 4, 3)
-    assert not shapes._inward_patches(raw).any()       # Newell's data is consistent
+    # Newell's data is consistent, and the stored list the teapot uses says so
+    np.testing.assert_array_equal(np.nonzero(shapes._inward_patches(raw))[0],
+                                  np.array(shapes._TEAPOT_INWARD, dtype=int))
+    assert not shapes._inward_patches(raw).any()
     # reverse a rim, a body, a handle, a spout, a lid and a bottom patch: all are caught
     flipped = raw.copy()
     bad = [2, 6, 13, 18, 24, 30]

@@ -560,17 +560,24 @@ def _inward_patches(grid, n=12, samples=(0.3, 0.5, 0.7)):
     return inward
 
 
+# The patches of the packaged data whose dP/du x dP/dv points inward: none, Newell's data
+# is consistently ordered.  ``_inward_patches`` finds them by ray parity; a test checks this
+# list against it, so that the check is not paid at every start (0.6 s of ray casting,
+# a third of the demo's warm run).
+_TEAPOT_INWARD = ()
+
+
 @functools.lru_cache(maxsize=1)
 def _teapot_patches():
     """The 32 control grids, y up, each ordered so that dP/du x dP/dv points outward.
 
-    Newell's data is in fact consistently ordered (no patch needs flipping), but the
-    orientation is checked rather than assumed.  A patch found inward has its u direction
-    reversed (columns reversed) rather than its triangles flipped, so that its uvs stay
-    upright seen from outside.  Cached (read-only): reading and checking is done once.
+    A patch in ``_TEAPOT_INWARD`` has its u direction reversed (columns reversed) rather
+    than its triangles flipped, so that its uvs stay upright seen from outside.  Cached
+    (read-only): the data is read once.
     """
     grid = _read_teapot_data() @ _Z_UP_TO_Y_UP.T
-    flip = _inward_patches(grid)
+    flip = np.zeros(len(grid), dtype=bool)
+    flip[list(_TEAPOT_INWARD)] = True
     grid[flip] = grid[flip][:, :, ::-1]
     grid.setflags(write=False)
     return grid
