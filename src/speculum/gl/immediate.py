@@ -193,14 +193,15 @@ class CompiledBatch(Batch):
             self.tables.append((which, np.ascontiguousarray(rows[:, 1:])))
         self.positions = self.normals = self.colors = self.secondaries = None
         self.texcoords = self.edge_flags = None
-        self.pos.flags.writeable = False
         self._last = None
 
     def arrays(self, initial):
         """(pos, nrm, col, sec, tex, edge) as ``Batch.arrays`` gives them, with initial =
         (normal, colour, secondary, texcoord, (edge flag,)) current at the call.  The
-        arrays are read-only, and kept for the next call with the same values (a list is
-        usually called in the same state frame after frame)."""
+        arrays are kept for the next call with the same values (a list is usually called
+        in the same state frame after frame).  The draw only reads them; they are not
+        flagged read-only, because Numba types read-only arrays apart and would compile
+        the vertex kernels a second time for them."""
         key = tuple(tuple(float(c) for c in v) for v in initial)
         if self._last is not None and self._last[0] == key:
             return self._last[1]
@@ -217,8 +218,6 @@ class CompiledBatch(Batch):
             out.append(a)
         nrm, col, sec, tex, edge = out
         result = (self.pos, nrm, col, sec, tex, edge[:, 0] != 0.0)
-        for a in result:
-            a.flags.writeable = False
         self._last = (key, result)
         return result
 
