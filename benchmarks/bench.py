@@ -179,9 +179,8 @@ def immediate_setup(gl, w, h):
     gl.glClearColor(0, 0, 0, 1)
 
 
-def immediate_frame(gl, rings):
-    """One frame: clear, the sphere in immediate mode, glFinish."""
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+def _sphere_strips(gl, rings):
+    """The sphere in immediate mode: a triangle strip per stack."""
     for i in range(IMMEDIATE_STACKS):
         a, b = rings[i], rings[i + 1]
         gl.glBegin(gl.GL_TRIANGLE_STRIP)
@@ -193,6 +192,12 @@ def immediate_frame(gl, rings):
             gl.glNormal3f(x, y, z)
             gl.glVertex3f(x, y, z)
         gl.glEnd()
+
+
+def immediate_frame(gl, rings):
+    """One frame: clear, the sphere in immediate mode, glFinish."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    _sphere_strips(gl, rings)
     gl.glFinish()
 
 
@@ -200,17 +205,7 @@ def immediate_list(gl, rings):
     """The sphere compiled into a display list (GL_COMPILE, outside the timed frames)."""
     lst = gl.glGenLists(1)
     gl.glNewList(lst, gl.GL_COMPILE)
-    for i in range(IMMEDIATE_STACKS):
-        a, b = rings[i], rings[i + 1]
-        gl.glBegin(gl.GL_TRIANGLE_STRIP)
-        for j in range(IMMEDIATE_SLICES + 1):
-            x, y, z = a[j]
-            gl.glNormal3f(x, y, z)
-            gl.glVertex3f(x, y, z)
-            x, y, z = b[j]
-            gl.glNormal3f(x, y, z)
-            gl.glVertex3f(x, y, z)
-        gl.glEnd()
+    _sphere_strips(gl, rings)
     gl.glEndList()
     return lst
 

@@ -301,7 +301,7 @@ _OPAQUE_FUNCS = {C.GL_LESS - C.GL_NEVER: DEPTH_LESS, C.GL_LEQUAL - C.GL_NEVER: D
                  C.GL_ALWAYS - C.GL_NEVER: DEPTH_ALWAYS}
 
 
-def _plain(ops):
+def _opaque_depth_func(ops):
     """The visibility pass's depth function (``scan.DEPTH_*``) for the fragment state
     ``raster_gl_opaque`` implements, or None: every colour channel written, no blending,
     alpha or stencil test, and either no depth test (the last fragment wins, depth
@@ -549,7 +549,7 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     planes = [ctx.clip_planes[i] for i in range(len(ctx.clip_planes))
               if ctx.enabled[C.GL_CLIP_PLANE0 + i]]
     planes = np.array(planes, dtype=np.float64).reshape(-1, 4)
-    func = _plain(ops)
+    func = _opaque_depth_func(ops)
     if OPAQUE_PATH and stipple is None and not offset.any() and len(planes) == 0 and func is not None:
         tile_start, rxy, rz = bin_triangles(R, ntx, nty, records=True)
         if len(rxy):

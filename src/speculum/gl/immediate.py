@@ -138,20 +138,28 @@ class Batch:
         return pos, nrm, col, sec, tex, edge, mat
 
 
-def _per_vertex(changes, k, stamps):
-    """(n, k) values of an attribute at the vertices stamped ``stamps`` (the length of
-    ``positions`` when each was emitted): each takes the last change stamped at or
-    before it.  changes: flat [stamp, v_1..v_k, stamp, v_1..v_k, ...], the first stamped 0
-    or earlier than every vertex."""
+def _change_table(changes, k, stamps):
+    """(which (n,), values (R, k)) of an attribute's changes at the vertices stamped
+    ``stamps`` (the length of ``positions`` when each was emitted): vertex i takes
+    values[which[i] - 1], the last change stamped at or before it (which 0: none).
+    changes: flat [stamp, v_1..v_k, stamp, v_1..v_k, ...]."""
     rows = np.fromiter(changes, np.float64, len(changes)).reshape(-1, k + 1)
-    if len(rows) == 1:
-        out = np.empty((len(stamps), k))
-        out[:] = rows[0, 1:]
-        return out
     # changes are recorded in order, so the stamps are sorted; side="right" makes the
     # last of several changes before one vertex win
-    which = np.searchsorted(rows[:, 0], stamps, side="right") - 1
-    return np.ascontiguousarray(rows[which, 1:])
+    which = np.searchsorted(rows[:, 0], stamps, side="right")
+    return which, np.ascontiguousarray(rows[:, 1:])
+
+
+def _per_vertex(changes, k, stamps):
+    """(n, k) values of an attribute at the vertices stamped ``stamps``: each takes the
+    last change at or before it (``_change_table``); the first change is stamped 0 or
+    earlier than every vertex."""
+    if len(changes) == k + 1:           # one value for the whole batch
+        out = np.empty((len(stamps), k))
+        out[:] = changes[1:]
+        return out
+    which, values = _change_table(changes, k, stamps)
+    return values[which - 1]
 
 
 class CompiledBatch(Batch):
@@ -180,17 +188,11 @@ class CompiledBatch(Batch):
         self.finals = finals
         self.pos = np.fromiter(self.positions, np.float64, 4 * n).reshape(n, 4)
         stamps = 4 * np.arange(n)
-        self.tables = []
-        for log, k in ((self.normals, 3), (self.colors, 4), (self.secondaries, 4),
-                       (self.texcoords, 4), (self.edge_flags, 1)):
-            if not log:
-                self.tables.append(None)
-                continue
-            rows = np.fromiter(log, np.float64, len(log)).reshape(-1, k + 1)
-            # 0: no change before the vertex (the value current at the call), else 1 + the
-            # last change at or before it
-            which = np.searchsorted(rows[:, 0], stamps, side="right")
-            self.tables.append((which, np.ascontiguousarray(rows[:, 1:])))
+        # per attribute set in the run: (which, values), which 0 for the value current at
+        # the call
+        self.tables = [_change_table(log, k, stamps) if log else None
+                       for log, k in ((self.normals, 3), (self.colors, 4), (self.secondaries, 4),
+                                      (self.texcoords, 4), (self.edge_flags, 1))]
         self.positions = self.normals = self.colors = self.secondaries = None
         self.texcoords = self.edge_flags = None
         self._last = None
@@ -293,34 +295,19 @@ def fast_normal(slow, state):
 def fast_color(n, slow, state):
     """glColor{3,4}{f,d}: recorded as a change of the vertices' colour (the current colour
     follows at glEnd, and with it colour-material tracking)."""
-    if n == 3:
-        def glColor(*args):
-            ctx = state._current
-            if ctx is not None:
-                rec = ctx.recording
-                if rec is not None:
-                    a = args[0] if len(args) == 1 else args
-                    try:
-                        rec.colors.extend((len(rec.positions), float(a[0]), float(a[1]),
-                                           float(a[2]), 1.0))
-                    except (TypeError, ValueError, IndexError):
-                        return slow(*args)
-                    return None
-            return slow(*args)
-    else:
-        def glColor(*args):
-            ctx = state._current
-            if ctx is not None:
-                rec = ctx.recording
-                if rec is not None:
-                    a = args[0] if len(args) == 1 else args
-                    try:
-                        rec.colors.extend((len(rec.positions), float(a[0]), float(a[1]),
-                                           float(a[2]), float(a[3])))
-                    except (TypeError, ValueError, IndexError):
-                        return slow(*args)
-                    return None
-            return slow(*args)
+    def glColor(*args):
+        ctx = state._current
+        if ctx is not None:
+            rec = ctx.recording
+            if rec is not None:
+                a = args[0] if len(args) == 1 else args
+                try:
+                    rec.colors.extend((len(rec.positions), float(a[0]), float(a[1]),
+                                       float(a[2]), float(a[3]) if n == 4 else 1.0))
+                except (TypeError, ValueError, IndexError):
+                    return slow(*args)
+                return None
+        return slow(*args)
     return glColor
 
 

@@ -13,6 +13,7 @@ from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_SHADE, P_TWO_SIDED, SHADE_FLAT,
                                 barycentric, shade_span, span_scratch)
 from .edges import SUBPIXEL
+from .passes import face_run_data
 from .scan import TILE, fetch_triangle, visibility_records, window_depth
 
 # ops: (OPS_SIZE,) int64
@@ -315,13 +316,8 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S):
                 out[4 * k + 3] = a
             i = i_end
             continue
-        m0, m1, m2 = binv[f, 0], binv[f, 1], binv[f, 2]
-        m3, m4, m5 = binv[f, 3], binv[f, 4], binv[f, 5]
-        m6, m7, m8 = binv[f, 6], binv[f, 7], binv[f, 8]
-        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-        r0, g0, u0, a0 = vcol[i0, side, 0], vcol[i0, side, 1], vcol[i0, side, 2], vcol[i0, side, 3]
-        r1, g1, u1, a1 = vcol[i1, side, 0], vcol[i1, side, 1], vcol[i1, side, 2], vcol[i1, side, 3]
-        r2, g2, u2, a2 = vcol[i2, side, 0], vcol[i2, side, 1], vcol[i2, side, 2], vcol[i2, side, 3]
+        (m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, g0, u0, a0, r1, g1, u1, a1,
+         r2, g2, u2, a2) = face_run_data(binv, faces, vcol, f, side)
         dr1, dg1, du1, da1 = r1 - r0, g1 - g0, u1 - u0, a1 - a0
         dr2, dg2, du2, da2 = r2 - r0, g2 - g0, u2 - u0, a2 - a0
         for k in range(i_end - i):

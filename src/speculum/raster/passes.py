@@ -10,7 +10,7 @@ Both call the same ``shade_fragment``, so they give the same colour for the same
 """
 import numpy as np
 
-from ..core.jit import kernel, parallel_kernel, prange
+from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from ..core.runs import fill_run, run_end
 from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_SHADE, P_TWO_SIDED, SHADE_FLAT,
                                 shade_span, span_scratch, surface_aux)
@@ -19,6 +19,18 @@ from .scan import fetch_triangle, window_depth
 
 
 SHORT_RUN = 8   # runs shorter than this are shaded straight into the buffer
+
+
+@inline_kernel
+def face_run_data(binv, faces, vcol, f, side):
+    """What an interpolated run of face f reads once: M^-1 (m0..m8) and the colours of its
+    three vertices on ``side`` (r0, g0, u0, a0, r1, .., a2)."""
+    i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+    return (binv[f, 0], binv[f, 1], binv[f, 2], binv[f, 3], binv[f, 4], binv[f, 5],
+            binv[f, 6], binv[f, 7], binv[f, 8],
+            vcol[i0, side, 0], vcol[i0, side, 1], vcol[i0, side, 2], vcol[i0, side, 3],
+            vcol[i1, side, 0], vcol[i1, side, 1], vcol[i1, side, 2], vcol[i1, side, 3],
+            vcol[i2, side, 0], vcol[i2, side, 1], vcol[i2, side, 2], vcol[i2, side, 3])
 
 
 @kernel
@@ -61,13 +73,8 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S):
             fill_run(rgba[base + 4 * i:base + 4 * i_end], i_end - i, cr, cg, cb, ca)
             i = i_end
             continue
-        m0, m1, m2 = binv[f, 0], binv[f, 1], binv[f, 2]
-        m3, m4, m5 = binv[f, 3], binv[f, 4], binv[f, 5]
-        m6, m7, m8 = binv[f, 6], binv[f, 7], binv[f, 8]
-        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-        r0, g0, u0, a0 = vcol[i0, side, 0], vcol[i0, side, 1], vcol[i0, side, 2], vcol[i0, side, 3]
-        r1, g1, u1, a1 = vcol[i1, side, 0], vcol[i1, side, 1], vcol[i1, side, 2], vcol[i1, side, 3]
-        r2, g2, u2, a2 = vcol[i2, side, 0], vcol[i2, side, 1], vcol[i2, side, 2], vcol[i2, side, 3]
+        (m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, g0, u0, a0, r1, g1, u1, a1,
+         r2, g2, u2, a2) = face_run_data(binv, faces, vcol, f, side)
         n = i_end - i
         if n < SHORT_RUN:
             # a few pixels (small triangles): straight into the buffer, no planes
