@@ -541,11 +541,20 @@ def main(argv=None):
     a = ap.parse_args(argv)
     if a.quick:
         a.scenes, a.res, a.repeats = "bunny,quad", "512x512", 2
-    res = [tuple(int(x) for x in r.split("x")) for r in a.res.split(",")]
+    scenes, modes = a.scenes.split(","), a.modes.split(",")
+    known_scenes = ("bunny", "dragon1p6m", "quad", "overdraw", IMMEDIATE, DISPLAY_LIST)
+    for kind, given, known in (("scene", scenes, known_scenes), ("mode", modes, MODES)):
+        unknown = [x for x in given if x not in known]
+        if unknown:     # an unknown mode would silently render something else on each side
+            ap.error(f"unknown {kind} {', '.join(unknown)}; choose from {', '.join(known)}")
+    try:
+        res = [tuple(int(x) for x in r.split("x")) for r in a.res.split(",")]
+    except ValueError:
+        ap.error(f"--res takes WxH[,WxH...], got {a.res!r}")
     print(f"{'scene':>10} {'res':<9} {'mode':<13} {'speculum':>9} {'llvmpipe':>9} {'ratio':>7} "
           f"{'peak MB':>8} {'MAD':>6}")
     print(f"{'':>10} {'':<9} {'':<13} {'ms':>9} {'ms':>9} {'':>7}")
-    rows = bench_rows(a.scenes.split(","), res, a.modes.split(","), a.repeats, a.threads)
+    rows = bench_rows(scenes, res, modes, a.repeats, a.threads)
     extra = {} if a.no_startup else startup_times()
     for k, v in extra.items():
         print(f"{k}: {v:.2f}")
