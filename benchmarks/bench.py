@@ -510,21 +510,26 @@ def bench_rows(scenes, resolutions, modes, repeats, threads=None):
     return rows
 
 
+WARM_RUNS = 5    # warm starts are a second or two each: a median of several, as elsewhere
+
+
 def startup_times():
-    """Cold (empty Numba cache) and warm `speculum demo`, and import + first render."""
+    """Cold (empty Numba cache) and warm `speculum demo` (the median of WARM_RUNS), and
+    import + first render (warm cache, median of WARM_RUNS)."""
     out = {}
     with tempfile.TemporaryDirectory() as cache, tempfile.TemporaryDirectory() as tmp:
         env = dict(os.environ, NUMBA_CACHE_DIR=cache)
-        for label in ("demo_cold_s", "demo_warm_s"):
+
+        def wall(args):
             t0 = time.perf_counter()
-            subprocess.run([sys.executable, "-m", "speculum", "demo", "-o", os.path.join(tmp, "d.png")],
-                           env=env, check=True, capture_output=True)
-            out[label] = time.perf_counter() - t0
+            subprocess.run([sys.executable] + args, env=env, check=True, capture_output=True)
+            return time.perf_counter() - t0
+        demo = ["-m", "speculum", "demo", "-o", os.path.join(tmp, "d.png")]
+        out["demo_cold_s"] = wall(demo)
+        out["demo_warm_s"] = statistics.median(wall(demo) for _ in range(WARM_RUNS))
         code = ("import speculum as sp; s = sp.Scene(); s.add(sp.shapes.sphere()); "
                 "s.add(sp.DirectionalLight()); sp.render(s, sp.Camera.look_at(), 640, 480)")
-        t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True)
-        out["first_image_s"] = time.perf_counter() - t0
+        out["first_image_s"] = statistics.median(wall(["-c", code]) for _ in range(WARM_RUNS))
     return out
 
 

@@ -14,8 +14,8 @@ The pass, per row of the visibility buffer:
 
 1. fragments are gathered into a span (up to SPAN of them, of one material and side);
    each run of pixels of one face is interpolated (perspective-correct barycentrics from
-   M^-1, the eye-space point P and the renormalised normal N, in float64 as the
-   reference does, stored as float32) together with the view vector V;
+   M^-1, the eye-space point P and the normal N, in float64 as the reference does),
+   then N is renormalised and the view vector V formed in float32, and stored;
 2. the lighting equation runs light by light over the span, in float32 (OpenGL's
    precision): direction L and attenuation F per light kind, the spot cone, then
    Lambert and the specular term (Phong's R.V or Blinn's N.H) raised to the integer
@@ -151,7 +151,7 @@ def _start_fragment(sc, k, px, py, pz, nx, ny, nz, local_viewer, e0, e1, e2):
     (e0, e1, e2: emission + ambient * scene ambient; 0)."""
     if local_viewer:
         vn = math.sqrt(px * px + py * py + pz * pz)
-        iv = -1.0 / vn if vn > 0.0 else 0.0
+        iv = np.float32(-1.0) / vn if vn > np.float32(0.0) else np.float32(0.0)
         vx, vy, vz = px * iv, py * iv, pz * iv
     else:
         vx, vy, vz = 0.0, 0.0, 1.0
@@ -178,7 +178,8 @@ def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye
                      local_viewer, base):
     """Span slots n0..n0+cnt-1 <- the fragments at columns x0..x0+cnt-1 of face f: P, N
     (renormalised, times sgn), V, and the primary / secondary accumulators (base (3,),
-    0).  Interpolation in float64, as ``fragment._interpolate_run``."""
+    0).  Interpolation in float64, as ``fragment._interpolate_run``; the normalisations
+    in float32."""
     m0, m1, m2 = binv[f, 0], binv[f, 1], binv[f, 2]
     m3, m4, m5 = binv[f, 3], binv[f, 4], binv[f, 5]
     m6, m7, m8 = binv[f, 6], binv[f, 7], binv[f, 8]
@@ -190,6 +191,7 @@ def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye
     nbx, nby, nbz = n_eye[i1, 0], n_eye[i1, 1], n_eye[i1, 2]
     ncx, ncy, ncz = n_eye[i2, 0], n_eye[i2, 1], n_eye[i2, 2]
     e0, e1, e2 = base[0], base[1], base[2]
+    sgn32 = np.float32(sgn)
     sc = sc[n0:]        # slot k of the view: indices provably >= 0, the loop vectorises
     for k in range(cnt):
         xn = (x0 + k + 0.5 - vp0) * dxn - 1.0
@@ -202,12 +204,16 @@ def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye
         px = b0 * pax + b1 * pbx + b2 * pcx
         py = b0 * pay + b1 * pby + b2 * pcy
         pz = b0 * paz + b1 * pbz + b2 * pcz
-        nx = b0 * nax + b1 * nbx + b2 * ncx
-        ny = b0 * nay + b1 * nby + b2 * ncy
-        nz = b0 * naz + b1 * nbz + b2 * ncz
+        # P and N interpolated in float64, then in float32 (the lighting's precision):
+        # the renormalisation and the view vector's square roots and divisions run at
+        # twice the lanes (measured: 10 % of an 8-light full-screen frame)
+        nx = np.float32(b0 * nax + b1 * nbx + b2 * ncx)
+        ny = np.float32(b0 * nay + b1 * nby + b2 * ncy)
+        nz = np.float32(b0 * naz + b1 * nbz + b2 * ncz)
         nn = math.sqrt(nx * nx + ny * ny + nz * nz)
-        q = sgn / nn if nn > 0.0 else sgn
-        _start_fragment(sc, k, px, py, pz, nx * q, ny * q, nz * q, local_viewer, e0, e1, e2)
+        q = sgn32 / nn if nn > np.float32(0.0) else sgn32
+        _start_fragment(sc, k, np.float32(px), np.float32(py), np.float32(pz), nx * q, ny * q,
+                        nz * q, local_viewer, e0, e1, e2)
 
 
 @kernel
