@@ -7,6 +7,8 @@ the 8-bit write floor(255 c + 0.5).  Tiles are owned by one thread each and walk
 triangles in submission order, so blending order is GL's and the result does not depend
 on the thread count.
 """
+import sys
+
 import numpy as np
 
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
@@ -271,12 +273,29 @@ def _rgba8(v):
     return np.uint8(np.floor(min(max(v, 0.0), 1.0) * 255.0 + 0.5))
 
 
+# byte k of a pixel's uint32 is channel k (r, g, b, a) in memory: the shift of each
+# channel in the word, for this machine's byte order
+_SHIFTS = (0, 8, 16, 24) if sys.byteorder == "little" else (24, 16, 8, 0)
+_SR, _SG, _SB, _SA = _SHIFTS
+
+
+@inline_kernel
+def _pixel32(r, g, b, a):
+    """The four channels (``_rgba8``'s conversion each) packed as the pixel's uint32: one
+    store a pixel instead of four byte stores, which lets the row loops vectorise."""
+    return ((np.uint32(np.floor(min(max(r, 0.0), 1.0) * 255.0 + 0.5)) << _SR)
+            | (np.uint32(np.floor(min(max(g, 0.0), 1.0) * 255.0 + 0.5)) << _SG)
+            | (np.uint32(np.floor(min(max(b, 0.0), 1.0) * 255.0 + 0.5)) << _SB)
+            | (np.uint32(np.floor(min(max(a, 0.0), 1.0) * 255.0 + 0.5)) << _SA))
+
+
 @kernel
-def _opaque_row_interpolated(tid, i_first, j, vp, crow, S):
+def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
     """The visible fragments of one tile row whose colours are only interpolated
     (Gouraud) or copied (flat): no per-pixel lighting, texture, fog or colour sum in the
     draw.  tid: (n,) the row's face ids (-1: not drawn), from column i_first; crow: the
-    colour buffer's row j as one flat (W * 4,) uint8 array.
+    colour buffer's row j as (W,) uint32, a pixel's four bytes per element; words: (8,)
+    uint32 scratch.
 
     The arithmetic is ``shade_span``'s, operation for operation (barycentric(), then
     v0 + b1 (v1 - v0) + b2 (v2 - v0), the colour sum with a zero secondary colour and the
@@ -302,37 +321,37 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S):
             continue
         side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
         x0 = i_first + i
-        out = crow[4 * x0:4 * (i_first + i_end)]
+        out = crow[x0:i_first + i_end]
         if flat:
             src = faces[f, 2] if flat_vertex else f
-            r = _rgba8(min(fcol[src, side, 0] + 0.0, 1.0))
-            g = _rgba8(min(fcol[src, side, 1] + 0.0, 1.0))
-            b = _rgba8(min(fcol[src, side, 2] + 0.0, 1.0))
-            a = _rgba8(fcol[src, side, 3])
-            for k in range(i_end - i):
-                out[4 * k] = r
-                out[4 * k + 1] = g
-                out[4 * k + 2] = b
-                out[4 * k + 3] = a
+            word = _pixel32(min(fcol[src, side, 0] + 0.0, 1.0), min(fcol[src, side, 1] + 0.0, 1.0),
+                            min(fcol[src, side, 2] + 0.0, 1.0), fcol[src, side, 3])
+            out[:] = word
             i = i_end
             continue
         (m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, g0, u0, a0, r1, g1, u1, a1,
          r2, g2, u2, a2) = face_run_data(binv, faces, vcol, f, side)
         dr1, dg1, du1, da1 = r1 - r0, g1 - g0, u1 - u0, a1 - a0
         dr2, dg2, du2, da2 = r2 - r0, g2 - g0, u2 - u0, a2 - a0
-        for k in range(i_end - i):
-            xn = (x0 + k + 0.5 - vp0) * dxn - 1.0
-            b0 = m0 * xn + m1 * yn + m2
-            b1 = m3 * xn + m4 * yn + m5
-            b2 = m6 * xn + m7 * yn + m8
-            s = b0 + b1 + b2
-            inv = 1.0 / s if s != 0.0 else 1.0
-            b1 = b1 * inv
-            b2 = b2 * inv
-            out[4 * k] = _rgba8(min(r0 + b1 * dr1 + b2 * dr2 + 0.0, 1.0))
-            out[4 * k + 1] = _rgba8(min(g0 + b1 * dg1 + b2 * dg2 + 0.0, 1.0))
-            out[4 * k + 2] = _rgba8(min(u0 + b1 * du1 + b2 * du2 + 0.0, 1.0))
-            out[4 * k + 3] = _rgba8(a0 + b1 * da1 + b2 * da2)
+        for c0 in range(0, i_end - i, 8):
+            # eight pixels at a time, a fixed trip count the compiler turns into one
+            # vector iteration (runs are a few pixels: a variable-length loop would
+            # only ever run its scalar remainder)
+            for k in range(8):
+                xn = (x0 + c0 + k + 0.5 - vp0) * dxn - 1.0
+                b0 = m0 * xn + m1 * yn + m2
+                b1 = m3 * xn + m4 * yn + m5
+                b2 = m6 * xn + m7 * yn + m8
+                s = b0 + b1 + b2
+                inv = 1.0 / s if s != 0.0 else 1.0
+                b1 = b1 * inv
+                b2 = b2 * inv
+                words[k] = _pixel32(min(r0 + b1 * dr1 + b2 * dr2 + 0.0, 1.0),
+                                    min(g0 + b1 * dg1 + b2 * dg2 + 0.0, 1.0),
+                                    min(u0 + b1 * du1 + b2 * du2 + 0.0, 1.0),
+                                    a0 + b1 * da1 + b2 * da2)
+            for k in range(min(8, i_end - i - c0)):
+                out[c0 + k] = words[k]
         i = i_end
 
 
@@ -354,7 +373,7 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
     (``_opaque_row_interpolated``).
     """
     H, W = depth.shape
-    rgba = color.reshape(-1)
+    pixels = color.reshape(-1).view(np.uint32)      # (H * W,): a pixel's 4 bytes per element
     n_tiles = ntx * nty
     n_groups = min(n_tiles, 64)
     for g in prange(n_groups):
@@ -364,6 +383,7 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
         xs = np.empty(TILE, np.int64)
         scr = span_scratch(TILE)
         out = scr[0]
+        words = np.empty(8, np.uint32)
         for k in range(g * n_tiles // n_groups, (g + 1) * n_tiles // n_groups):
             if tile_start[k] == tile_start[k + 1]:
                 continue
@@ -391,7 +411,7 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
                         for i in range(ni):
                             drow[i] = zr[i]
                     _opaque_row_interpolated(tid[jj * TILE:jj * TILE + ni], tx0, j, vp,
-                                             rgba[j * W * 4:(j + 1) * W * 4], S)
+                                             pixels[j * W:(j + 1) * W], S, words)
                 continue
             for jj in range(nj):
                 j = ty0 + jj
