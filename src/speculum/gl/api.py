@@ -13,6 +13,7 @@ import sys
 import numpy as np
 
 from . import constants as C
+from ..raster.fragment_ops import fill_rows
 from .draw import BLEND_FACTORS, PRIMITIVES, draw
 from .errors import GLError, GLNotSupported
 from .immediate import Batch, CompiledBatch, fast_color, fast_normal, fast_texcoord, fast_vertex
@@ -348,13 +349,14 @@ def glClear(ctx, mask):
         c = np.floor(ctx.clear_color * 255.0 + 0.5).astype(np.uint8)
         region = ctx.color[y0:y1, x0:x1]
         if all(ctx.color_mask):
-            region.view(np.uint32)[...] = c.view(np.uint32)[0]   # one pass, 4 bytes a pixel
+            # one pass, a pixel's 4 bytes at a time
+            fill_rows(region.view(np.uint32)[:, :, 0], c.view(np.uint32)[0])
         else:
             for k in range(4):
                 if ctx.color_mask[k]:
                     region[:, :, k] = c[k]
     if mask & C.GL_DEPTH_BUFFER_BIT and ctx.depth_mask:
-        ctx.depth[y0:y1, x0:x1] = ctx.clear_depth
+        fill_rows(ctx.depth[y0:y1, x0:x1], np.float32(ctx.clear_depth))
     if mask & C.GL_STENCIL_BUFFER_BIT:
         ctx.stencil[y0:y1, x0:x1] = ctx.clear_stencil
 

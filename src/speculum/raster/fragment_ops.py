@@ -429,3 +429,14 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
                     for q in range(n):
                         for c in range(4):
                             color[j, xs[q], c] = _rgba8(out[q, c])
+
+
+@parallel_kernel
+def fill_rows(buf, value):
+    """buf (H, W) <- value, rows split over the threads: glClear.  A full-screen clear is
+    a pass over memory the last frame left out of cache; two threads write it in about
+    half the time of one (NumPy's fill)."""
+    for j in prange(buf.shape[0]):
+        row = buf[j]
+        for i in range(row.shape[0]):
+            row[i] = value
