@@ -124,9 +124,9 @@ def _bin_count(R, ntx, counts, ftile):
 
 
 @inline_kernel
-def _record(R, t, slot, rxy, rz):
-    """The set-up triangle of reference t into record slot: rxy[slot] = its snapped
-    window vertices, counter-clockwise, and its face id; rz[slot] = its depth plane."""
+def _setup_record(R, t):
+    """The set-up triangle of reference t: its snapped window vertices, counter-clockwise,
+    its face id and its depth plane, (x0, y0, x1, y1, x2, y2, face, zx, zy, zc)."""
     faces, fid = R[0], R[1]
     K = faces.shape[0]
     if t < K:
@@ -139,19 +139,36 @@ def _record(R, t, slot, rxy, rz):
         x0, y0, x1, y1, x2, y2 = sx[u, 0], sy[u, 0], sx[u, 1], sy[u, 1], sx[u, 2], sy[u, 2]
         zx, zy, zc = zp[u, 0], zp[u, 1], zp[u, 2]
         pos = R[9][u]
+    face = fid[pos] if fid.shape[0] > 0 else pos
+    return x0, y0, x1, y1, x2, y2, face, zx, zy, zc
+
+
+@inline_kernel
+def _store_record(slot, rxy, rz, x0, y0, x1, y1, x2, y2, face, zx, zy, zc):
+    """rxy[slot] = the vertices and the face id, rz[slot] = the depth plane."""
     rxy[slot, 0], rxy[slot, 1], rxy[slot, 2] = x0, y0, x1
     rxy[slot, 3], rxy[slot, 4], rxy[slot, 5] = y1, x2, y2
-    rxy[slot, 6] = fid[pos] if fid.shape[0] > 0 else pos
+    rxy[slot, 6] = face
     rz[slot, 0], rz[slot, 1], rz[slot, 2] = zx, zy, zc
+
+
+@inline_kernel
+def _record(R, t, slot, rxy, rz):
+    """The set-up triangle of reference t into record slot: rxy[slot] = its snapped
+    window vertices, counter-clockwise, and its face id; rz[slot] = its depth plane."""
+    x0, y0, x1, y1, x2, y2, face, zx, zy, zc = _setup_record(R, t)
+    _store_record(slot, rxy, rz, x0, y0, x1, y1, x2, y2, face, zx, zy, zc)
 
 
 @kernel
 def _bin_ref_records(i0, j0, i1, j1, R, ref, c, ntx, fill, rxy, rz):
-    """``_bin_ref`` writing records rather than references."""
+    """``_bin_ref`` writing records rather than references (set up once, stored in
+    every tile)."""
+    x0, y0, x1, y1, x2, y2, face, zx, zy, zc = _setup_record(R, ref)
     for ty in range(j0 // TILE, j1 // TILE + 1):
         for tx in range(i0 // TILE, i1 // TILE + 1):
             k = ty * ntx + tx
-            _record(R, ref, fill[c, k], rxy, rz)
+            _store_record(fill[c, k], rxy, rz, x0, y0, x1, y1, x2, y2, face, zx, zy, zc)
             fill[c, k] += 1
 
 
