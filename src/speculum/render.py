@@ -172,6 +172,24 @@ def _check_choice(name, value, choices):
         raise ValueError(f"{name} must be one of {tuple(choices)}, got {value!r}")
 
 
+_NORMAL_TRANSFORMS = {}      # eye_from_object bytes -> (normal matrix, mirrored)
+
+
+def _normal_transform(eye_from_object):
+    """(the normal matrix (3, 3), whether the transform mirrors) of an object's
+    eye_from_object (4, 4), remembered for the matrices of the last frames: a static
+    scene's objects ask for the same ones every frame (a 3x3 inverse through LAPACK costs
+    more than a small mesh's vertex stage)."""
+    key = eye_from_object.tobytes()
+    out = _NORMAL_TRANSFORMS.get(key)
+    if out is None:
+        out = (T.normal_matrix(eye_from_object), bool(np.linalg.det(eye_from_object[:3, :3]) < 0))
+        if len(_NORMAL_TRANSFORMS) >= 256:
+            _NORMAL_TRANSFORMS.pop(next(iter(_NORMAL_TRANSFORMS)))
+        _NORMAL_TRANSFORMS[key] = out
+    return out
+
+
 def lower_scene(scene, camera, width, height):
     """Scene -> (Geometry, materials, textures, lights, n_lights, eye_from_world, clip_from_eye,
     face offsets per object)."""
@@ -224,9 +242,9 @@ def lower_scene(scene, camera, width, height):
         f_off = face_offsets[-1]
         # (a large mesh's vertices in the order its faces use them: ``fetch_order``)
         mesh_faces, positions, normals, uvs, colors = mesh.draw_arrays()
-        transform_vertices(positions, normals, eye_from_object,
-                           T.normal_matrix(eye_from_object), clip_from_eye, p_eye, n_eye, clip,
-                           v_off)
+        normal_matrix, mirrored_now = _normal_transform(eye_from_object)
+        transform_vertices(positions, normals, eye_from_object, normal_matrix, clip_from_eye,
+                           p_eye, n_eye, clip, v_off)
         if uvs is not None:
             uv[v_off:v_off + V] = uvs
         if colors is not None:
@@ -236,7 +254,7 @@ def lower_scene(scene, camera, width, height):
             vmat[v_off:v_off + V] = k
             np.add(mesh_faces, v_off, out=faces[f_off:f_off + F])
             fmat[f_off:f_off + F] = k
-        mirrored[f_off:f_off + F] = np.linalg.det(eye_from_object[:3, :3]) < 0
+        mirrored[f_off:f_off + F] = mirrored_now
         transparent[f_off:f_off + F] = obj.material.transparent or obj.back_material.transparent or (
             mesh.colors is not None and bool((mesh.colors[:, 3] < 1).any()))
         v_off += V

@@ -29,6 +29,7 @@ MIN_BYTES = 1 << 16      # smaller arrays come from NumPy directly
 _lock = threading.Lock()
 _pool = {}               # key -> list of 1-D uint8 buffers
 _zeros = np.zeros(0, np.uint8)   # the read-only zeros behind ``shared_zeros``
+_zero_views = {}                 # (shape, dtype) -> a view of _zeros given out before
 
 
 def _baseline():
@@ -43,8 +44,25 @@ def _baseline():
 _BASE = _baseline()
 
 
+_LAYOUTS = {}             # (shape, dtype) -> _layout's answer: a frame asks for ~30
+
+
 def _layout(shape, dtype):
     """(dtype, shape tuple, size in bytes)."""
+    try:
+        return _LAYOUTS[shape, dtype]
+    except (KeyError, TypeError):          # TypeError: an unhashable shape (a list)
+        pass
+    out = _compute_layout(shape, dtype)
+    if len(_LAYOUTS) < 4096:
+        try:
+            _LAYOUTS[shape, dtype] = out
+        except TypeError:
+            pass
+    return out
+
+
+def _compute_layout(shape, dtype):
     dtype = np.dtype(dtype)
     shape = (shape,) if isinstance(shape, (int, np.integer)) else tuple(int(s) for s in shape)
     n = dtype.itemsize
@@ -103,12 +121,19 @@ def shared_zeros(shape, dtype=np.float64):
     compile every kernel twice; nothing in the pipeline writes its inputs, and a test
     checks that the zeros stay zero.)"""
     global _zeros
+    key = (shape, dtype)
+    view = _zero_views.get(key) if isinstance(shape, (int, tuple)) else None
+    if view is not None:
+        return view
     dtype, shape, n = _layout(shape, dtype)
     with _lock:
         if _zeros.size < n + 64:
             _zeros = np.zeros(max(n + 64, 2 * _zeros.size), np.uint8)
+            _zero_views.clear()        # views of the old buffer stay valid for their holders
         skip = (-_zeros.ctypes.data) % 64
         view = _zeros[skip:skip + n].view(dtype).reshape(shape)
+        if len(_zero_views) < 256 and isinstance(key[0], (int, tuple)):
+            _zero_views[key] = view     # the same view again: a frame asks for ~5
     return view
 
 
@@ -124,3 +149,4 @@ def release():
     with _lock:
         _pool.clear()
         _zeros = np.zeros(0, np.uint8)
+        _zero_views.clear()

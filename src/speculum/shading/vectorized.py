@@ -96,6 +96,10 @@ def eligible(params, n_textures, color_material):
             and n_textures == 0 and params[P_FOG_MODE] == 0.0 and not color_material)
 
 
+_TABLES = {}            # (params, lights, materials) bytes -> tables: a frame's draws repeat
+_TABLES_KEPT = 16
+
+
 def tables(params, lights, materials):
     """The per-draw tables of the pass, or None where an exponent is not an integer in
     [0, 128] (the reference path then evaluates the power).
@@ -103,7 +107,20 @@ def tables(params, lights, materials):
     params: (P_SIZE,); lights: (L, LIGHT_SIZE) eye-space rows; materials: (M, 2,
     MATERIAL_SIZE).  -> (light table (L, T_SIZE), material table (M, 2, U_SIZE),
     products (M, 2, L, X_SIZE)), float32, the products formed in float64 first.
+    The same inputs give the same (shared, only read) arrays: an animation's frames and
+    a GL program's draws repeat them, and forming them costs tens of microseconds.
     """
+    key = (params.tobytes(), lights.shape, lights.tobytes(), materials.shape, materials.tobytes())
+    if key in _TABLES:
+        return _TABLES[key]
+    out = _tables(params, lights, materials)
+    if len(_TABLES) >= _TABLES_KEPT:
+        _TABLES.pop(next(iter(_TABLES)))
+    _TABLES[key] = out
+    return out
+
+
+def _tables(params, lights, materials):
     n = int(params[P_N_LIGHTS])
     lights = lights[:n]
     lt = np.zeros((n, T_SIZE))
