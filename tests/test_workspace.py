@@ -77,3 +77,47 @@ def test_shared_zeros_stay_zero_through_renders():
     sp.render(scene, cam, 32, 32, method="raytrace")
     z = ws.shared_zeros(4096, np.uint8)
     assert not ws._zeros.any() and not z.any()
+
+
+def test_remembered_per_frame_inputs_follow_changes():
+    """A frame reuses what it computed for the same inputs before (the vectorised pass's
+    light tables, an object's normal matrix, the shared-zeros views): a change of a light,
+    a material or a transform between frames must show, as in a fresh process, where
+    nothing is remembered."""
+    import importlib
+    render_module = importlib.import_module("speculum.render")
+    from speculum.shading import vectorized
+
+    def fresh(scene, **kw):
+        vectorized._TABLES.clear()
+        render_module._NORMAL_TRANSFORMS.clear()
+        ws._zero_views.clear()
+        return sp.render(scene, cam, 64, 48, **kw).rgba
+
+    cam = sp.Camera.look_at(eye=(0, 0, 4), fovy=40)
+    scene = sp.Scene(ambient=0.1)
+    mat = sp.Material(diffuse=(0.7, 0.5, 0.3), specular=0.6, shininess=20)
+    obj = scene.add(sp.shapes.torus(0.8, 0.3, 24, 12), mat, transform=sp.rotate(30, (1, 0, 0)))
+    light = scene.add(sp.PointLight(position=(2, 2, 3), attenuation=(1, 0.1, 0.0)))
+    for shading in ("gouraud", "phong"):
+        before = sp.render(scene, cam, 64, 48, shading=shading).rgba
+        light.diffuse = np.array([0.2, 0.9, 0.4])
+        changed_light = sp.render(scene, cam, 64, 48, shading=shading).rgba
+        assert not np.array_equal(before, changed_light)
+        assert np.array_equal(changed_light, fresh(scene, shading=shading))
+        mat.shininess = 64
+        changed_material = sp.render(scene, cam, 64, 48, shading=shading).rgba
+        assert not np.array_equal(changed_light, changed_material)
+        assert np.array_equal(changed_material, fresh(scene, shading=shading))
+        # a mirroring transform: the normals turn with it and the winding flips
+        obj.transform = sp.scale(-1, 1, 1) @ sp.rotate(30, (1, 0, 0))
+        mirrored = sp.render(scene, cam, 64, 48, shading=shading).rgba
+        assert np.array_equal(mirrored, fresh(scene, shading=shading))
+        obj.transform = sp.rotate(30, (1, 0, 0))
+        light.diffuse = np.array([1.0, 1.0, 1.0])
+        mat.shininess = 20
+        assert np.array_equal(sp.render(scene, cam, 64, 48, shading=shading).rgba, before)
+    # the same zeros view is handed out again, of the shape asked for
+    a = ws.shared_zeros((10, 3))
+    assert ws.shared_zeros((10, 3)) is a and a.shape == (10, 3) and not a.any()
+    assert ws.shared_zeros(7, np.int32).dtype == np.int32
