@@ -430,10 +430,11 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     shade = {C.GL_FLAT: SHADE_FLAT, C.GL_SMOOTH: SHADE_GOURAUD}.get(ctx.shade_model, SHADE_PHONG)
     params = render_params(ctx, n_lights, shade)
     vcm = ws.full("gl.vcm", n, cm, np.int8)
-    vmat = ws.zeros("gl.vmat", n, np.int32) if vmat is None else np.ascontiguousarray(vmat, dtype=np.int32)
+    vmat = ws.shared_zeros(n, np.int32) if vmat is None else np.ascontiguousarray(vmat, dtype=np.int32)
     col = np.ascontiguousarray(col)
-    vcol = ws.zeros("gl.vcol", (n, 2, 4))
-    vsec = ws.zeros("gl.vsec", (n, 2, 3))
+    # not cleared: vertex lighting (either kernel) writes both sides of every vertex
+    vcol = ws.empty("gl.vcol", (n, 2, 4))
+    vsec = ws.empty("gl.vsec", (n, 2, 3))
     fast = None
     if pipeline.VECTORIZED and lighting and not ctx.enabled[C.GL_COLOR_MATERIAL]:
         fast = vectorized.tables(params, lights, materials)
@@ -555,9 +556,14 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
         if len(rxy):
             # colours only interpolated or copied: the secondary colour (separate specular,
             # glSecondaryColor with GL_COLOR_SUM) is then zero everywhere
+            # (only those states can make it non-zero: the test over the array, a
+            # megabyte for a 20k-vertex draw, is skipped in the others)
+            maybe_secondary = bool(params[P_LIGHTING] and params[P_SEPARATE_SPECULAR]) or \
+                ctx.enabled[C.GL_COLOR_SUM]
             interpolated_only = bool(
                 (params[P_SHADE] != SHADE_PHONG or not params[P_LIGHTING]) and texture is None
-                and params[P_FOG_MODE] == 0 and not (fsec if params[P_SHADE] == SHADE_FLAT else vsec).any())
+                and params[P_FOG_MODE] == 0
+                and not (maybe_secondary and (fsec if params[P_SHADE] == SHADE_FLAT else vsec).any()))
             raster_gl_opaque(tile_start, rxy, rz, R[10], ntx, nty, vp, ctx.depth, ctx.color, S,
                              interpolated_only, func, bool(ops[O_DEPTH_TEST]))
         return
