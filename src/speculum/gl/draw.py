@@ -388,10 +388,7 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
         return
     MV = np.ascontiguousarray(ctx.modelview, dtype=np.float64)
     P = np.ascontiguousarray(ctx.projection, dtype=np.float64)
-    try:
-        Minv = np.linalg.inv(MV[:3, :3])
-    except np.linalg.LinAlgError:
-        Minv = np.linalg.pinv(MV[:3, :3])
+    Minv = _linear_inverse(MV)
     normal_mode, rescale = 0, 1.0
     if ctx.enabled[C.GL_NORMALIZE]:
         normal_mode = 1
@@ -407,7 +404,7 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     uv = ws.empty("gl.uv", (n, 2))
     transform_homogeneous(np.ascontiguousarray(pos, dtype=np.float64),
                           np.ascontiguousarray(nrm, dtype=np.float64),
-                          np.ascontiguousarray(tex, dtype=np.float64), MV, np.ascontiguousarray(Minv), P,
+                          np.ascontiguousarray(tex, dtype=np.float64), MV, Minv, P,
                           np.ascontiguousarray(ctx.stacks[C.GL_TEXTURE][-1], dtype=np.float64),
                           normal_mode, rescale, p_eye, n_eye, clip, uv)
 
@@ -486,6 +483,28 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     else:
         _points(ctx, np.arange(n), clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
                 params, texture, rect)
+
+
+_INVERSES = {}          # the upper 3x3 of a modelview (bytes) -> its inverse
+
+
+def _linear_inverse(MV):
+    """The inverse of MV's upper 3x3 (the pseudo-inverse of a singular one), (3, 3)
+    contiguous; remembered for the last modelviews, which a program's draws repeat (a 3x3
+    inverse through LAPACK costs more than a small draw's vertex stage)."""
+    m = np.ascontiguousarray(MV[:3, :3])
+    key = m.tobytes()
+    inv = _INVERSES.get(key)
+    if inv is None:
+        try:
+            inv = np.linalg.inv(m)
+        except np.linalg.LinAlgError:
+            inv = np.linalg.pinv(m)
+        inv = np.ascontiguousarray(inv)
+        if len(_INVERSES) >= 256:
+            _INVERSES.pop(next(iter(_INVERSES)))
+        _INVERSES[key] = inv
+    return inv
 
 
 def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
