@@ -573,10 +573,10 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     if OPAQUE_PATH and stipple is None and not offset.any() and len(planes) == 0 and func is not None:
         tile_start, rxy, rz = bin_triangles(R, ntx, nty, records=True)
         if len(rxy):
-            # colours only interpolated or copied: the secondary colour (separate specular,
-            # glSecondaryColor with GL_COLOR_SUM) is then zero everywhere
-            # (only those states can make it non-zero: the test over the array, a
-            # megabyte for a 20k-vertex draw, is skipped in the others)
+            # colours only interpolated or copied: the secondary colour is then zero
+            # everywhere.  Only separate specular and glSecondaryColor with GL_COLOR_SUM
+            # can make it non-zero: in other states the test over the array (a megabyte
+            # for a 20k-vertex draw) is skipped
             maybe_secondary = bool(params[P_LIGHTING] and params[P_SEPARATE_SPECULAR]) or \
                 ctx.enabled[C.GL_COLOR_SUM]
             interpolated_only = bool(

@@ -12,10 +12,9 @@ import sys
 import numpy as np
 
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
-from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_SHADE, P_TWO_SIDED, SHADE_FLAT,
-                                barycentric, shade_span, span_scratch)
+from ..shading.fragment import FACE_FRONT, barycentric, shade_span, span_scratch
 from .edges import SUBPIXEL
-from .passes import face_run_data
+from .passes import face_run_data, interpolated_row_state
 from .scan import TILE, fetch_triangle, visibility_records, window_depth
 
 # ops: (OPS_SIZE,) int64
@@ -302,13 +301,7 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
     clamps), so the bits are raster_gl's; it only runs over a run of one face's pixels
     with the face's data in locals, a loop the compiler vectorises."""
     faces, binv, fflags, vcol, fcol, params = S[0], S[1], S[2], S[9], S[11], S[15]
-    dxn = 2.0 / vp[2]
-    dyn = 2.0 / vp[3]
-    vp0 = vp[0]
-    yn = (j + 0.5 - vp[1]) * dyn - 1.0
-    two_sided = params[P_TWO_SIDED] != 0.0
-    flat = int(params[P_SHADE]) == SHADE_FLAT
-    flat_vertex = params[P_FLAT_VERTEX] != 0.0
+    dxn, vp0, yn, two_sided, flat, flat_vertex = interpolated_row_state(vp, j, params)
     n = tid.shape[0]
     i = 0
     while i < n:

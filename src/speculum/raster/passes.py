@@ -33,6 +33,16 @@ def face_run_data(binv, faces, vcol, f, side):
             vcol[i2, side, 0], vcol[i2, side, 1], vcol[i2, side, 2], vcol[i2, side, 3])
 
 
+@inline_kernel
+def interpolated_row_state(vp, j, params):
+    """What a row of colour-interpolating resolve reads of the draw: (dxn, the viewport's
+    x0, the row's NDC y, two-sided lighting, flat shading, flat from the last vertex)."""
+    dxn = 2.0 / vp[2]
+    yn = (j + 0.5 - vp[1]) * (2.0 / vp[3]) - 1.0
+    return (dxn, vp[0], yn, params[P_TWO_SIDED] != 0.0, int(params[P_SHADE]) == SHADE_FLAT,
+            params[P_FLAT_VERTEX] != 0.0)
+
+
 @kernel
 def _resolve_row_interpolated(j, ids, vp, background, rgba, S):
     """A row whose colours are only interpolated (Gouraud) or copied (flat): no per-pixel
@@ -45,13 +55,7 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S):
     channel planes and interleaving them in a second loop (measured)."""
     faces, binv, fflags, vcol, fcol, params = S[0], S[1], S[2], S[9], S[11], S[15]
     W = ids.shape[1]
-    dxn = 2.0 / vp[2]
-    dyn = 2.0 / vp[3]
-    vp0 = vp[0]
-    yn = (j + 0.5 - vp[1]) * dyn - 1.0
-    two_sided = params[P_TWO_SIDED] != 0.0
-    flat = int(params[P_SHADE]) == SHADE_FLAT
-    flat_vertex = params[P_FLAT_VERTEX] != 0.0
+    dxn, vp0, yn, two_sided, flat, flat_vertex = interpolated_row_state(vp, j, params)
     row = ids[j]
     base = j * W * 4
     i = 0
