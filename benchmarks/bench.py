@@ -275,17 +275,20 @@ def speculum_frame_fn(name, mode, w, h, threads=None):
 
 
 # --------------------------------------------------------------------------- timing
-WARM_UP_S = 0.25
+WARM_UP_S = 0.6
 TIMED_S = 0.1
 
 
 def timed_frames(frame, n):
     """Times (s) of at least n calls of frame() and as many as fit in TIMED_S, after
     warm-up calls for at least WARM_UP_S (and at least one), on either side.  On this kind
-    of machine a core that has been idle, while the other side ran, runs slow for tens of
-    milliseconds of work after it wakes (measured: 512x512 quad frames took 2-3x as long
-    for the first ~50 ms); one warm-up frame covers that for a large mesh but not for a
-    1 ms frame, and three timed 1 ms frames are one interruption from a wrong median."""
+    of machine a process that has been idle, while the other side ran, computes at about
+    half speed for a few tenths of a second after it wakes, with both CPUs busy and no
+    steal time reported (measured: after a 3 s sleep, a subprocess of any kind, or a Mesa
+    run, the bunny's 512x512 frames took 14-20 ms for the first 0.3-0.5 s, then 8-10 ms;
+    with 0.25 s of warm-up the first mode timed after each Mesa run, the bunny's unlit,
+    read 15-19 ms against 9-11 ms for the others).  The warm-up outlasts that, on both
+    sides alike; and three timed 1 ms frames are one interruption from a wrong median."""
     t_end = time.perf_counter() + WARM_UP_S
     frame()
     while time.perf_counter() < t_end:
