@@ -105,4 +105,5 @@ def test_same_image_for_any_thread_count():
     cam = sp.Camera.look_at((0, 1, 4))
     a = sp.render(scene, cam, 96, 72, threads=1)
     b = sp.render(scene, cam, 96, 72, threads=2)
+    assert np.array_equal(a.rgba, b.rgba)           # resolved straight into 8 bits
     assert np.array_equal(a.linear, b.linear) and np.array_equal(a.face_id, b.face_id)

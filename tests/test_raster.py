@@ -624,12 +624,15 @@ def test_interpolated_resolve_matches_the_span_shader(monkeypatch):
     scene.add(sp.Mesh(pos, [[0, 1, 2], [0, 2, 3]], colors=colors), sp.Material())
     cam = sp.Camera.look_at(eye=(0.2, -0.3, 1.1), target=(0, 0, 0), fovy=70)
     sp.render(scene, cam, 300, 200, shading="gouraud", lighting=False)
-    ids, vp, background, color, S, interpolated_only = calls[0]
+    ids, vp, background, color, color32, S, interpolated_only = calls[0]
     assert interpolated_only
-    fast = color.copy()
-    fn(ids, vp, background, color, S, False)
+    no_color32 = np.zeros((0, 0), np.uint32)
+    fast = np.empty(ids.shape + (4,), np.float32)
+    fn(ids, vp, background, fast, no_color32, S, True)
+    span = np.empty_like(fast)
+    fn(ids, vp, background, span, no_color32, S, False)
     assert (ids >= 0).mean() > 0.6
-    assert np.abs(fast - color).max() < 1e-6
+    assert np.abs(fast - span).max() < 1e-6
 
 
 # on the half-pixel grid, so that pixel centres often lie on edges and vertices
@@ -651,3 +654,109 @@ def test_small_triangles_of_either_winding_match_the_reference(pts):
     cam = sp.Camera.ortho(0, 6, 0, 6, -1, 1, eye_from_world=np.eye(4))
     fr = sp.render(scene, cam, 6, 6, shading="flat", backface_culling=False)
     np.testing.assert_array_equal(window(fr.face_id) >= 0, ref.astype(bool))
+
+
+# ---------------------------------------------------------------------- 8-bit resolve
+def _eight_bit_scene(kind):
+    """A scene for each way the resolve writes its pixels: interpolated runs long (a big
+    plane) and short (a fine sphere), flat from the centroid or the last vertex, unlit
+    vertex colours, per-pixel lighting vectorised and through the span shader (fog, a
+    texture, a fractional exponent, separate specular), two-sided back faces, and a
+    background with an alpha that is not 0 or 1."""
+    scene = sp.Scene(background=(0.31, 0.62, 0.93, 0.27), two_sided=kind == "two_sided",
+                     separate_specular=kind == "separate",
+                     fog=sp.Fog("linear", (0.4, 0.5, 0.6), 2.0, 7.0) if kind == "fog" else None)
+    tex = None
+    if kind == "texture":
+        u, v = np.meshgrid(np.linspace(0, 1, 8), np.linspace(0, 1, 8))
+        tex = sp.Texture(np.dstack([u, v, 1 - u]), filter="bilinear")
+    shin = 12.5 if kind == "fractional" else 24
+    plane = sp.shapes.plane(3, 3, 3)
+    if kind == "vertex_colors":
+        cols = np.random.default_rng(3).uniform(0, 1, (len(plane.positions), 4))
+        cols[:, 3] = 1.0                    # (an alpha below 1 would make it transparent)
+        plane = sp.Mesh(plane.positions, plane.faces, plane.normals, colors=cols)
+    scene.add(plane, sp.Material(diffuse=(0.3, 0.7, 0.5), specular=0.5, shininess=shin,
+                                 texture=tex),
+              transform=sp.rotate(80 if kind == "two_sided" else -60, (1, 0, 0)))
+    scene.add(sp.shapes.sphere(0.6, 40, 60), sp.Material(diffuse=(0.9, 0.4, 0.2), specular=0.8,
+                                                         shininess=shin),
+              transform=sp.translate(0.4, 0.5, 0.2))
+    scene.add(sp.PointLight(position=(1.5, 2, 3), attenuation=(1, 0.1, 0.02)))
+    scene.add(sp.DirectionalLight(direction=(0.3, -1, -0.4), diffuse=0.6))
+    return scene
+
+
+EIGHT_BIT_CASES = [("gouraud", "plain"), ("flat", "plain"), ("flat_provoking", "plain"),
+                   ("gouraud", "vertex_colors"), ("unlit", "vertex_colors"),
+                   ("phong", "plain"), ("phong", "fog"), ("phong", "texture"),
+                   ("phong", "fractional"), ("phong", "separate"), ("phong", "two_sided"),
+                   ("gouraud", "two_sided")]
+
+
+def _render_case(shading, kind, monkeypatch=None, float_only=False):
+    import sys
+    render_module = sys.modules["speculum.render"]       # (speculum.render is the function)
+    if float_only:       # the draw as before the 8-bit resolve: the float buffer, converted
+        draw = render_module.draw
+        monkeypatch.setattr(render_module, "draw", lambda *a, **k: draw(*a, **dict(k, rgba8=False)))
+    cam = sp.Camera.look_at(eye=(0.3, 1.2, 3.6), target=(0, 0, 0), fovy=50)
+    fr = sp.render(_eight_bit_scene(kind), cam, 161, 113,
+                   shading="flat" if shading.startswith("flat") else
+                   "gouraud" if shading == "unlit" else shading,
+                   flat="provoking" if shading == "flat_provoking" else "centroid",
+                   lighting=shading != "unlit")
+    if float_only:
+        monkeypatch.undo()
+    return fr
+
+
+@pytest.mark.parametrize("shading,kind", EIGHT_BIT_CASES)
+def test_the_8bit_resolve_writes_to_u8_of_the_float_colour(shading, kind, monkeypatch):
+    """A frame resolved straight into 8 bits has the bytes that NumPy's to_u8 makes of the
+    float colour of the same frame resolved into floats, which in turn equals (bit for
+    bit) the float colour the 8-bit frame shades on access."""
+    from speculum.core.color import to_u8
+    direct = _render_case(shading, kind)
+    assert direct._rgba8 is not None, "the frame did not take the 8-bit resolve"
+    ref = _render_case(shading, kind, monkeypatch, float_only=True)
+    assert ref._rgba8 is None
+    covered = (ref.face_id >= 0).mean()
+    assert 0.2 < covered < 0.95                      # surfaces and background both
+    want = to_u8(ref.linear)
+    got = direct.rgba
+    assert got.dtype == np.uint8 and got.shape == (113, 161, 4)
+    assert np.array_equal(got, want), np.argwhere(np.any(got != want, axis=2))[:5]
+    assert np.array_equal(direct.color, want[:, :, :3]) and direct.color.flags.c_contiguous
+    assert direct.linear.tobytes() == ref.linear.tobytes()
+    assert direct.alpha.tobytes() == ref.alpha.tobytes()
+    assert np.array_equal(direct.face_id, ref.face_id)
+
+
+def test_a_frame_shades_its_float_colour_from_its_own_draw():
+    """The float colour of a frame resolved into 8 bits is shaded when first read, after
+    other frames have reused the pipeline's memory: it is still this frame's."""
+    from speculum.core.color import to_u8
+    cam = sp.Camera.look_at(eye=(0.3, 1.2, 3.6), target=(0, 0, 0), fovy=50)
+    first = sp.render(_eight_bit_scene("plain"), cam, 161, 113, shading="phong")
+    image = first.rgba
+    for kind in ("fog", "two_sided", "vertex_colors"):       # same size, other contents
+        sp.render(_eight_bit_scene(kind), cam, 161, 113, shading="gouraud").rgba
+    assert np.array_equal(to_u8(first.linear), image)
+    assert np.array_equal(first.rgba, image)
+
+
+def test_what_keeps_the_float_resolve():
+    """Transparent surfaces (blended into the float colour), sRGB output and
+    supersampling make their 8-bit image from the float colour, as before."""
+    from speculum.core.color import srgb_encode, to_u8
+    cam = sp.Camera.look_at(eye=(0.3, 1.2, 3.6), target=(0, 0, 0), fovy=50)
+    glass = _eight_bit_scene("plain")
+    glass.add(sp.shapes.cube(0.8), sp.Material(diffuse=(0.2, 0.3, 0.9), alpha=0.4))
+    for scene, kw in ((glass, {}), (_eight_bit_scene("plain"), dict(output="srgb")),
+                      (_eight_bit_scene("plain"), dict(samples=4))):
+        fr = sp.render(scene, cam, 64, 48, shading="phong", **kw)
+        assert fr._rgba8 is None
+        rgb = fr.linear[:, :, :3]
+        want = to_u8(srgb_encode(rgb) if kw.get("output") == "srgb" else rgb)
+        assert np.array_equal(fr.color, want)

@@ -150,6 +150,7 @@ def test_threads_give_the_same_bits():
         pytest.skip("needs 2 Numba threads")
     scene = lit_scene(LIGHTS["mixed"])
     a, b = (sp.render(scene, CAM, 97, 61, shading="phong", threads=n) for n in (1, 2))
+    assert a.rgba.tobytes() == b.rgba.tobytes()
     assert a.linear.tobytes() == b.linear.tobytes()
 
 

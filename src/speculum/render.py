@@ -43,11 +43,20 @@ class Frame:
 
     Transparent surfaces are blended into ``color`` but, as drawn with depth writes off,
     do not change depth, normal, face_id or object_id.
+
+    A rasterized frame with linear output and nothing transparent is resolved straight
+    into its 8-bit image, the bytes ``to_u8`` makes of the float colour; ``linear`` (and
+    ``alpha``) are then shaded on first access, by the same pass into a float buffer, so
+    a render that only wants the image writes a quarter of the memory.
     """
 
     def __init__(self, linear, ids, aux, face_offsets, world_from_eye_rot, output="linear",
-                 context=None):
-        self.linear = linear
+                 context=None, rgba8=None):
+        # linear: (H, W, 4) float32, or a function that makes it (called once, on first
+        # use); rgba8: None, or (H, W) uint32, the 8-bit RGBA image (top row first) of
+        # that linear colour, which ``color`` and ``rgba`` then read
+        self._linear = linear
+        self._rgba8 = rgba8
         self.output = output
         self._context = context
         # auxiliary buffers are derived on first use: a render that only wants the colour
@@ -82,24 +91,43 @@ class Frame:
     object_id = property(lambda self: self._aux("object_id"))
 
     @property
+    def linear(self):
+        if callable(self._linear):
+            self._linear = self._linear()
+        return self._linear
+
+    @property
     def width(self):
-        return self.linear.shape[1]
+        return self._raw["ids"].shape[1]
 
     @property
     def height(self):
-        return self.linear.shape[0]
+        return self._raw["ids"].shape[0]
 
     @property
     def alpha(self):
         return self.linear[:, :, 3]
 
+    def _bytes(self):
+        """The 8-bit image as (H, W, 4) uint8 (a view), or None."""
+        if self._rgba8 is None:
+            return None
+        H, W = self._rgba8.shape
+        return self._rgba8.view(np.uint8).reshape(H, W, 4)
+
     @property
     def color(self):
+        b = self._bytes()
+        if b is not None:
+            return np.ascontiguousarray(b[:, :, :3])
         rgb = self.linear[:, :, :3]
         return to_u8(srgb_encode(rgb) if self.output == "srgb" else rgb)
 
     @property
     def rgba(self):
+        b = self._bytes()
+        if b is not None:
+            return b.copy()
         return np.concatenate([self.color, to_u8(self.alpha)[:, :, None]], axis=2)
 
     def to_pil(self, alpha=False):
@@ -331,13 +359,20 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
         params[P_FOG_END] = scene.fog.end
         params[P_FOG_DENSITY] = scene.fog.density
         params[P_FOG_COLOR:P_FOG_COLOR + 3] = scene.fog.color
+    # the 8-bit image straight from the resolve when it is the float colour's to_u8
+    # (linear output, one sample a pixel)
     buf = draw(geom, materials, textures, lights, n_lights, params, W, H,
                background=scene.background, cull_back=backface_culling,
                perspective_correct=perspective_correct, flat_provoking=(flat == "provoking"),
-               n_threads=threads, keep_depth=k > 1)
+               n_threads=threads, keep_depth=k > 1, rgba8=k == 1 and output == "linear")
 
     # framebuffers are bottom row first (GL window y): flip to top row first
-    color = buf.color[::-1]
+    rgba8 = None
+    if buf.rgba8 is not None:
+        rgba8 = buf.rgba8[::-1]
+        color = _FlippedColor(buf)
+    else:
+        color = buf.color[::-1]
     ids = buf.ids[::-1]
     pick = None
     if k > 1:
@@ -364,8 +399,24 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
                        lights=lights, n_lights=n_lights, ambient=scene.ambient,
                        local_viewer=scene.local_viewer, specular=specular, shading=shading)
     # a bottom-up view, not a copy: the 8-bit image is made from it on access
-    return Frame(color if color.dtype == np.float32 else color.astype(np.float32), ids, aux, face_offsets,
-                 camera.eye_from_world[:3, :3].T, output, context)
+    if rgba8 is None and color.dtype != np.float32:
+        color = color.astype(np.float32)
+    return Frame(color, ids, aux, face_offsets, camera.eye_from_world[:3, :3].T, output,
+                 context, rgba8=rgba8)
+
+
+class _FlippedColor:
+    """The float colour of a draw that resolved into 8 bits, top row first, shaded when
+    called (``Frame.linear``).  A class, not a closure in ``render``, for the reason
+    ``_FaceInverse`` gives."""
+
+    def __init__(self, buf):
+        self.buf = buf
+
+    def __call__(self):
+        color = self.buf.color[::-1]
+        self.buf = None
+        return color
 
 
 class _FaceInverse:

@@ -1,5 +1,14 @@
 """Colour encoding: linear values <-> 8-bit, sRGB transfer function."""
+import sys
+
 import numpy as np
+
+from .jit import inline_kernel
+
+# byte k of a pixel's uint32 is channel k (r, g, b, a) in memory: the shift of each
+# channel in the word, for this machine's byte order
+RGBA_SHIFTS = (0, 8, 16, 24) if sys.byteorder == "little" else (24, 16, 8, 0)
+_SR, _SG, _SB, _SA = RGBA_SHIFTS
 
 
 def srgb_encode(linear):
@@ -16,6 +25,25 @@ def srgb_decode(encoded):
 def to_u8(x):
     """[0, 1] float -> uint8 as OpenGL converts to an 8-bit buffer: floor(c * 255 + 0.5)."""
     return np.floor(np.clip(x, 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
+
+
+@inline_kernel
+def _u8_of_f32(c):
+    """``to_u8`` of one float32 channel, in float32 arithmetic as NumPy does it for a
+    float32 array (no fused multiply-add: the compiler does not contract without
+    fastmath)."""
+    zero, one = np.float32(0.0), np.float32(1.0)
+    return np.uint32(np.floor(min(max(c, zero), one) * np.float32(255.0) + np.float32(0.5)))
+
+
+@inline_kernel
+def rgba8_word(r, g, b, a):
+    """The pixel (r, g, b, a), four float32 channels as a linear float32 colour buffer
+    would hold them, converted as ``to_u8`` converts that buffer and packed in one uint32
+    whose bytes in memory are r, g, b, a: a resolve that writes the 8-bit image directly
+    gives the bytes of ``to_u8(linear)``, with a quarter of the memory traffic."""
+    return ((_u8_of_f32(r) << _SR) | (_u8_of_f32(g) << _SG) | (_u8_of_f32(b) << _SB)
+            | (_u8_of_f32(a) << _SA))
 
 
 def rgb(value, name="colour", n=3):

@@ -7,10 +7,9 @@ the 8-bit write floor(255 c + 0.5).  Tiles are owned by one thread each and walk
 triangles in submission order, so blending order is GL's and the result does not depend
 on the thread count.
 """
-import sys
-
 import numpy as np
 
+from ..core.color import RGBA_SHIFTS
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from ..shading.fragment import FACE_FRONT, barycentric, shade_span, span_scratch
 from .edges import SUBPIXEL
@@ -272,10 +271,7 @@ def _rgba8(v):
     return np.uint8(np.floor(min(max(v, 0.0), 1.0) * 255.0 + 0.5))
 
 
-# byte k of a pixel's uint32 is channel k (r, g, b, a) in memory: the shift of each
-# channel in the word, for this machine's byte order
-_SHIFTS = (0, 8, 16, 24) if sys.byteorder == "little" else (24, 16, 8, 0)
-_SR, _SG, _SB, _SA = _SHIFTS
+_SR, _SG, _SB, _SA = RGBA_SHIFTS     # the channels' places in a pixel's uint32
 
 
 @inline_kernel

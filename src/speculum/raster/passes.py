@@ -10,6 +10,7 @@ Both call the same ``shade_fragment``, so they give the same colour for the same
 """
 import numpy as np
 
+from ..core.color import rgba8_word
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from ..core.runs import fill_run, run_end
 from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_SHADE, P_TWO_SIDED, SHADE_FLAT,
@@ -44,20 +45,25 @@ def interpolated_row_state(vp, j, params):
 
 
 @kernel
-def _resolve_row_interpolated(j, ids, vp, background, rgba, S):
+def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
     """A row whose colours are only interpolated (Gouraud) or copied (flat): no per-pixel
     lighting, texture, fog or secondary colour in the draw.  The arithmetic of
     ``shade_span`` (the same bits for short runs; long runs in float32), without its
     scratch passes.
-    rgba: the colour buffer (H, W, 4) float32 as one flat array.  A long run is written
-    through a view of it from the run's first pixel with flat indices 4 k + c: that loop
-    vectorises (2-d indexing does not), and it costs half of computing the run into
-    channel planes and interleaving them in a second loop (measured)."""
+    rgba: the colour buffer (H, W, 4) float32 as one flat array, or, when px is not
+    empty, (0,): px is then the 8-bit image (H * W,) uint32 (``rgba8_word`` of the
+    float32 colours the float buffer would hold).  A long run is written through a view
+    of the buffer from the run's first pixel, indexed from 0: that loop vectorises (2-d
+    indexing does not), and it costs half of computing the run into channel planes and
+    interleaving them in a second loop (measured)."""
     faces, binv, fflags, vcol, fcol, params = S[0], S[1], S[2], S[9], S[11], S[15]
     W = ids.shape[1]
+    packed = px.shape[0] > 0
+    f4 = np.float32
     dxn, vp0, yn, two_sided, flat, flat_vertex = interpolated_row_state(vp, j, params)
     row = ids[j]
     base = j * W * 4
+    base_px = j * W
     i = 0
     while i < W:
         f = row[i]
@@ -65,8 +71,12 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S):
         # loop has no gathers
         i_end = run_end(row, i, f)
         if f < 0:
-            fill_run(rgba[base + 4 * i:base + 4 * i_end], i_end - i,
-                     background[0], background[1], background[2], background[3])
+            if packed:
+                px[base_px + i:base_px + i_end] = rgba8_word(
+                    f4(background[0]), f4(background[1]), f4(background[2]), f4(background[3]))
+            else:
+                fill_run(rgba[base + 4 * i:base + 4 * i_end], i_end - i,
+                         background[0], background[1], background[2], background[3])
             i = i_end
             continue
         side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
@@ -74,7 +84,10 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S):
             src = faces[f, 2] if flat_vertex else f
             cr, cg, cb, ca = (min(fcol[src, side, 0], 1.0), min(fcol[src, side, 1], 1.0),
                               min(fcol[src, side, 2], 1.0), min(fcol[src, side, 3], 1.0))
-            fill_run(rgba[base + 4 * i:base + 4 * i_end], i_end - i, cr, cg, cb, ca)
+            if packed:
+                px[base_px + i:base_px + i_end] = rgba8_word(f4(cr), f4(cg), f4(cb), f4(ca))
+            else:
+                fill_run(rgba[base + 4 * i:base + 4 * i_end], i_end - i, cr, cg, cb, ca)
             i = i_end
             continue
         (m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, g0, u0, a0, r1, g1, u1, a1,
@@ -90,11 +103,15 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S):
                 s = b0 + b1 + b2
                 inv = 1.0 / s if s != 0.0 else 1.0
                 b1, b2 = b1 * inv, b2 * inv
-                q = base + 4 * x
-                rgba[q] = min(r0 + b1 * (r1 - r0) + b2 * (r2 - r0), 1.0)
-                rgba[q + 1] = min(g0 + b1 * (g1 - g0) + b2 * (g2 - g0), 1.0)
-                rgba[q + 2] = min(u0 + b1 * (u1 - u0) + b2 * (u2 - u0), 1.0)
-                rgba[q + 3] = a0 + b1 * (a1 - a0) + b2 * (a2 - a0)
+                cr = min(r0 + b1 * (r1 - r0) + b2 * (r2 - r0), 1.0)
+                cg = min(g0 + b1 * (g1 - g0) + b2 * (g2 - g0), 1.0)
+                cb = min(u0 + b1 * (u1 - u0) + b2 * (u2 - u0), 1.0)
+                ca = a0 + b1 * (a1 - a0) + b2 * (a2 - a0)
+                if packed:
+                    px[base_px + x] = rgba8_word(f4(cr), f4(cg), f4(cb), f4(ca))
+                else:
+                    q = base + 4 * x
+                    rgba[q], rgba[q + 1], rgba[q + 2], rgba[q + 3] = cr, cg, cb, ca
             i = i_end
             continue
         # a view from the run's first pixel, indexed from 0: provably in bounds, so the
@@ -102,9 +119,6 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S):
         # run is interpolated in float32 (twice the lanes of float64, and a cheaper
         # division): the colour buffer is float32 anyway, and the rounding, ~1e-7, is far
         # below the 8-bit output's; b_j at column i + k is c_j + (m_j0 dxn) k
-        out = rgba[base + 4 * i:base + 4 * i_end]
-        f4 = np.float32
-        one = f4(1.0)
         x00 = (i + 0.5 - vp0) * dxn - 1.0
         n0, n1, n2 = f4(m0 * dxn), f4(m3 * dxn), f4(m6 * dxn)
         c0 = f4(m0 * x00 + m1 * yn + m2)
@@ -114,38 +128,64 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, S):
         G0, G1, G2 = f4(g0), f4(g1 - g0), f4(g2 - g0)
         U0, U1, U2 = f4(u0), f4(u1 - u0), f4(u2 - u0)
         A0, A1, A2 = f4(a0), f4(a1 - a0), f4(a2 - a0)
-        for k in range(n):
-            t = f4(k)
-            b0 = c0 + n0 * t
-            b1 = c1 + n1 * t
-            b2 = c2 + n2 * t
-            s = b0 + b1 + b2
-            inv = one / s if s != f4(0.0) else one
-            b1 = b1 * inv
-            b2 = b2 * inv
-            out[4 * k] = min(R0 + b1 * R1 + b2 * R2, one)
-            out[4 * k + 1] = min(G0 + b1 * G1 + b2 * G2, one)
-            out[4 * k + 2] = min(U0 + b1 * U1 + b2 * U2, one)
-            out[4 * k + 3] = A0 + b1 * A1 + b2 * A2
+        if packed:
+            out32 = px[base_px + i:base_px + i_end]
+            for k in range(n):
+                cr, cg, cb, ca = _long_run_pixel(k, c0, c1, c2, n0, n1, n2, R0, R1, R2,
+                                                 G0, G1, G2, U0, U1, U2, A0, A1, A2)
+                out32[k] = rgba8_word(cr, cg, cb, ca)
+        else:
+            out = rgba[base + 4 * i:base + 4 * i_end]
+            for k in range(n):
+                cr, cg, cb, ca = _long_run_pixel(k, c0, c1, c2, n0, n1, n2, R0, R1, R2,
+                                                 G0, G1, G2, U0, U1, U2, A0, A1, A2)
+                out[4 * k], out[4 * k + 1], out[4 * k + 2], out[4 * k + 3] = cr, cg, cb, ca
         i = i_end
+
+
+@inline_kernel
+def _long_run_pixel(k, c0, c1, c2, n0, n1, n2, R0, R1, R2, G0, G1, G2, U0, U1, U2,
+                    A0, A1, A2):
+    """Pixel k of a long interpolated run, in float32 (``_resolve_row_interpolated``):
+    b_j = c_j + n_j k, normalised, then each channel c0 + b1 c1 + b2 c2, clamped."""
+    f4 = np.float32
+    one = f4(1.0)
+    t = f4(k)
+    b0 = c0 + n0 * t
+    b1 = c1 + n1 * t
+    b2 = c2 + n2 * t
+    s = b0 + b1 + b2
+    inv = one / s if s != f4(0.0) else one
+    b1 = b1 * inv
+    b2 = b2 * inv
+    return (min(R0 + b1 * R1 + b2 * R2, one), min(G0 + b1 * G1 + b2 * G2, one),
+            min(U0 + b1 * U1 + b2 * U2, one), A0 + b1 * A1 + b2 * A2)
 
 
 SPAN = 128     # fragments shaded per shade_span call: its SoA scratch planes stay in L1
 
 
 @kernel
-def _resolve_row(j, ids, vp, background, color, S, fids, xs, scr):
+def _resolve_row(j, ids, vp, background, color, px, S, fids, xs, scr):
     """One row of ``resolve_visibility``: the covered pixels are shaded in spans of at
-    most SPAN fragments (fids, xs: (SPAN,) scratch; scr: ``span_scratch(SPAN)``)."""
+    most SPAN fragments (fids, xs: (SPAN,) scratch; scr: ``span_scratch(SPAN)``), into
+    color (H, W, 4) float32, or, when px (H * W,) uint32 is not empty, as 8-bit pixels
+    into px (``_resolve_row_interpolated``)."""
     W = ids.shape[1]
+    packed = px.shape[0] > 0
+    f4 = np.float32
     out = scr[0]
     n = 0
     for i in range(W + 1):
         if i < W:
             f = ids[j, i]
             if f < 0:
-                for c in range(4):
-                    color[j, i, c] = background[c]
+                if packed:
+                    px[j * W + i] = rgba8_word(f4(background[0]), f4(background[1]),
+                                               f4(background[2]), f4(background[3]))
+                else:
+                    for c in range(4):
+                        color[j, i, c] = background[c]
             else:
                 fids[n] = f
                 xs[n] = i
@@ -153,32 +193,40 @@ def _resolve_row(j, ids, vp, background, color, S, fids, xs, scr):
         if n == SPAN or (i == W and n > 0):
             shade_span(n, fids, xs, j, vp, scr, S)
             for k in range(n):
-                for c in range(4):
-                    color[j, xs[k], c] = out[k, c]
+                if packed:
+                    px[j * W + xs[k]] = rgba8_word(f4(out[k, 0]), f4(out[k, 1]),
+                                                   f4(out[k, 2]), f4(out[k, 3]))
+                else:
+                    for c in range(4):
+                        color[j, xs[k], c] = out[k, c]
             n = 0
 
 
 @parallel_kernel
-def resolve_visibility(ids, vp, background, color, S, interpolated_only):
+def resolve_visibility(ids, vp, background, color, color32, S, interpolated_only):
     """Shade every pixel whose ids >= 0; background elsewhere.
 
     ids: (H, W) int32; vp: (4,) float64 viewport (x0, y0, w, h); background: (4,) RGBA;
-    color: (H, W, 4) float32 out.  S: the shading-input tuple.  interpolated_only: the
-    draw has no per-pixel lighting, texture, fog or secondary colour (a faster loop).
+    color: (H, W, 4) float32 out, or, for the 8-bit image only, (0, 0, 4) and color32
+    (H, W) uint32 out: each pixel ``rgba8_word`` of the float32 colour it would get in
+    color, a quarter of the memory traffic (color32 is (0, 0) otherwise).  S: the
+    shading-input tuple.  interpolated_only: the draw has no per-pixel lighting, texture,
+    fog or secondary colour (a faster loop).
     Rows are processed in a fixed number of bands, each with its scratch allocated once.
     """
     H = ids.shape[0]
     n_bands = min(H, 64)
     rgba = color.reshape(-1)
+    px = color32.reshape(-1)
     for band in prange(n_bands):
         fids = np.empty(SPAN, np.int32)
         xs = np.empty(SPAN, np.int64)
         scr = span_scratch(SPAN)
         for j in range(band * H // n_bands, (band + 1) * H // n_bands):
             if interpolated_only:
-                _resolve_row_interpolated(j, ids, vp, background, rgba, S)
+                _resolve_row_interpolated(j, ids, vp, background, rgba, px, S)
             else:
-                _resolve_row(j, ids, vp, background, color, S, fids, xs, scr)
+                _resolve_row(j, ids, vp, background, color, px, S, fids, xs, scr)
 
 
 @parallel_kernel

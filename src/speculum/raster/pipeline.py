@@ -87,14 +87,32 @@ class Buffers:
     first call, normal (H, W, 3) float32 eye-space shading normals and z_eye (H, W)
     float32 (-inf = background) of the visible surface: a render that only wants the
     image does not pay for them.
+    rgba8: (H, W) uint32, the 8-bit image (a pixel's bytes r, g, b, a: ``to_u8`` of
+    color), or None.  A draw asked for it (``draw(..., rgba8=True)``) with nothing
+    blended resolves into it alone, and color is then shaded on first access, by the
+    same resolve into a float buffer: the same values it would have had.
     """
 
-    def __init__(self, color, depth, ids, vp, S, face_normal_inputs=None):
-        self.color, self.depth, self.ids = color, depth, ids
+    def __init__(self, color, depth, ids, vp, S, face_normal_inputs=None, rgba8=None,
+                 resolve=None):
+        self._color, self.depth, self.ids, self.rgba8 = color, depth, ids, rgba8
         self._vp, self._S, self._aux = vp, S, None
         # (p_eye, faces, mirrored, need): flat shading's face normals, formed only if the
         # normal buffer is asked for (GL's flat shading does not light with them)
         self._fn_inputs = face_normal_inputs
+        # (function, args, threads): the draw's resolve, into a float colour buffer
+        self._resolve = resolve
+
+    @property
+    def color(self):
+        if self._color is None:
+            H, W = self.ids.shape
+            color = np.empty((H, W, 4), np.float32)
+            fn, args, n_threads = self._resolve
+            with threads(n_threads):        # the draw's: the same bits for any, as always
+                fn(color, np.zeros((0, 0), np.uint32), *args)
+            self._color, self._resolve = color, None
+        return self._color
 
     def aux(self):
         if self._aux is None:
@@ -112,6 +130,18 @@ class Buffers:
             self._aux = (normal, z_eye)
             self._S = None
         return self._aux
+
+
+def _resolve_phong(color, color32, ids, vp, background, faces, binv, fflags, fmat, p_eye,
+                   n_eye, params, lt, mt, prod):
+    """``vectorized.resolve_phong`` with the output buffers first (``Buffers._resolve``)."""
+    vectorized.resolve_phong(ids, vp, background, color, color32, faces, binv, fflags, fmat,
+                             p_eye, n_eye, params, lt, mt, prod)
+
+
+def _resolve_general(color, color32, ids, vp, background, S, interpolated_only):
+    """``passes.resolve_visibility`` with the output buffers first."""
+    resolve_visibility(ids, vp, background, color, color32, S, interpolated_only)
 
 
 @parallel_kernel
@@ -274,12 +304,17 @@ def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy, facing_out=No
 
 def draw(geom, materials, textures, lights, n_lights, params, width, height,
          background=(0.0, 0.0, 0.0, 0.0), cull_back=False, perspective_correct=True,
-         flat_provoking=False, n_threads=None, keep_depth=True):
+         flat_provoking=False, n_threads=None, keep_depth=True, rgba8=False):
     """Render one set of triangles into new framebuffers.
 
     keep_depth: False when the caller does not read the window depth buffer (the scene
     API's Frame computes eye depth from the visible surface instead): it is then written
     only where transparent surfaces need it, which spares a full-screen write.
+    rgba8: the caller wants the 8-bit image of the colour (``to_u8``) and may not read
+    the float colour at all: a draw with nothing blended then resolves straight into the
+    8-bit image (``Buffers.rgba8``), a quarter of the float buffer's memory traffic (16
+    bytes a pixel against 4: at 1920x1080, 33 MB written a frame against 8), and the
+    float colour is shaded on first access (``Buffers.color``).
 
     materials: (M, 2, MATERIAL_SIZE) float64 front/back rows; textures: list of Texture
     (material rows refer to them by index); lights: (L, LIGHT_SIZE) eye-space rows;
@@ -399,7 +434,14 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
              geom.vcolor, vcol, vsec, fcol, fsec, materials, lights, params,
              texels, levels, tinfo, tparams)
 
-        color = ws.empty("draw.color", (height, width, 4), np.float32)
+        # the 8-bit image alone where nothing is blended into the float colour afterwards
+        direct8 = rgba8 and not (any_glass and glass.any())
+        if direct8:
+            color = np.zeros((0, 0, 4), np.float32)
+            color32 = ws.empty("draw.color32", (height, width), np.uint32)
+        else:
+            color = ws.empty("draw.color", (height, width, 4), np.float32)
+            color32 = np.zeros((0, 0), np.uint32)
         interpolated_only = bool((shade != SHADE_PHONG or params[P_LIGHTING] == 0.0)
                                  and not textures and params[P_FOG_MODE] == 0.0
                                  and params[P_SEPARATE_SPECULAR] == 0.0)
@@ -409,10 +451,11 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             fast = vectorized.tables(params, lights, materials)
         if fast is not None:
             # per-pixel lighting in the pass written to vectorise (``shading.vectorized``)
-            vectorized.resolve_phong(ids, vp, background, color, geom.faces, binv, fflags,
-                                     geom.fmat, geom.p_eye, geom.n_eye, params, *fast)
+            resolve = (_resolve_phong, (ids, vp, background, geom.faces, binv, fflags,
+                                        geom.fmat, geom.p_eye, geom.n_eye, params) + tuple(fast))
         else:
-            resolve_visibility(ids, vp, background, color, S, interpolated_only)
+            resolve = (_resolve_general, (ids, vp, background, S, interpolated_only))
+        resolve[0](color, color32, *resolve[1])
 
         glass = np.nonzero(glass)[0]
         if len(glass):
@@ -424,4 +467,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             raster_forward(R, tile_start, tile_tris, TILE, ntx, nty, vp, depth, False, color, S)
     lazy_normals = ((geom.p_eye, geom.faces, geom.mirrored, face_need)
                     if shade == SHADE_FLAT and flat_provoking else None)
+    if direct8:
+        return Buffers(None, depth if depth.size else None, ids, vp, S, lazy_normals,
+                       rgba8=color32, resolve=resolve + (n_threads,))
     return Buffers(color, depth if depth.size else None, ids, vp, S, lazy_normals)

@@ -34,6 +34,7 @@ import math
 
 import numpy as np
 
+from ..core.color import rgba8_word
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from ..core.runs import fill_run, run_end
 from ..lighting.lights import (L_AMBIENT, L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT,
@@ -317,18 +318,27 @@ def _light_span(sc, n, lt, prod, m, side, shin, floor, blinn):
 
 
 @kernel
-def _store_span(sc, n, xs, rgba, row_q, alpha, separate):
+def _store_span(sc, n, xs, rgba, row_q, px, row_px, alpha, separate):
     """The colour sum and clamping of the span's fragments, into the RGBA row at flat
-    offset row_q (fragment k at column xs[k])."""
+    offset row_q (fragment k at column xs[k]), or, when px is not empty, as 8-bit pixels
+    (``rgba8_word``) into px from row_px."""
+    packed = px.shape[0] > 0
+    alpha = np.float32(alpha)
     if n > 0 and xs[n - 1] - xs[0] == n - 1:
         # consecutive columns (the usual span): through a view of the row from 0 with
         # flat indices, a loop that vectorises; the scattered stores below do not
-        _store_run(sc, n, rgba[row_q + 4 * xs[0]:row_q + 4 * (xs[0] + n)], alpha, separate)
+        if packed:
+            _store_run32(sc, n, px[row_px + xs[0]:row_px + xs[0] + n], alpha, separate)
+        else:
+            _store_run(sc, n, rgba[row_q + 4 * xs[0]:row_q + 4 * (xs[0] + n)], alpha, separate)
         return
     for k in range(n):
         cr, cg, cb = _sum_clamped(sc, k, separate)
-        q = row_q + 4 * xs[k]
-        rgba[q], rgba[q + 1], rgba[q + 2], rgba[q + 3] = cr, cg, cb, alpha
+        if packed:
+            px[row_px + xs[k]] = rgba8_word(cr, cg, cb, alpha)
+        else:
+            q = row_q + 4 * xs[k]
+            rgba[q], rgba[q + 1], rgba[q + 2], rgba[q + 3] = cr, cg, cb, alpha
 
 
 @inline_kernel
@@ -356,24 +366,36 @@ def _store_run(sc, n, out, alpha, separate):
 
 
 @kernel
-def _flush(sc, n, xs, rgba, row_q, lt, mt, prod, m, side, blinn, separate):
+def _store_run32(sc, n, out, alpha, separate):
+    """``_store_run`` into the 8-bit image: out is the (n,) uint32 view from the first."""
+    for k in range(n):
+        cr, cg, cb = _sum_clamped(sc, k, separate)
+        out[k] = rgba8_word(cr, cg, cb, alpha)
+
+
+@kernel
+def _flush(sc, n, xs, rgba, row_q, px, row_px, lt, mt, prod, m, side, blinn, separate):
     shin = int(mt[m, side, U_SHININESS])
     _light_span(sc, n, lt, prod, m, side, shin, mt[m, side, U_FLOOR], blinn)
-    _store_span(sc, n, xs, rgba, row_q, mt[m, side, U_ALPHA], separate)
+    _store_span(sc, n, xs, rgba, row_q, px, row_px, mt[m, side, U_ALPHA], separate)
 
 
 @parallel_kernel
-def resolve_phong(ids, vp, background, color, faces, binv, fflags, fmat, p_eye, n_eye,
-                  params, lt, mt, prod):
+def resolve_phong(ids, vp, background, color, color32, faces, binv, fflags, fmat, p_eye,
+                  n_eye, params, lt, mt, prod):
     """Shade every pixel whose ids >= 0 with per-pixel lighting; background elsewhere.
 
     ids: (H, W) int32 visibility buffer; vp: (4,) viewport; background: (4,);
-    color: (H, W, 4) float32 out (C-contiguous); faces, binv, fflags, fmat, p_eye, n_eye:
-    the draw's shading inputs (``raster.pipeline.draw``); params: (P_SIZE,);
+    color: (H, W, 4) float32 out (C-contiguous), or (0, 0, 4) with color32 (H, W) uint32
+    out, the 8-bit image (``raster.passes.resolve_visibility``); faces, binv, fflags,
+    fmat, p_eye, n_eye: the draw's shading inputs (``raster.pipeline.draw``); params: (P_SIZE,);
     lt, mt, prod: ``tables(...)``.  Rows are processed in a fixed number of bands.
     """
     H, W = ids.shape
     rgba = color.reshape(-1)
+    px = color32.reshape(-1)
+    packed = px.shape[0] > 0
+    f4 = np.float32
     dxn = 2.0 / vp[2]
     dyn = 2.0 / vp[3]
     vp0 = vp[0]
@@ -389,6 +411,7 @@ def resolve_phong(ids, vp, background, color, faces, binv, fflags, fmat, p_eye, 
             yn = (j + 0.5 - vp[1]) * dyn - 1.0
             row = ids[j]
             row_q = j * W * 4
+            row_px = j * W
             n = 0
             span_m, span_side = 0, 0
             i = 0
@@ -396,15 +419,21 @@ def resolve_phong(ids, vp, background, color, faces, binv, fflags, fmat, p_eye, 
                 f = row[i]
                 i_end = run_end(row, i, f)
                 if f < 0:
-                    fill_run(rgba[row_q + 4 * i:row_q + 4 * i_end], i_end - i,
-                             background[0], background[1], background[2], background[3])
+                    if packed:
+                        px[row_px + i:row_px + i_end] = rgba8_word(
+                            f4(background[0]), f4(background[1]), f4(background[2]),
+                            f4(background[3]))
+                    else:
+                        fill_run(rgba[row_q + 4 * i:row_q + 4 * i_end], i_end - i,
+                                 background[0], background[1], background[2], background[3])
                     i = i_end
                     continue
                 side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
                 sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
                 m = fmat[f]
                 if n > 0 and (m != span_m or side != span_side):
-                    _flush(sc, n, xs, rgba, row_q, lt, mt, prod, span_m, span_side, blinn, separate)
+                    _flush(sc, n, xs, rgba, row_q, px, row_px, lt, mt, prod, span_m, span_side,
+                           blinn, separate)
                     n = 0
                 span_m, span_side = m, side
                 x = i
@@ -417,11 +446,13 @@ def resolve_phong(ids, vp, background, color, faces, binv, fflags, fmat, p_eye, 
                     n += cnt
                     x += cnt
                     if n == SPAN:
-                        _flush(sc, n, xs, rgba, row_q, lt, mt, prod, m, side, blinn, separate)
+                        _flush(sc, n, xs, rgba, row_q, px, row_px, lt, mt, prod, m, side, blinn,
+                               separate)
                         n = 0
                 i = i_end
             if n > 0:
-                _flush(sc, n, xs, rgba, row_q, lt, mt, prod, span_m, span_side, blinn, separate)
+                _flush(sc, n, xs, rgba, row_q, px, row_px, lt, mt, prod, span_m, span_side, blinn,
+                       separate)
 
 
 # --------------------------------------------------------------------------- per vertex
