@@ -227,32 +227,79 @@ def test_first_use_order_renumbers_vertices_as_faces_use_them():
 
 
 def test_a_large_mesh_renders_the_same_in_fetch_order(monkeypatch):
-    """A mesh large enough to be drawn in first-use vertex order, its vertices shuffled:
-    every buffer equals the draw in the stored order."""
+    """A mesh large enough to be drawn in first-use vertex order and in a spatial face
+    order, its vertices and faces shuffled: every buffer (face ids included, which are the
+    mesh's) equals the draw in the stored order."""
     from speculum.geometry import fetch_order
     n = 260                                   # 67,600 vertices > MIN_VERTICES
     u, v = np.meshgrid(np.linspace(-1, 1, n), np.linspace(-1, 1, n))
     pos = np.c_[u.ravel(), v.ravel(), 0.3 * np.sin(3 * u.ravel()) * np.cos(2 * v.ravel())]
     q = (np.arange(n - 1)[None, :] + n * np.arange(n - 1)[:, None]).ravel()
     faces = np.concatenate([np.c_[q, q + 1, q + n + 1], np.c_[q, q + n + 1, q + n]])
-    perm = np.random.default_rng(0).permutation(len(pos))
+    rng = np.random.default_rng(0)
+    perm = rng.permutation(len(pos))
     inv = np.argsort(perm)
-    pos, faces = pos[perm], inv[faces]
+    pos, faces = pos[perm], inv[faces][rng.permutation(len(faces))]
     colors = np.c_[0.5 + 0.5 * pos[:, :2], np.full(len(pos), 0.7), np.ones(len(pos))]
-    assert len(pos) >= fetch_order.MIN_VERTICES
+    assert len(pos) >= fetch_order.MIN_VERTICES and len(faces) >= fetch_order.MIN_FACES
 
-    def frame():
+    def frame(shading):
         scene = sp.Scene(ambient=(0.2, 0.2, 0.2))
         mesh = sp.Mesh(pos, faces, colors=colors)
         scene.add(mesh, sp.Material(specular=(0.5, 0.5, 0.5)))
         scene.add(sp.PointLight(position=(1, 2, 3)))
         cam = sp.Camera.look_at(eye=(0.3, -0.4, 3), target=(0, 0, 0), fovy=50)
-        return sp.render(scene, cam, 96, 80, shading="phong"), mesh.draw_arrays()[0]
+        return sp.render(scene, cam, 96, 80, shading=shading), mesh.draw_arrays()
 
-    reordered, drawn_faces = frame()
-    assert not np.array_equal(drawn_faces, faces)           # drawn renumbered
-    monkeypatch.setattr(fetch_order, "MIN_VERTICES", 10 ** 9)
-    stored, drawn_faces = frame()
-    np.testing.assert_array_equal(drawn_faces, faces)        # drawn as stored
-    for name in ("linear", "depth", "normal", "face_id"):
-        np.testing.assert_array_equal(getattr(reordered, name), getattr(stored, name))
+    for shading in ("phong", "gouraud", "flat"):
+        reordered, (drawn_faces, *_, face_order) = frame(shading)
+        assert face_order is not None and not np.array_equal(face_order, np.arange(len(faces)))
+        assert sorted(face_order.tolist()) == list(range(len(faces)))     # a permutation
+        with monkeypatch.context() as m:
+            m.setattr(fetch_order, "MIN_VERTICES", 10 ** 9)
+            m.setattr(fetch_order, "MIN_FACES", 10 ** 9)
+            stored, (drawn_faces, *_, face_order) = frame(shading)
+        np.testing.assert_array_equal(drawn_faces, faces)        # drawn as stored
+        assert face_order is None
+        assert (stored.face_id >= 0).mean() > 0.3
+        for name in ("rgba", "linear", "depth", "normal", "face_id", "object_id"):
+            np.testing.assert_array_equal(getattr(reordered, name), getattr(stored, name))
+
+
+def test_spatial_order_keeps_duplicate_faces_in_their_order(monkeypatch):
+    """Coincident faces (the same vertices, either winding: a sheet's two sides) tie in
+    depth everywhere, and the one first in the mesh wins, as in the stored order: the
+    spatial order is stable.  Objects drawn in it map their face ids back; a transparent
+    object keeps its order."""
+    from speculum.geometry import fetch_order
+    sheet = sp.shapes.plane(2, 2, 12)
+    f = sheet.faces
+    rng = np.random.default_rng(5)
+    first = rng.random(len(f)) < 0.5               # which side of each pair comes first
+    back = f[:, ::-1]
+    pairs = np.where(first[:, None, None], np.stack([f, back], 1), np.stack([back, f], 1))
+    # the two faces of each pair anywhere in the mesh, the pair's first one first
+    pair = rng.permutation(np.repeat(np.arange(len(f)), 2))
+    member = np.zeros(len(pair), np.int64)
+    seen = np.zeros(len(f), bool)
+    for k, p in enumerate(pair):
+        member[k], seen[p] = int(seen[p]), True
+    mesh_faces = pairs[pair, member]
+
+    def frame():
+        scene = sp.Scene(two_sided=True)
+        scene.add(sp.Mesh(sheet.positions, mesh_faces), sp.Material(diffuse=(0.9, 0.2, 0.1)),
+                  back_material=sp.Material(diffuse=(0.1, 0.3, 0.9)),
+                  transform=sp.rotate(-70, (1, 0, 0)))
+        scene.add(sp.shapes.sphere(0.3), sp.Material(diffuse=(0.9, 0.9, 0.2), alpha=0.5))
+        scene.add(sp.DirectionalLight(direction=(0, -0.3, -1)))
+        return sp.render(scene, sp.Camera.look_at(eye=(0, 0.5, 3)), 90, 70, shading="gouraud")
+
+    monkeypatch.setattr(fetch_order, "MIN_FACES", 16)      # this small mesh in spatial order
+    spatial = frame()
+    monkeypatch.setattr(fetch_order, "MIN_FACES", 10 ** 9)
+    stored = frame()
+    red = spatial.color[..., 0] > spatial.color[..., 2]
+    assert red.any() and (~red & (spatial.face_id >= 0)).any()    # both sides show
+    for name in ("rgba", "linear", "face_id", "object_id"):
+        np.testing.assert_array_equal(getattr(spatial, name), getattr(stored, name))

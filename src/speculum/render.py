@@ -51,7 +51,7 @@ class Frame:
     """
 
     def __init__(self, linear, ids, aux, face_offsets, world_from_eye_rot, output="linear",
-                 context=None, rgba8=None):
+                 context=None, rgba8=None, face_orders=None):
         # linear: (H, W, 4) float32, or a function that makes it (called once, on first
         # use); rgba8: None, or (H, W) uint32, the 8-bit RGBA image (top row first) of
         # that linear colour, which ``color`` and ``rgba`` then read
@@ -61,7 +61,10 @@ class Frame:
         self._context = context
         # auxiliary buffers are derived on first use: a render that only wants the colour
         # does not pay for them.  aux() -> (eye-space normals, z_eye), top row first
-        self._raw = dict(ids=ids, aux=aux, face_offsets=face_offsets, rot=world_from_eye_rot)
+        # ids are draw positions; face_orders (one per object, None: the mesh's order)
+        # map an object's draw positions to its mesh's face numbers
+        self._raw = dict(ids=ids, aux=aux, face_offsets=face_offsets, rot=world_from_eye_rot,
+                         face_orders=face_orders)
         self._cache = {}
 
     def _aux(self, name):
@@ -82,6 +85,11 @@ class Frame:
             else:  # face_id
                 obj = self._aux("object_id")
                 v = np.where(covered, ids - r["face_offsets"][np.maximum(obj, 0)], -1).astype(np.int32)
+                orders = r["face_orders"] or ()
+                for k, order in enumerate(orders):
+                    if order is not None:        # drawn in a spatial order
+                        here = obj == k
+                        v[here] = order[v[here]]
             self._cache[name] = v
         return self._cache[name]
 
@@ -218,9 +226,11 @@ def _normal_transform(eye_from_object):
     return out
 
 
-def lower_scene(scene, camera, width, height):
-    """Scene -> (Geometry, materials, textures, lights, n_lights, eye_from_world, clip_from_eye,
-    face offsets per object)."""
+def lower_scene(scene, camera, width, height, spatial=True):
+    """Scene -> (Geometry, materials, textures, lights, n_lights, face offsets per object,
+    face orders per object).  spatial: opaque large meshes in a spatial face order (the
+    rasterizer's; ``Mesh.draw_arrays``), their face_orders mapping draw positions to the
+    mesh's faces (None: in order)."""
     eye_from_world = camera.eye_from_world
     if camera.near is not None and camera.far is not None:
         near, far = camera.near, camera.far      # no need to bound the scene
@@ -244,14 +254,22 @@ def lower_scene(scene, camera, width, height):
     uv = ws.zeros("scene.uv", (V_total, 2)) if any_uv else ws.shared_zeros((V_total, 2))
     vcolor = ws.zeros("scene.vcolor", (V_total, 4)) if any_color else ws.shared_zeros((V_total, 4))
     vcm = ws.zeros("scene.vcm", V_total, np.int8) if any_color else ws.shared_zeros(V_total, np.int8)
+    # an opaque object's large mesh is drawn in a spatial order of its faces
+    # (``geometry.fetch_order``); a transparent one's faces keep theirs
+    see_through = [obj.material.transparent or obj.back_material.transparent or (
+        obj.mesh.colors is not None and bool((obj.mesh.colors[:, 3] < 1).any()))
+        for obj in objects]
+    in_order = [t or not spatial for t in see_through]
     one = len(objects) == 1      # one object: its face array as it is, no copy
     vmat = ws.shared_zeros(V_total, np.int32) if one else ws.empty("scene.vmat", V_total, np.int32)
-    faces = objects[0].mesh.draw_arrays()[0] if one else ws.empty("scene.faces", (F_total, 3), np.int32)
+    faces = (objects[0].mesh.draw_arrays(spatial=not in_order[0])[0] if one
+             else ws.empty("scene.faces", (F_total, 3), np.int32))
     fmat = ws.shared_zeros(F_total, np.int32) if one else ws.empty("scene.fmat", F_total, np.int32)
     mirrored = ws.empty("scene.mirrored", F_total, np.bool_)
     transparent = ws.empty("scene.transparent", F_total, np.bool_)
     v_off = 0
     face_offsets = [0]
+    face_orders = []
     for k, obj in enumerate(objects):
         mesh = obj.mesh
         rows = []
@@ -269,7 +287,9 @@ def lower_scene(scene, camera, width, height):
         V, F = mesh.n_vertices, mesh.n_faces
         f_off = face_offsets[-1]
         # (a large mesh's vertices in the order its faces use them: ``fetch_order``)
-        mesh_faces, positions, normals, uvs, colors = mesh.draw_arrays()
+        mesh_faces, positions, normals, uvs, colors, face_order = mesh.draw_arrays(
+            spatial=not in_order[k])
+        face_orders.append(face_order)
         normal_matrix, mirrored_now = _normal_transform(eye_from_object)
         transform_vertices(positions, normals, eye_from_object, normal_matrix, clip_from_eye,
                            p_eye, n_eye, clip, v_off)
@@ -283,8 +303,7 @@ def lower_scene(scene, camera, width, height):
             np.add(mesh_faces, v_off, out=faces[f_off:f_off + F])
             fmat[f_off:f_off + F] = k
         mirrored[f_off:f_off + F] = mirrored_now
-        transparent[f_off:f_off + F] = obj.material.transparent or obj.back_material.transparent or (
-            mesh.colors is not None and bool((mesh.colors[:, 3] < 1).any()))
+        transparent[f_off:f_off + F] = see_through[k]
         v_off += V
         face_offsets.append(f_off + F)
     geom = Geometry(p_eye=p_eye, n_eye=n_eye, clip=clip, uv=uv, vcolor=vcolor, vcm=vcm,
@@ -294,7 +313,8 @@ def lower_scene(scene, camera, width, height):
     if not mat_rows:
         materials[:, :, M_TEXTURE] = -1
     lights = pack_lights(scene.lights, eye_from_world)
-    return geom, materials, textures, lights, len(scene.lights), np.array(face_offsets)
+    return (geom, materials, textures, lights, len(scene.lights), np.array(face_offsets),
+            face_orders)
 
 
 def render(scene, camera, width=640, height=480, shading="phong", specular="blinn",
@@ -343,7 +363,8 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
     check_size(width * k, height * k)
     W, H = width * k, height * k
 
-    geom, materials, textures, lights, n_lights, face_offsets = lower_scene(scene, camera, W, H)
+    geom, materials, textures, lights, n_lights, face_offsets, face_orders = lower_scene(
+        scene, camera, W, H)
     params = np.zeros(P_SIZE)
     params[P_AMBIENT:P_AMBIENT + 3] = scene.ambient
     params[P_LOCAL_VIEWER] = scene.local_viewer
@@ -402,7 +423,7 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
     if rgba8 is None and color.dtype != np.float32:
         color = color.astype(np.float32)
     return Frame(color, ids, aux, face_offsets, camera.eye_from_world[:3, :3].T, output,
-                 context, rgba8=rgba8)
+                 context, rgba8=rgba8, face_orders=face_orders)
 
 
 class _FlippedColor:

@@ -27,7 +27,7 @@ import os
 import numpy as np
 
 from ..core.jit import parallel_kernel, prange
-from .fetch_order import fetch_order
+from .fetch_order import fetch_order, spatial_face_order
 
 _WEIGHTINGS = ("area", "angle", "uniform")
 
@@ -294,19 +294,29 @@ class Mesh:
         self._colors = self._checked_colors(value)
         self._draw = None
 
-    def draw_arrays(self):
-        """(faces, positions, normals, uvs, colors) as a draw reads them: the mesh's own
-        arrays, or for a large mesh copies with the vertices in the order its faces use
-        them (``geometry.fetch_order``; the faces renumbered to match, in their order).
-        Writable arrays that nothing may write; made once per mesh and its data."""
+    def draw_arrays(self, spatial=True):
+        """(faces, positions, normals, uvs, colors, face_order) as a draw reads them: the
+        mesh's own arrays, or for a large mesh copies with the vertices in the order its
+        faces use them (``geometry.fetch_order``), and with spatial (an opaque draw) the
+        faces of a large mesh in a spatial order: draw position k is the mesh's face
+        face_order[k] (face_order None: the faces in their order).  Writable arrays that
+        nothing may write; made once per mesh, its data and spatial."""
+        key = bool(spatial)
         if self._draw is None:
+            self._draw = {}
+        if key not in self._draw:
             self.normals
-            order, faces = fetch_order(self._faces, len(self._positions))
+            face_order = spatial_face_order(self._positions, self._faces) if key else None
+            faces = self._faces
+            if face_order is not None:
+                face_order = face_order.astype(np.int32)
+                faces = np.ascontiguousarray(faces[face_order])
+            order, faces = fetch_order(faces, len(self._positions))
             arrays = (self._positions, self._normals, self._uvs, self._colors)
             if order is not None:
                 arrays = tuple(None if a is None else np.ascontiguousarray(a[order]) for a in arrays)
-            self._draw = (faces,) + arrays
-        return self._draw
+            self._draw[key] = (faces,) + arrays + (face_order,)
+        return self._draw[key]
 
     @property
     def has_normals(self):

@@ -130,8 +130,9 @@ def prepare(scene, camera, width, height, specular="blinn", samples=1, max_depth
     """Everything the wavefront loop needs, lowered once: a dict (see render_raytrace)."""
     from ..render import lower_scene
     k = _square(samples)
-    geom, materials, textures, lights, n_lights, face_offsets = lower_scene(scene, camera, width,
-                                                                            height)
+    # the faces in their order (the BVH does not need a spatial one): ids are face numbers
+    geom, materials, textures, lights, n_lights, face_offsets, _ = lower_scene(
+        scene, camera, width, height, spatial=False)
     eye_from_world = camera.eye_from_world
     center, radius = scene.bounds()
     near, far = camera.clip_range(center, radius)
