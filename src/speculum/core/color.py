@@ -31,9 +31,10 @@ def to_u8(x):
 def _u8_of_f32(c):
     """``to_u8`` of one float32 channel, in float32 arithmetic as NumPy does it for a
     float32 array (no fused multiply-add: the compiler does not contract without
-    fastmath)."""
+    fastmath).  The conversion truncates, which for 255 c + 0.5 >= 0.5 is the floor:
+    the same integer without a rounding instruction per channel."""
     zero, one = np.float32(0.0), np.float32(1.0)
-    return np.uint32(np.floor(min(max(c, zero), one) * np.float32(255.0) + np.float32(0.5)))
+    return np.uint32(min(max(c, zero), one) * np.float32(255.0) + np.float32(0.5))
 
 
 @inline_kernel

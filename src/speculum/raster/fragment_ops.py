@@ -277,11 +277,13 @@ _SR, _SG, _SB, _SA = RGBA_SHIFTS     # the channels' places in a pixel's uint32
 @inline_kernel
 def _pixel32(r, g, b, a):
     """The four channels (``_rgba8``'s conversion each) packed as the pixel's uint32: one
-    store a pixel instead of four byte stores, which lets the row loops vectorise."""
-    return ((np.uint32(np.floor(min(max(r, 0.0), 1.0) * 255.0 + 0.5)) << _SR)
-            | (np.uint32(np.floor(min(max(g, 0.0), 1.0) * 255.0 + 0.5)) << _SG)
-            | (np.uint32(np.floor(min(max(b, 0.0), 1.0) * 255.0 + 0.5)) << _SB)
-            | (np.uint32(np.floor(min(max(a, 0.0), 1.0) * 255.0 + 0.5)) << _SA))
+    store a pixel instead of four byte stores, which lets the row loops vectorise.  The
+    conversion to an integer truncates, the floor of 255 v + 0.5 >= 0.5: the same bits
+    as ``_rgba8`` without a rounding instruction per channel."""
+    return ((np.uint32(min(max(r, 0.0), 1.0) * 255.0 + 0.5) << _SR)
+            | (np.uint32(min(max(g, 0.0), 1.0) * 255.0 + 0.5) << _SG)
+            | (np.uint32(min(max(b, 0.0), 1.0) * 255.0 + 0.5) << _SB)
+            | (np.uint32(min(max(a, 0.0), 1.0) * 255.0 + 0.5) << _SA))
 
 
 @kernel
