@@ -17,9 +17,9 @@ A large opaque mesh's faces are also drawn in a spatial order (``spatial_face_or
 the Morton order of their centroids).  The passes after visibility read a face's data
 (its set-up matrix, its vertices' colours or normals) per pixel, in screen order: in the
 stored order of a scanned mesh, faces next to each other on screen are far apart in the
-arrays (half the neighbouring pixels of the dragon at 1920x1080 showed faces more than
-4096 apart), and each such read is a cache miss.  Measured: the dragon's frame 33-42 %
-faster at 512x512 and 1920x1080.  The order is stable, so faces with the same centroid
+arrays (of the neighbouring pixels of the dragon at 1920x1080 that show different
+faces, 37 % showed faces more than 4096 apart), and each such read is a cache miss.
+Measured: the dragon's frame 30-45 % faster at 512x512 and 1920x1080.  The order is stable, so faces with the same centroid
 (duplicates) keep their order and win depth ties as before; face ids are the mesh's
 (``Frame.face_id`` maps them back).  Only partly overlapping coplanar faces of one large
 mesh, at a pixel where their depths are bit-equal, may show the other one of the two.
