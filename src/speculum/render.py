@@ -286,7 +286,8 @@ def lower_scene(scene, camera, width, height, spatial=True):
         eye_from_object = eye_from_world @ obj.transform
         V, F = mesh.n_vertices, mesh.n_faces
         f_off = face_offsets[-1]
-        # (a large mesh's vertices in the order its faces use them: ``fetch_order``)
+        # (a large opaque mesh's faces in a spatial order and its vertices in the order
+        # those faces use them: ``fetch_order``)
         mesh_faces, positions, normals, uvs, colors, face_order = mesh.draw_arrays(
             spatial=not in_order[k])
         face_orders.append(face_order)

@@ -19,8 +19,9 @@ the Morton order of their centroids).  The passes after visibility read a face's
 stored order of a scanned mesh, faces next to each other on screen are far apart in the
 arrays (of the neighbouring pixels of the dragon at 1920x1080 that show different
 faces, 37 % showed faces more than 4096 apart), and each such read is a cache miss.
-Measured: the dragon's frame 30-45 % faster at 512x512 and 1920x1080.  The order is stable, so faces with the same centroid
-(duplicates) keep their order and win depth ties as before; face ids are the mesh's
+Measured: the dragon's frame 30-45 % faster at 512x512 and 1920x1080.  The order is
+stable, so faces with the same centroid (duplicates) keep their order and win depth
+ties as before; face ids are the mesh's
 (``Frame.face_id`` maps them back).  Only partly overlapping coplanar faces of one large
 mesh, at a pixel where their depths are bit-equal, may show the other one of the two.
 Transparent objects keep their order (they are sorted back to front in it).
@@ -82,7 +83,7 @@ def _spread3(q):
 
 
 def spatial_face_order(positions, faces):
-    """(F,) int64: the faces in the Morton (Z-curve) order of their centroids on a grid of
+    """(F,) int32: the faces in the Morton (Z-curve) order of their centroids on a grid of
     2^MORTON_BITS cells per axis over the mesh's bounding box, ties (same cell) in their
     stored order; or None for fewer than MIN_FACES faces.
     positions: (V, 3) float64; faces: (F, 3) int32."""
@@ -94,4 +95,4 @@ def spatial_face_order(positions, faces):
     q = ((c - lo) * (cells / np.maximum(hi - lo, 1e-300))).astype(np.uint64)
     np.minimum(q, cells, out=q)
     key = _spread3(q[:, 0]) | (_spread3(q[:, 1]) << np.uint64(1)) | (_spread3(q[:, 2]) << np.uint64(2))
-    return np.argsort(key, kind="stable")
+    return np.argsort(key, kind="stable").astype(np.int32)

@@ -309,7 +309,6 @@ class Mesh:
             face_order = spatial_face_order(self._positions, self._faces) if key else None
             faces = self._faces
             if face_order is not None:
-                face_order = face_order.astype(np.int32)
                 faces = np.ascontiguousarray(faces[face_order])
             order, faces = fetch_order(faces, len(self._positions))
             arrays = (self._positions, self._normals, self._uvs, self._colors)
