@@ -137,6 +137,97 @@ def test_slow_and_fast_entry_points_record_the_same():
     np.testing.assert_array_equal(a[0], b[0])
 
 
+@pytest.mark.parametrize("form", ["scalars", "tuple", "list", "float32 array", "numpy scalars",
+                                  "int scalars"])
+def test_fast_entry_point_argument_forms(form):
+    """Each argument form of glVertex3*, glNormal3* and glColor{3,4}* gives through the
+    fast entry points (between glBegin and glEnd) what the full entry points give (the
+    same calls while a list is compiled with GL_COMPILE_AND_EXECUTE take those)."""
+    def wrap(v):
+        return {"scalars": lambda: tuple(float(c) for c in v), "tuple": lambda: (tuple(v),),
+                "list": lambda: (list(v),), "float32 array": lambda: (np.array(v, np.float32),),
+                "numpy scalars": lambda: tuple(np.float64(c) for c in v),
+                "int scalars": lambda: tuple(int(round(c)) for c in v)}[form]()
+
+    def draw(through_list):
+        gl.create_context(SIZE, SIZE)
+        _lit_scene()
+        if through_list:
+            gl.glNewList(gl.glGenLists(1), gl.GL_COMPILE_AND_EXECUTE)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for k, (x, y) in enumerate([(-0.9, -0.9), (0.9, -0.9), (-0.9, 0.9)]):
+            if k == 1:
+                gl.glColor4f(*wrap((0.2, 1.0, 0.0, 1.0)))
+            else:
+                gl.glColor3f(*wrap((1.0, 0.0, 1.0 if form != "int scalars" else 0.0)))
+            gl.glNormal3f(*wrap((0.0, 0.6 if form != "int scalars" else 0.0, 0.8 if form != "int scalars" else 1.0)))
+            gl.glVertex3f(*wrap((x * 2, y * 2, 0.0) if form == "int scalars" else (x, y, 0.25)))
+        gl.glEnd()
+        if through_list:
+            gl.glEndList()
+        assert gl.glGetError() == gl.GL_NO_ERROR
+        return _buffers()
+
+    fast, full = draw(False), draw(True)
+    assert fast[0].any()
+    np.testing.assert_array_equal(fast[0], full[0])
+    np.testing.assert_array_equal(fast[1], full[1])
+
+
+@pytest.mark.parametrize("call", [lambda: gl.glVertex3f("a", 0, 0), lambda: gl.glVertex3f(0, 0),
+                                  lambda: gl.glNormal3f(None, 0, 1), lambda: gl.glColor4f(1, 0, 0),
+                                  lambda: gl.glVertex3fv([0.0, 1.0])])
+def test_fast_entry_points_fail_as_the_full_ones(call):
+    """A malformed call between glBegin and glEnd fails as it does where the full entry
+    point takes it (outside any primitive's fast path), and records nothing."""
+    def outcome(inside):
+        gl.create_context(SIZE, SIZE)
+        if inside:
+            gl.glBegin(gl.GL_POINTS)
+        try:
+            call()
+        except Exception as e:          # the type of the failure is what is compared
+            result = type(e)
+        else:
+            result = None
+        if inside:
+            assert len(gl.get_current_context().batch) == 0
+            gl.glEnd()
+        return result
+
+    inside = outcome(True)
+    gl.create_context(SIZE, SIZE)
+    gl.glNewList(gl.glGenLists(1), gl.GL_COMPILE_AND_EXECUTE)
+    gl.glBegin(gl.GL_POINTS)
+    try:
+        call()
+    except Exception as e:
+        full = type(e)
+    else:
+        full = None
+    assert inside is full
+    assert inside is not None
+
+
+def test_fast_entry_points_follow_the_current_context():
+    """Switching contexts between glBegin and glEnd: the vertices go to the context
+    current at each call (here, none to the other one, which is outside a primitive)."""
+    a = gl.create_context(SIZE, SIZE)
+    _lit_scene()
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glVertex3f(-1.0, -1.0, 0.0)
+    b = gl.create_context(SIZE, SIZE)
+    gl.glVertex3f(1.0, -1.0, 0.0)             # b is outside glBegin: ignored
+    assert b.batch is None or len(b.batch) == 0
+    gl.make_current(a)
+    gl.glVertex3f(1.0, -1.0, 0.0)
+    gl.glVertex3f(-1.0, 1.0, 0.0)
+    gl.glEnd()
+    color, _ = _buffers()
+    assert color[4, 4].any() and not color[SIZE - 4, SIZE - 4].any()
+
+
 def test_erroneous_primitive_is_dropped_alone():
     """A primitive whose glEnd raises is not drawn; those batched before it are."""
     _lit_scene()

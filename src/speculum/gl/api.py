@@ -8,7 +8,6 @@ recorded instead of (or as well as) executed while a display list is being compi
 """
 import functools
 import re
-import sys
 
 import numpy as np
 
@@ -16,7 +15,7 @@ from . import constants as C
 from ..raster.fragment_ops import fill_rows
 from .draw import BLEND_FACTORS, PRIMITIVES, draw
 from .errors import GLError, GLNotSupported
-from .immediate import Batch, CompiledBatch, fast_color, fast_normal, fast_texcoord, fast_vertex
+from .immediate import LIVE, Batch, CompiledBatch, fast_color, fast_normal, fast_texcoord, fast_vertex
 from .state import (CAPABILITIES, CLIENT_ARRAYS, MAX_ATTRIB_STACK_DEPTH, MAX_CLIP_PLANES,
                     MAX_LIGHTS, MAX_LIST_NESTING, MAX_MODELVIEW_STACK_DEPTH,
                     MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_SIZE, MAX_TEXTURE_STACK_DEPTH,
@@ -41,6 +40,7 @@ def make_current(ctx):
     if _current is not None and _current is not ctx:
         _flush(_current)
     _current = ctx
+    LIVE.rec = ctx.recording if ctx is not None else None
 
 
 def get_current_context():
@@ -187,10 +187,12 @@ def _alias(name, fn):
 # --------------------------------------------------------------------------- argument forms
 def _values(args, n=None, name="value"):
     """Scalars or one sequence -> 1-D float64 array (PyOpenGL accepts lists, tuples, arrays)."""
-    if len(args) == 1 and not np.isscalar(args[0]):
-        a = np.asarray(args[0], dtype=np.float64).reshape(-1)
-    else:
-        a = np.asarray(args, dtype=np.float64).reshape(-1)
+    a = np.asarray(args[0] if len(args) == 1 and not np.isscalar(args[0]) else args)
+    if a.dtype.kind not in "biuf":
+        # NumPy would turn None into NaN and "1.5" into 1.5; ctypes, under PyOpenGL,
+        # refuses both
+        raise TypeError(f"{name} expects numbers, got {args!r}")
+    a = a.astype(np.float64).reshape(-1)
     if n is not None and a.size < n:
         raise TypeError(f"expected {n} values for {name}, got {a.size}")
     return a if n is None else a[:n]
@@ -648,7 +650,7 @@ def glBegin(ctx, mode):
                     ctx.current_texcoord, ctx.current_edge_flag)
     ctx.primitive = ctx.batch
     # while a list is compiled every call must go through its entry point to be recorded
-    ctx.recording = ctx.batch if ctx.compiling is None else None
+    ctx.recording = LIVE.rec = ctx.batch if ctx.compiling is None else None
 
 
 def _track_color_material(ctx):
@@ -679,7 +681,7 @@ def glEnd(ctx):
     batch = ctx.primitive
     batch.sync(ctx)
     ctx.begin_mode = None
-    ctx.primitive = ctx.recording = None
+    ctx.primitive = ctx.recording = LIVE.rec = None
     if ctx.error != C.GL_NO_ERROR and ctx.raise_errors:
         # an error recorded between glBegin and glEnd surfaces here, as with PyOpenGL
         batch.discard()
@@ -796,22 +798,21 @@ for _t in ("f", "d", "i", "s"):
 
 # the plain calls between glBegin and glEnd take a fast path (``immediate``); the entry
 # points above remain their fallback for everything else
-_module = sys.modules[__name__]
 for _v in ("", "v"):
     for _n in (2, 3, 4):
         for _t in ("f", "d", "i", "s"):
             _name = f"glVertex{_n}{_t}{_v}"
-            _EXPORTS[_name] = _named(fast_vertex(_n, _EXPORTS[_name], _module), _name)
+            _EXPORTS[_name] = _named(fast_vertex(_n, _EXPORTS[_name]), _name)
     for _t in ("f", "d"):
         _name = f"glNormal3{_t}{_v}"
-        _EXPORTS[_name] = _named(fast_normal(_EXPORTS[_name], _module), _name)
+        _EXPORTS[_name] = _named(fast_normal(_EXPORTS[_name]), _name)
         for _n in (3, 4):
             _name = f"glColor{_n}{_t}{_v}"
-            _EXPORTS[_name] = _named(fast_color(_n, _EXPORTS[_name], _module), _name)
+            _EXPORTS[_name] = _named(fast_color(_n, _EXPORTS[_name]), _name)
     for _n in (1, 2, 3, 4):
         for _t in ("f", "d", "i", "s"):
             _name = f"glTexCoord{_n}{_t}{_v}"
-            _EXPORTS[_name] = _named(fast_texcoord(_n, _EXPORTS[_name], _module), _name)
+            _EXPORTS[_name] = _named(fast_texcoord(_n, _EXPORTS[_name]), _name)
 
 
 @entry

@@ -229,7 +229,29 @@ class CompiledBatch(Batch):
 
 # --------------------------------------------------------------------------- fast entry points
 # Each takes the GL call's arguments, as the full entry point ``slow`` does: n scalars,
-# or one sequence for the "v" forms (PyOpenGL accepts both for either name).
+# or one sequence for the "v" forms (PyOpenGL accepts both for either name).  The common
+# forms (three or four scalars) are spelled out as parameters: a call then builds no
+# argument tuple, and the recording is one attribute read (``LIVE``), which together cut
+# a quarter of a call's cost (measured).
+
+class _Live:
+    """What the fast entry points fill: the current context's batch between glBegin and
+    glEnd while no list is compiled (``Context.recording``), else None.  The API module
+    keeps it (glBegin, glEnd, make_current)."""
+    __slots__ = ("rec",)
+
+    def __init__(self):
+        self.rec = None
+
+
+LIVE = _Live()
+_NOT_GIVEN = object()       # a parameter the call did not pass
+
+
+def _given(*args):
+    """The call's arguments as it passed them (for the full entry point)."""
+    return tuple(a for a in args if a is not _NOT_GIVEN)
+
 
 def _components(args, n):
     a = args[0] if len(args) == 1 else args
@@ -242,88 +264,102 @@ def _components(args, n):
     return (float(a[0]),)
 
 
-def fast_vertex(n, slow, state):
-    """glVertex{n}; ``state._current`` is the current context or None (the API module)."""
+def fast_vertex(n, slow):
+    """glVertex{n}: the position (x, y, z, w) appended to the batch."""
+    live = LIVE
+    if n == 3:
+        def glVertex(x, y=_NOT_GIVEN, z=_NOT_GIVEN, *rest):
+            rec = live.rec
+            if rec is not None and not rest:
+                try:
+                    if z is not _NOT_GIVEN:
+                        rec.positions.extend((float(x), float(y), float(z), 1.0))
+                        return None
+                    if y is _NOT_GIVEN:
+                        rec.positions.extend((float(x[0]), float(x[1]), float(x[2]), 1.0))
+                        return None
+                except (TypeError, ValueError, IndexError):
+                    pass
+            return slow(*_given(x, y, z), *rest)
+        return glVertex
     tail = (0.0, 1.0)[n - 2:] if n < 4 else ()
 
-    if n == 3:
-        def glVertex(*args):
-            ctx = state._current
-            if ctx is not None and ctx.recording is not None:
-                a = args[0] if len(args) == 1 else args
-                try:
-                    p = (float(a[0]), float(a[1]), float(a[2]), 1.0)
-                except (TypeError, ValueError, IndexError):
-                    return slow(*args)
-                ctx.recording.positions.extend(p)
-                return None
-            return slow(*args)
-    else:
-        def glVertex(*args):
-            ctx = state._current
-            if ctx is not None and ctx.recording is not None:
-                try:
-                    p = _components(args, n) + tail
-                except (TypeError, ValueError, IndexError):
-                    return slow(*args)
-                ctx.recording.positions.extend(p)
-                return None
-            return slow(*args)
+    def glVertex(*args):
+        rec = live.rec
+        if rec is not None:
+            try:
+                p = _components(args, n) + tail
+            except (TypeError, ValueError, IndexError):
+                return slow(*args)
+            rec.positions.extend(p)
+            return None
+        return slow(*args)
     return glVertex
 
 
-def fast_normal(slow, state):
+def fast_normal(slow):
     """glNormal3f / glNormal3d (the integer forms are normalised by the slow path).  The
     change is only recorded: the context's current normal is brought up to date from the
     record at glEnd (``Batch.sync``), nothing reading it in between."""
-    def glNormal(*args):
-        ctx = state._current
-        if ctx is not None:
-            rec = ctx.recording
-            if rec is not None:
-                a = args[0] if len(args) == 1 else args
-                try:
-                    rec.normals.extend((len(rec.positions), float(a[0]), float(a[1]),
-                                        float(a[2])))
-                except (TypeError, ValueError, IndexError):
-                    return slow(*args)
-                return None
-        return slow(*args)
+    live = LIVE
+
+    def glNormal(x, y=_NOT_GIVEN, z=_NOT_GIVEN, *rest):
+        rec = live.rec
+        if rec is not None and not rest:
+            try:
+                if z is not _NOT_GIVEN:
+                    rec.normals.extend((len(rec.positions), float(x), float(y), float(z)))
+                    return None
+                if y is _NOT_GIVEN:
+                    rec.normals.extend((len(rec.positions), float(x[0]), float(x[1]),
+                                        float(x[2])))
+                    return None
+            except (TypeError, ValueError, IndexError):
+                pass
+        return slow(*_given(x, y, z), *rest)
     return glNormal
 
 
-def fast_color(n, slow, state):
+def fast_color(n, slow):
     """glColor{3,4}{f,d}: recorded as a change of the vertices' colour (the current colour
     follows at glEnd, and with it colour-material tracking)."""
-    def glColor(*args):
-        ctx = state._current
-        if ctx is not None:
-            rec = ctx.recording
-            if rec is not None:
-                a = args[0] if len(args) == 1 else args
-                try:
-                    rec.colors.extend((len(rec.positions), float(a[0]), float(a[1]),
-                                       float(a[2]), float(a[3]) if n == 4 else 1.0))
-                except (TypeError, ValueError, IndexError):
-                    return slow(*args)
-                return None
-        return slow(*args)
+    live = LIVE
+
+    def glColor(r, g=_NOT_GIVEN, b=_NOT_GIVEN, *rest):
+        rec = live.rec
+        if rec is not None:
+            try:
+                if b is not _NOT_GIVEN:
+                    if n == 3 and not rest:
+                        rec.colors.extend((len(rec.positions), float(r), float(g), float(b), 1.0))
+                        return None
+                    if n == 4 and len(rest) == 1:
+                        rec.colors.extend((len(rec.positions), float(r), float(g), float(b),
+                                           float(rest[0])))
+                        return None
+                elif g is _NOT_GIVEN:
+                    rec.colors.extend((len(rec.positions), float(r[0]), float(r[1]),
+                                       float(r[2]), float(r[3]) if n == 4 else 1.0))
+                    return None
+            except (TypeError, ValueError, IndexError):
+                pass
+        return slow(*_given(r, g, b), *rest)
     return glColor
 
 
-def fast_texcoord(n, slow, state):
+def fast_texcoord(n, slow):
     """glTexCoord{1,2,3,4}{f,d,i,s} (texture coordinates are not normalised); the current
     texture coordinates follow at glEnd."""
+    live = LIVE
     tail = (0.0, 0.0, 0.0, 1.0)[n:]
 
     def glTexCoord(*args):
-        ctx = state._current
-        if ctx is not None and ctx.recording is not None:
+        rec = live.rec
+        if rec is not None:
             try:
                 t = _components(args, n) + tail
             except (TypeError, ValueError, IndexError):
                 return slow(*args)
-            rec = ctx.recording
             rec.texcoords.extend((len(rec.positions),) + t)
             return None
         return slow(*args)
