@@ -158,8 +158,14 @@ def _per_vertex(changes, k, stamps):
         out = np.empty((len(stamps), k))
         out[:] = changes[1:]
         return out
-    which, values = _change_table(changes, k, stamps)
-    return values[which - 1]
+    n = len(stamps)
+    rows = np.fromiter(changes, np.float64, len(changes)).reshape(-1, k + 1)
+    if len(rows) >= n and np.array_equal(rows[len(rows) - n:, 0], stamps):
+        # the last n changes are stamped one at each vertex (a normal per vertex, the
+        # usual pattern): each vertex takes its own, and the search is not needed
+        return rows[len(rows) - n:, 1:]
+    which = np.searchsorted(rows[:, 0], stamps, side="right")
+    return rows[which - 1, 1:]
 
 
 class CompiledBatch(Batch):
