@@ -150,7 +150,10 @@ def _long_run_pixel(k, c0, c1, c2, n0, n1, n2, R0, R1, R2, G0, G1, G2, U0, U1, U
     b_j = c_j + n_j k, normalised, then each channel c0 + b1 c1 + b2 c2, clamped."""
     f4 = np.float32
     one = f4(1.0)
-    t = f4(k)
+    # k through int32 (exact: a run is shorter than 2**24): the compiler converts a
+    # vector of int64 to float32 with an instruction that made the whole loop 2.5x
+    # slower than int32's conversion (measured)
+    t = f4(np.int32(k))
     b0 = c0 + n0 * t
     b1 = c1 + n1 * t
     b2 = c2 + n2 * t
