@@ -12,9 +12,8 @@ process (the mesh uploaded once into a VBO + IBO; a timed frame is glClear +
 glDrawElements + glFinish).  Fixed-function modes use GL's lighting on the Mesa side and
 the matching shading model here; per-pixel modes use a GLSL Blinn-Phong shader there and
 shading="phong" here.  Runs alternate between the two sides, each timing its frames (at
-least 3, and for 0.1 s) after 0.25 s of warm-up frames (``timed_frames``); the table gives
-medians,
-the ratio speculum / llvmpipe, speculum's peak memory for the frame (tracemalloc: NumPy
+least 3, and for 0.1 s) after 0.6 s of warm-up frames (``timed_frames``); the table gives
+medians, the ratio speculum / llvmpipe, speculum's peak memory for the frame (tracemalloc: NumPy
 and Numba arrays), and the mean absolute difference of the two images over pixels that
 both cover away from silhouettes, so that a fast wrong image cannot win.
 
