@@ -138,34 +138,41 @@ class Batch:
         return pos, nrm, col, sec, tex, edge, mat
 
 
+def _change_rows(changes, k):
+    """changes: flat [stamp, v_1..v_k, stamp, v_1..v_k, ...] -> (R, k + 1) float64 rows."""
+    return np.fromiter(changes, np.float64, len(changes)).reshape(-1, k + 1)
+
+
+def _last_change(rows, stamps):
+    """(n,) which: vertex i (stamped stamps[i], the length of ``positions`` when it was
+    emitted) takes rows[which[i] - 1], the last change stamped at or before it (which 0:
+    none).  Changes are recorded in order, so the stamps are sorted; side="right" makes
+    the last of several changes before one vertex win."""
+    return np.searchsorted(rows[:, 0], stamps, side="right")
+
+
 def _change_table(changes, k, stamps):
     """(which (n,), values (R, k)) of an attribute's changes at the vertices stamped
-    ``stamps`` (the length of ``positions`` when each was emitted): vertex i takes
-    values[which[i] - 1], the last change stamped at or before it (which 0: none).
-    changes: flat [stamp, v_1..v_k, stamp, v_1..v_k, ...]."""
-    rows = np.fromiter(changes, np.float64, len(changes)).reshape(-1, k + 1)
-    # changes are recorded in order, so the stamps are sorted; side="right" makes the
-    # last of several changes before one vertex win
-    which = np.searchsorted(rows[:, 0], stamps, side="right")
-    return which, np.ascontiguousarray(rows[:, 1:])
+    ``stamps``: vertex i takes values[which[i] - 1] (``_last_change``)."""
+    rows = _change_rows(changes, k)
+    return _last_change(rows, stamps), np.ascontiguousarray(rows[:, 1:])
 
 
 def _per_vertex(changes, k, stamps):
     """(n, k) values of an attribute at the vertices stamped ``stamps``: each takes the
-    last change at or before it (``_change_table``); the first change is stamped 0 or
+    last change at or before it (``_last_change``); the first change is stamped 0 or
     earlier than every vertex."""
     if len(changes) == k + 1:           # one value for the whole batch
         out = np.empty((len(stamps), k))
         out[:] = changes[1:]
         return out
     n = len(stamps)
-    rows = np.fromiter(changes, np.float64, len(changes)).reshape(-1, k + 1)
+    rows = _change_rows(changes, k)
     if len(rows) >= n and np.array_equal(rows[len(rows) - n:, 0], stamps):
         # the last n changes are stamped one at each vertex (a normal per vertex, the
         # usual pattern): each vertex takes its own, and the search is not needed
         return rows[len(rows) - n:, 1:]
-    which = np.searchsorted(rows[:, 0], stamps, side="right")
-    return rows[which - 1, 1:]
+    return rows[_last_change(rows, stamps) - 1, 1:]
 
 
 class CompiledBatch(Batch):
