@@ -13,7 +13,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import speculum as sp
-from speculum.raster.scan import coverage
+from speculum.raster.scan import coverage, first_cover
 
 SUB = 256          # the rasterizer's sub-pixel grid (1/256 pixel)
 HYP = dict(deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
@@ -311,6 +311,40 @@ def test_single_triangle_matches_exact_reference_across_tiles(pts):
     # 100 x 70 spans several 64 x 64 tiles: bounding boxes, binning and tile edges
     tri = np.array(pts)
     np.testing.assert_array_equal(coverage(tri[None], 100, 70), reference_coverage(tri, 100, 70))
+
+
+@st.composite
+def lane_boundary_triangles(draw):
+    """A triangle from a point of a 700 x 500 raster (or just off it) and two offsets,
+    each of a size from one class: up to 16 pixels (rows of the fixed-lane step), around
+    SMALL_EXTENT = 64 (either side of the int32 bound), or thousands (a face a tile cuts
+    to short rows, with edge functions far over int32 there)."""
+    x, y = draw(coord(-5, 705)), draw(coord(-5, 505))
+    size = draw(st.sampled_from([16.0, 66.0, 4000.0]))
+    d = [draw(coord(-size, size)) for _ in range(4)]
+    return np.array([(x, y), (x + d[0], y + d[1]), (x + d[2], y + d[3])])
+
+
+@settings(max_examples=150, **HYP)
+@given(lane_boundary_triangles())
+def test_visibility_pass_covers_the_reference_centres_around_its_lane_bounds(tri):
+    # the visibility pass takes rows of at most 16 pixels of faces under 64 pixels across
+    # in int32 lanes: faces of every size around those bounds, and large ones cut by the
+    # tiles to short rows, leave exactly the reference's centres
+    ids = first_cover(tri[None], 700, 500)
+    np.testing.assert_array_equal(ids >= 0, reference_coverage(tri, 700, 500) > 0)
+    assert ids.max() <= 0
+
+
+def test_visibility_pass_keeps_the_first_of_equal_depths():
+    # overlapping triangles at one depth: each centre shows the first that covers it
+    rng = np.random.default_rng(11)
+    tris = np.concatenate([rng.uniform(-10, 150, (30, 1, 2)) + rng.uniform(-40, 40, (30, 3, 2)),
+                           rng.uniform(-10, 150, (30, 3, 2))])
+    want = np.full((110, 140), -1, np.int32)
+    for t in range(len(tris))[::-1]:
+        want[reference_coverage(tris[t], 140, 110) > 0] = t
+    np.testing.assert_array_equal(first_cover(tris, 140, 110), want)
 
 
 # ---------------------------------------------------------------------- 4. full pipeline

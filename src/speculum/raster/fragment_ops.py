@@ -14,7 +14,7 @@ from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
 from ..shading.fragment import FACE_FRONT, barycentric, shade_span, span_scratch
 from .edges import SUBPIXEL
 from .passes import face_run_data, interpolated_row_state
-from .scan import TILE, fetch_triangle, visibility_records, window_depth
+from .scan import TILE, TILE_BUFFER, fetch_triangle, visibility_records, window_depth
 
 # ops: (OPS_SIZE,) int64
 O_DEPTH_TEST = 0
@@ -368,8 +368,8 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
     n_tiles = ntx * nty
     n_groups = min(n_tiles, 64)
     for g in prange(n_groups):
-        tz = np.empty(TILE * TILE, np.float32)
-        tid = np.empty(TILE * TILE, np.int32)
+        tz = np.empty(TILE_BUFFER, np.float32)
+        tid = np.empty(TILE_BUFFER, np.int32)
         fids = np.empty(TILE, np.int32)
         xs = np.empty(TILE, np.int64)
         scr = span_scratch(TILE)

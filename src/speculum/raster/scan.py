@@ -17,11 +17,26 @@ from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
 from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_small_box, edge_functions
 
 WIDE = 16      # boxes at least this wide are first classified against the tile
-# rows of at least this many pixels are tested with branch-free selects (a loop that
-# vectorises), shorter ones with branches (cheaper to enter for a dense mesh's 1-3 pixel
-# rows); measured: 8 rather than 16 took 8-10 % off a 20k-triangle sphere's visibility
-# (rows of ~6 pixels) and changed neither the bunny's nor the dragon's
+# rows of a large face (one that ``_lane_rows`` does not take) of at least this many
+# pixels are tested with branch-free selects (a loop that vectorises), shorter ones (a
+# corner of the face in the tile) with branches, cheaper to enter
 SELECT_MIN = 8
+# rows of LANES_MIN to LANES pixels of a face whose own box is under SMALL_EXTENT pixels
+# each way take one fixed LANES-wide step in int32 (``_lane_rows``).  Measured on one
+# thread over the captured triangles of a frame, the same depths and ids: the
+# 20k-triangle GL sphere's scan 2.8 -> 1.65 ms at 512x512, 7.6 -> 5.7 ms at 1080p; in
+# the frame's kernels (two threads, in the same process as the code before), the
+# sphere's raster_gl_opaque 0.85-0.89x, the bunny's 1080p raster_visibility 0.69-0.71x
+# (its rows of 3-6 pixels), the bunny's 512x512 and the dragon's 512x512 unchanged, the
+# dragon's 1080p 1.05-1.06x (faces of 2-3 rows of 3 pixels: the step costs a little more).
+# _lane_rows is a call, not inlined: inlined, the scan of the faces around it compiled
+# 1.7x slower for the dragon, whose faces almost all take the 2 x 2 path.  Rows of 1-2
+# pixels stay on the loop with branches, cheaper for them.
+LANES = 16
+LANES_MIN = 3
+SMALL_EXTENT = 64
+# the tile buffers' length: a LANES step from any pixel of the tile stays inside
+TILE_BUFFER = TILE * TILE + LANES
 
 
 @inline_kernel
@@ -379,6 +394,49 @@ def _small_box(i0, j0, wide, tall, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2,
 
 
 @inline_kernel
+def _small_extent(x0, y0, x1, y1, x2, y2):
+    """Whether the face spans under SMALL_EXTENT pixels in x and in y (its own extent, not
+    its box cut to the raster or the tile): then every edge function at a pixel centre
+    within LANES pixels of its box is under 2^30 in magnitude (|E| <= |A| dx + |B| dy,
+    each term under 2^14 * 2^15), an int32."""
+    lim = SMALL_EXTENT * SUBPIXEL
+    return ((max(x0, max(x1, x2)) - min(x0, min(x1, x2)) < lim)
+            & (max(y0, max(y1, y2)) - min(y0, min(y1, y2)) < lim))
+
+
+@kernel
+def _lane_rows(i0, j0, j1, n, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc,
+               f, tz, tid, func):
+    """Rows j0..j1 of the face's box from column i0, n <= LANES pixels each, into the
+    tile buffers (TILE_BUFFER long), each row one fixed step of LANES lanes: the edge
+    functions in int32 (``_small_extent`` faces only), the lanes past the row (the next
+    row's pixels, or the padding) masked off and stored back unchanged.  A fixed trip
+    count is one vector iteration where a loop of n would run its scalar remainder for
+    the short rows of small faces; int32 lanes are twice as many per vector as int64."""
+    px0 = i0 * SUBPIXEL + SUBPIXEL // 2
+    zstep = zx * SUBPIXEL
+    s0, s1, s2 = np.int32(A0 * SUBPIXEL), np.int32(A1 * SUBPIXEL), np.int32(A2 * SUBPIXEL)
+    nn = np.int32(n)
+    for j in range(j0, j1 + 1):
+        py = j * SUBPIXEL + SUBPIXEL // 2
+        e0 = np.int32(A0 * px0 + B0 * py + C0)
+        e1 = np.int32(A1 * px0 + B1 * py + C1)
+        e2 = np.int32(A2 * px0 + B2 * py + C2)
+        zrow = zx * px0 + zy * py + zc
+        o = (j - ty0) * TILE + (i0 - tx0)
+        zr = tz[o:o + LANES]
+        ir = tid[o:o + LANES]
+        for i in range(LANES):
+            ii = np.int32(i)
+            # the same depth, zrow + i * zstep in float64, as every other pass
+            z = window_depth(zrow + i * zstep)
+            hit = (((e0 + ii * s0) | (e1 + ii * s1) | (e2 + ii * s2)) >= 0) & (ii < nn)
+            hit = hit & depth_passes(z, zr[i], func)
+            zr[i] = z if hit else zr[i]
+            ir[i] = f if hit else ir[i]
+
+
+@inline_kernel
 def window_depth(z):
     """A fragment's stored depth: z (float64, from the depth plane) clamped to [0, 1]
     (GL clamps window z; clipped geometry can overshoot by a rounding) in float32.  Every
@@ -437,6 +495,10 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
                        zx, zy, zc, f32, tz, tid, func)
             continue
         n = i1 - i0 + 1
+        if LANES_MIN <= n <= LANES and _small_extent(x0, y0, x1, y1, x2, y2):
+            _lane_rows(i0, j0, j1, n, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2,
+                       zx, zy, zc, f32, tz, tid, func)
+            continue
         full = False
         if n >= WIDE:
             c0 = _box_coverage(i0, i1, j0, j1, A0, B0, C0)
@@ -510,8 +572,8 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
     n_tiles = ntx * nty
     n_groups = min(n_tiles, 64)
     for g in prange(n_groups):
-        tz = np.empty(TILE * TILE, np.float32)
-        tid = np.empty(TILE * TILE, np.int32)
+        tz = np.empty(TILE_BUFFER, np.float32)
+        tid = np.empty(TILE_BUFFER, np.int32)
         for k in range(g * n_tiles // n_groups, (g + 1) * n_tiles // n_groups):
             ty0 = (k // ntx) * TILE
             tx0 = (k % ntx) * TILE
@@ -574,6 +636,31 @@ def coverage(triangles, width, height):
     row 0 = window row 0.  For teaching and for testing the fill rule: the triangles go
     through the same binning and setup as a draw's (as faces read from their vertices).
     """
+    R, ntx, nty = _window_triangles(triangles, width, height)
+    tile_start, tile_tris = bin_triangles(R, ntx, nty)
+    counts = np.zeros((height, width), np.int32)
+    _count_coverage(R, tile_start, tile_tris, TILE, ntx, nty, counts)
+    return counts
+
+
+def first_cover(triangles, width, height):
+    """The triangle the visibility pass leaves at each pixel centre when all are at the
+    same depth (depth test LESS: the first one drawn that covers the centre), -1 where
+    none does.  triangles as for ``coverage``; the same binning and setup, and the scan of
+    the visibility pass (``visibility_records``, its per-row paths).  Returns (height,
+    width) int32 triangle indices, row 0 = window row 0."""
+    R, ntx, nty = _window_triangles(triangles, width, height)
+    tile_start, rxy, rz = bin_triangles(R, ntx, nty, records=True)
+    ids = np.full((height, width), -1, np.int32)
+    seen = np.zeros(len(R[0]) + 1, np.bool_)
+    raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, np.zeros((0, 0), np.float32), ids,
+                      seen)
+    return ids
+
+
+def _window_triangles(triangles, width, height):
+    """Window triangles (T, 3, 2) in pixels as a triangle source (``clip.
+    prepare_triangles``'s tuple; every depth 0) and the tile grid: -> (R, ntx, nty)."""
     tri = np.asarray(triangles, dtype=np.float64).reshape(-1, 3, 2)
     if not np.all(np.isfinite(tri)):
         raise ValueError("triangle coordinates must be finite")
@@ -586,12 +673,7 @@ def coverage(triangles, width, height):
     R = (faces, np.zeros(0, np.int32), np.zeros(T, np.int8), np.zeros(N_CHUNKS + 1, np.int64),
          wxy, np.zeros((3 * T, 4)), none, none, np.zeros((0, 3)), np.zeros(0, np.int32),
          np.array([0, 0, width, height], np.int64), np.zeros((0, 0), np.int64), np.zeros(0, np.int32))
-    ntx = (width + TILE - 1) // TILE
-    nty = (height + TILE - 1) // TILE
-    tile_start, tile_tris = bin_triangles(R, ntx, nty)
-    counts = np.zeros((height, width), np.int32)
-    _count_coverage(R, tile_start, tile_tris, TILE, ntx, nty, counts)
-    return counts
+    return R, (width + TILE - 1) // TILE, (height + TILE - 1) // TILE
 
 
 @kernel
