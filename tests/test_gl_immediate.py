@@ -490,3 +490,107 @@ def test_display_list_errors_still_come_at_the_call():
     with pytest.raises(gl.GLError) as e:
         gl.glCallList(lst)
     assert e.value.err == gl.GL_INVALID_ENUM
+
+
+# ---------------------------------------------------------------------- deferred glClear
+def _clear(deferred):
+    """Both buffers cleared: in one call (deferred: ``state.PendingClear``) or in two,
+    which clear at once (one buffer alone is never deferred)."""
+    if deferred:
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    else:
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+
+
+def _deferred_clear_program(deferred, snapshots):
+    """Draws of every kind after clears, with the buffers read between them: a small
+    triangle in one corner (most tiles untouched), the opaque path with and without a
+    depth test and with per-pixel lighting, a blended draw and lines (the general
+    rasterizer), a clear with another colour before anything was drawn, glReadPixels."""
+    rng = np.random.default_rng(5)
+    gl.create_context(150, 100)             # 3 x 2 tiles, the last column and row partial
+    _lit_scene()
+    gl.glClearColor(0.1, 0.3, 0.5, 0.7)
+    gl.glClearDepth(0.75)
+    _clear(deferred)
+    gl.glBegin(gl.GL_TRIANGLES)             # inside the bottom-left tile
+    gl.glColor3f(1, 0, 0)
+    gl.glVertex3f(-0.9, -0.9, 0.2)
+    gl.glVertex3f(-0.4, -0.9, 0.2)
+    gl.glVertex3f(-0.6, -0.3, 0.2)
+    gl.glEnd()
+    snapshots.append(_buffers())
+    snapshots.append((gl.glReadPixels(0, 0, 150, 100, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+                      gl.glReadPixels(0, 0, 150, 100, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)))
+    gl.glClearColor(0.9, 0.8, 0.1, 1.0)
+    _clear(deferred)
+    gl.glClearColor(0.4, 0.2, 0.6, 1.0)     # a clear voids the one before, still pending
+    _clear(deferred)
+    for shade, depth_test in ((gl.GL_SMOOTH, True), (gl.GL_PHONG_WIN, True),
+                              (gl.GL_FLAT, False), (gl.GL_PHONG_WIN, False)):
+        gl.glShadeModel(shade)
+        (gl.glEnable if depth_test else gl.glDisable)(gl.GL_DEPTH_TEST)
+        pos, nrm, col = _random_triangles(rng, 6)
+        pos[:, :, :2] = pos[:, :, :2] * 0.3 + rng.uniform(-0.6, 0.6, 2)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for t in range(len(pos)):
+            for k in range(3):
+                gl.glColor4fv(col[t, k])
+                gl.glNormal3fv(nrm[t, k])
+                gl.glVertex3fv(pos[t, k])
+        gl.glEnd()
+        snapshots.append(_buffers())
+        _clear(deferred)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor4f(0, 1, 0, 0.5)
+    for v in ((0.1, 0.1, 0), (0.9, 0.1, 0), (0.5, 0.9, 0)):
+        gl.glVertex3fv(v)
+    gl.glEnd()
+    gl.glDisable(gl.GL_BLEND)
+    gl.glBegin(gl.GL_LINES)
+    gl.glVertex3f(-1, 0.5, 0)
+    gl.glVertex3f(1, -0.5, 0)
+    gl.glEnd()
+    snapshots.append(_buffers())
+
+
+def test_deferred_clear_gives_the_buffers_of_an_immediate_one():
+    deferred, immediate = [], []
+    _deferred_clear_program(True, deferred)
+    _deferred_clear_program(False, immediate)
+    assert len(deferred) == len(immediate) == 7
+    for (c1, d1), (c2, d2) in zip(deferred, immediate):
+        np.testing.assert_array_equal(c1, c2)
+        np.testing.assert_array_equal(d1, d2)
+    # the clear values are really there: a pixel no draw touched, in an untouched tile
+    color, depth = deferred[0]
+    np.testing.assert_array_equal(color[90, 140], np.floor(np.array([0.1, 0.3, 0.5, 0.7]) * 255 + 0.5))
+    assert depth[90, 140] == np.float32(0.75)
+
+
+def test_a_clear_is_pending_only_until_a_reader_or_glfinish():
+    from speculum.gl import state
+    ctx = gl.create_context(130, 70)
+    gl.glClearColor(1, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    assert isinstance(ctx.pending_clear, state.PendingClear)
+    gl.glFinish()
+    assert ctx.pending_clear is None
+    assert (ctx._color == [255, 0, 0, 255]).all() and (ctx._depth == 1).all()
+    # a clear of part of the window (scissor), or through a colour mask, is done at once
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(0, 0, 10, 10)
+    gl.glClearColor(0, 0, 1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    assert ctx.pending_clear is None
+    assert (ctx._color[:10, :10] == [0, 0, 255, 255]).all() and (ctx._color[10:] == [255, 0, 0, 255]).all()
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    assert ctx.pending_clear is not None
+    assert (ctx.color == [0, 0, 255, 255]).all()      # the property clears first
+    assert ctx.pending_clear is None
