@@ -171,40 +171,43 @@ def assemble_lines(mode, n):
 
 # --------------------------------------------------------------------------- state packing
 def packed_lights(ctx):
+    """The enabled lights as rows (L, LIGHT_SIZE) and their count (a row of zeros for
+    none).  Built as Python lists and converted once: per draw, a dozen NumPy element
+    stores per light cost more than the rest of a small draw's set-up."""
     rows = []
     for i, L in enumerate(ctx.lights):
         if not ctx.enabled[C.GL_LIGHT0 + i]:
             continue
-        r = np.zeros(LIGHT_SIZE)
-        r[L_POSITION:L_POSITION + 4] = L.position
-        if L.position[3] == 0.0:
-            n = np.linalg.norm(L.position[:3])
-            r[L_POSITION:L_POSITION + 3] = L.position[:3] / n if n > 0 else L.position[:3]
-        r[L_AMBIENT:L_AMBIENT + 3] = L.ambient[:3]
-        r[L_DIFFUSE:L_DIFFUSE + 3] = L.diffuse[:3]
-        r[L_SPECULAR:L_SPECULAR + 3] = L.specular[:3]
+        r = [0.0] * LIGHT_SIZE
+        pos = L.position
+        r[L_POSITION:L_POSITION + 4] = pos.tolist()
+        if pos[3] == 0.0:
+            n = np.linalg.norm(pos[:3])
+            r[L_POSITION:L_POSITION + 3] = (pos[:3] / n if n > 0 else pos[:3]).tolist()
+        r[L_AMBIENT:L_AMBIENT + 3] = L.ambient[:3].tolist()
+        r[L_DIFFUSE:L_DIFFUSE + 3] = L.diffuse[:3].tolist()
+        r[L_SPECULAR:L_SPECULAR + 3] = L.specular[:3].tolist()
         d = L.spot_direction
         n = np.linalg.norm(d)
-        r[L_SPOT_DIR:L_SPOT_DIR + 3] = d / n if n > 0 else d
+        r[L_SPOT_DIR:L_SPOT_DIR + 3] = (d / n if n > 0 else d).tolist()
         r[L_COS_CUTOFF] = cos_cutoff(L.spot_cutoff)
-        r[L_EXPONENT] = L.spot_exponent
-        r[L_ATTEN:L_ATTEN + 3] = L.attenuation
+        r[L_EXPONENT] = float(L.spot_exponent)
+        r[L_ATTEN:L_ATTEN + 3] = L.attenuation.tolist()
         rows.append(r)
-    out = np.zeros((max(1, len(rows)), LIGHT_SIZE))
-    if rows:
-        out[:len(rows)] = rows
-    return out, len(rows)
+    if not rows:
+        return np.zeros((1, LIGHT_SIZE)), 0
+    return np.array(rows, dtype=np.float64), len(rows)
 
 
 def _material_row(m, texture_index):
-    r = np.zeros(MATERIAL_SIZE)
-    r[M_EMISSION:M_EMISSION + 3] = m.emission[:3]
-    r[M_AMBIENT:M_AMBIENT + 3] = m.ambient[:3]
-    r[M_DIFFUSE:M_DIFFUSE + 3] = m.diffuse[:3]
-    r[M_ALPHA] = m.diffuse[3]
-    r[M_SPECULAR:M_SPECULAR + 3] = m.specular[:3]
-    r[M_SHININESS] = m.shininess
-    r[M_TEXTURE] = texture_index
+    r = [0.0] * MATERIAL_SIZE
+    r[M_EMISSION:M_EMISSION + 3] = m.emission[:3].tolist()
+    r[M_AMBIENT:M_AMBIENT + 3] = m.ambient[:3].tolist()
+    r[M_DIFFUSE:M_DIFFUSE + 3] = m.diffuse[:3].tolist()
+    r[M_ALPHA] = float(m.diffuse[3])
+    r[M_SPECULAR:M_SPECULAR + 3] = m.specular[:3].tolist()
+    r[M_SHININESS] = float(m.shininess)
+    r[M_TEXTURE] = float(texture_index)
     return r
 
 
@@ -245,50 +248,52 @@ def bound_texture(ctx):
 
 
 def render_params(ctx, n_lights, shade):
-    p = np.zeros(P_SIZE)
-    p[P_AMBIENT:P_AMBIENT + 3] = ctx.light_model_ambient[:3]
-    p[P_LOCAL_VIEWER] = ctx.light_model_local_viewer
-    p[P_SPECULAR] = SPECULAR_BLINN
-    p[P_TWO_SIDED] = ctx.light_model_two_side and ctx.enabled[C.GL_LIGHTING]
-    p[P_SHADE] = shade
-    p[P_LIGHTING] = ctx.enabled[C.GL_LIGHTING]
-    p[P_N_LIGHTS] = n_lights
-    p[P_SEPARATE_SPECULAR] = ctx.light_model_color_control == C.GL_SEPARATE_SPECULAR_COLOR
+    p = [0.0] * P_SIZE
+    p[P_AMBIENT:P_AMBIENT + 3] = np.asarray(ctx.light_model_ambient[:3], dtype=np.float64).tolist()
+    p[P_LOCAL_VIEWER] = float(ctx.light_model_local_viewer)
+    p[P_SPECULAR] = float(SPECULAR_BLINN)
+    p[P_TWO_SIDED] = float(bool(ctx.light_model_two_side and ctx.enabled[C.GL_LIGHTING]))
+    p[P_SHADE] = float(shade)
+    p[P_LIGHTING] = float(bool(ctx.enabled[C.GL_LIGHTING]))
+    p[P_N_LIGHTS] = float(n_lights)
+    p[P_SEPARATE_SPECULAR] = float(ctx.light_model_color_control == C.GL_SEPARATE_SPECULAR_COLOR)
     if ctx.enabled[C.GL_FOG]:
-        p[P_FOG_MODE] = _FOG[ctx.fog_mode]
-        p[P_FOG_START] = ctx.fog_start
-        p[P_FOG_END] = ctx.fog_end
-        p[P_FOG_DENSITY] = ctx.fog_density
-        p[P_FOG_COLOR:P_FOG_COLOR + 3] = ctx.fog_color[:3]
-    return p
+        p[P_FOG_MODE] = float(_FOG[ctx.fog_mode])
+        p[P_FOG_START] = float(ctx.fog_start)
+        p[P_FOG_END] = float(ctx.fog_end)
+        p[P_FOG_DENSITY] = float(ctx.fog_density)
+        p[P_FOG_COLOR:P_FOG_COLOR + 3] = np.asarray(ctx.fog_color[:3], dtype=np.float64).tolist()
+    return np.array(p, dtype=np.float64)
 
 
 def fragment_ops(ctx):
-    ops = np.zeros(OPS_SIZE, np.int64)
-    opsf = np.zeros(OPSF_SIZE)
-    ops[O_DEPTH_TEST] = ctx.enabled[C.GL_DEPTH_TEST]
-    ops[O_DEPTH_FUNC] = ctx.depth_func - C.GL_NEVER
-    ops[O_DEPTH_MASK] = ctx.depth_mask
-    ops[O_BLEND] = ctx.enabled[C.GL_BLEND]
+    """The fragment operations' state: (ops (OPS_SIZE,) int64, opsf (OPSF_SIZE,) float64),
+    built as lists and converted once."""
+    ops = [0] * OPS_SIZE
+    opsf = [0.0] * OPSF_SIZE
+    ops[O_DEPTH_TEST] = int(bool(ctx.enabled[C.GL_DEPTH_TEST]))
+    ops[O_DEPTH_FUNC] = int(ctx.depth_func - C.GL_NEVER)
+    ops[O_DEPTH_MASK] = int(bool(ctx.depth_mask))
+    ops[O_BLEND] = int(bool(ctx.enabled[C.GL_BLEND]))
     ops[O_SRC_RGB] = _BLEND_CODES[ctx.blend_src_rgb]
     ops[O_DST_RGB] = _BLEND_CODES[ctx.blend_dst_rgb]
     ops[O_SRC_A] = _BLEND_CODES[ctx.blend_src_alpha]
     ops[O_DST_A] = _BLEND_CODES[ctx.blend_dst_alpha]
     for c in range(4):
-        ops[O_MASK_R + c] = ctx.color_mask[c]
-    ops[O_ALPHA_TEST] = ctx.enabled[C.GL_ALPHA_TEST]
-    ops[O_ALPHA_FUNC] = ctx.alpha_func - C.GL_NEVER
-    ops[O_STENCIL_TEST] = ctx.enabled[C.GL_STENCIL_TEST]
+        ops[O_MASK_R + c] = int(bool(ctx.color_mask[c]))
+    ops[O_ALPHA_TEST] = int(bool(ctx.enabled[C.GL_ALPHA_TEST]))
+    ops[O_ALPHA_FUNC] = int(ctx.alpha_func - C.GL_NEVER)
+    ops[O_STENCIL_TEST] = int(bool(ctx.enabled[C.GL_STENCIL_TEST]))
     func, ref, mask = ctx.stencil_func
-    ops[O_STENCIL_FUNC] = func - C.GL_NEVER
-    ops[O_STENCIL_REF] = min(max(ref, 0), 255)
-    ops[O_STENCIL_VALUE_MASK] = mask & 0xFF
-    ops[O_STENCIL_WRITE_MASK] = ctx.stencil_mask & 0xFF
+    ops[O_STENCIL_FUNC] = int(func - C.GL_NEVER)
+    ops[O_STENCIL_REF] = int(min(max(ref, 0), 255))
+    ops[O_STENCIL_VALUE_MASK] = int(mask) & 0xFF
+    ops[O_STENCIL_WRITE_MASK] = int(ctx.stencil_mask) & 0xFF
     for slot, op in zip((O_STENCIL_FAIL, O_STENCIL_ZFAIL, O_STENCIL_ZPASS), ctx.stencil_op):
         ops[slot] = _STENCIL_OPS[op]
-    opsf[F_ALPHA_REF] = ctx.alpha_ref
-    opsf[F_BLEND_COLOR:F_BLEND_COLOR + 4] = ctx.blend_color
-    return ops, opsf
+    opsf[F_ALPHA_REF] = float(ctx.alpha_ref)
+    opsf[F_BLEND_COLOR:F_BLEND_COLOR + 4] = np.asarray(ctx.blend_color, dtype=np.float64).tolist()
+    return np.array(ops, dtype=np.int64), np.array(opsf, dtype=np.float64)
 
 
 # Opaque triangles in the plain fragment state take the visibility-buffer path
@@ -307,7 +312,8 @@ def _opaque_depth_func(ops):
     alpha or stencil test, and either no depth test (the last fragment wins, depth
     untouched) or GL_LESS, GL_LEQUAL or GL_ALWAYS with the depth written (a test without
     writes lets a farther fragment of the same draw win: not a visibility pass)."""
-    if ops[O_BLEND] or ops[O_ALPHA_TEST] or ops[O_STENCIL_TEST] or not ops[O_MASK_R:O_MASK_R + 4].all():
+    if ops[O_BLEND] or ops[O_ALPHA_TEST] or ops[O_STENCIL_TEST] or not (
+            ops[O_MASK_R] and ops[O_MASK_R + 1] and ops[O_MASK_R + 2] and ops[O_MASK_R + 3]):
         return None
     if not ops[O_DEPTH_TEST]:
         return DEPTH_ALWAYS
@@ -349,7 +355,9 @@ def _assembled(parts, quads_13):
         faces.append(f + off)
         prov.append(p + off)
         off += n
-    faces, prov = np.concatenate(faces), np.concatenate(prov)
+    # int32, the type the triangle stages take (converting 20k faces per draw cost
+    # more than assembling them, for a cached batch)
+    faces, prov = np.concatenate(faces).astype(np.int32), np.concatenate(prov)
     faces.flags.writeable = False
     prov.flags.writeable = False
     return faces, prov
@@ -535,7 +543,7 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
         return
     if always_front:
         front[:] = True
-    fflags = np.where(front, FACE_FRONT, 0).astype(np.int32)
+    fflags = np.where(front, np.int32(FACE_FRONT), np.int32(0))
     if params[P_SHADE] == SHADE_PHONG and params[P_LIGHTING]:
         cm_code = 0
         if ctx.enabled[C.GL_COLOR_MATERIAL]:

@@ -245,6 +245,22 @@ def _count_clipped(R, ntx, counts):
                         _bin_ref(i0, j0, i1, j1, K + s, c, ntx, counts, none, nothing)
 
 
+@kernel
+def _tile_offsets(counts, tile_start, fill):
+    """counts (C, T) int64 triangles per chunk and tile -> tile_start (T + 1,), each tile's
+    first slot (a prefix sum over the tiles' totals), and fill (C, T), each (chunk, tile)'s
+    first slot: the tile's start plus what earlier chunks put there.  (One call: the six
+    NumPy operations it replaces cost more than binning a small draw.)"""
+    C, T = counts.shape
+    tile_start[0] = 0
+    for t in range(T):
+        at = tile_start[t]
+        for c in range(C):
+            fill[c, t] = at
+            at += counts[c, t]
+        tile_start[t + 1] = at
+
+
 def bin_triangles(R, ntx, nty, records=False):
     """Lists of triangle references per tile, in submission order.
 
@@ -274,11 +290,9 @@ def bin_triangles(R, ntx, nty, records=False):
         counts = np.zeros((N_CHUNKS, n_tiles), np.int64)
         ftile = ws.empty("bin.ftile", len(R[0]), np.int32)
         _bin_count(R, ntx, counts, ftile)
-    per_tile = counts.sum(axis=0)
-    tile_start = np.zeros(n_tiles + 1, np.int64)
-    np.cumsum(per_tile, out=tile_start[1:])
-    # (chunk, tile) -> first slot: the tile's start plus what earlier chunks put there
-    fill = np.ascontiguousarray(np.cumsum(counts, axis=0) - counts + tile_start[:-1][None, :])
+    tile_start = np.empty(n_tiles + 1, np.int64)
+    fill = np.empty_like(counts)
+    _tile_offsets(counts, tile_start, fill)
     N = int(tile_start[-1])
     if records:
         rxy = ws.empty("bin.rxy", (N, 7), np.int32)
