@@ -12,7 +12,6 @@ import re
 import numpy as np
 
 from . import constants as C
-from ..raster.edges import TILE
 from ..raster.fragment_ops import fill_rows
 from .draw import BLEND_FACTORS, PRIMITIVES, draw
 from .errors import GLError, GLNotSupported
@@ -20,7 +19,7 @@ from .immediate import LIVE, Batch, CompiledBatch, fast_color, fast_normal, fast
 from .state import (CAPABILITIES, CLIENT_ARRAYS, MAX_ATTRIB_STACK_DEPTH, MAX_CLIP_PLANES,
                     MAX_LIGHTS, MAX_LIST_NESTING, MAX_MODELVIEW_STACK_DEPTH,
                     MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_SIZE, MAX_TEXTURE_STACK_DEPTH,
-                    Context, LightState, MaterialState, PendingClear, TextureObject)
+                    Context, LightState, MaterialState, TextureObject)
 
 _current = None
 _EXPORTS = {}
@@ -275,16 +274,12 @@ def glHint(ctx, target, mode):
 
 @entry
 def glFinish(ctx):
-    # every draw has completed when it returns (rendering is synchronous): what is left
-    # is a deferred clear of the tiles no draw touched
-    if ctx.pending_clear is not None:
-        ctx.pending_clear.apply(ctx)
+    pass      # every command has completed when it returns: rendering is synchronous
 
 
 @entry
 def glFlush(ctx):
-    if ctx.pending_clear is not None:
-        ctx.pending_clear.apply(ctx)
+    pass
 
 
 @entry
@@ -351,18 +346,6 @@ def glClear(ctx, mask):
         sx, sy, sw, sh = ctx.scissor
         x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw), min(y1, sy + sh)
     if x1 <= x0 or y1 <= y0:
-        return
-    both = C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT
-    if (mask & both == both and (x0, y0, x1, y1) == (0, 0, ctx.width, ctx.height)
-            and all(ctx.color_mask) and ctx.depth_mask):
-        # the whole of both buffers: deferred to the draws that load each tile, and to
-        # the first reader (``state.PendingClear``); an earlier pending clear is void
-        c = np.floor(ctx.clear_color * 255.0 + 0.5).astype(np.uint8)
-        ctx.pending_clear = PendingClear(c.view(np.uint32)[0], ctx.clear_depth,
-                                         (ctx.width + TILE - 1) // TILE,
-                                         (ctx.height + TILE - 1) // TILE)
-        if mask & C.GL_STENCIL_BUFFER_BIT:
-            ctx.stencil[:] = ctx.clear_stencil
         return
     if mask & C.GL_COLOR_BUFFER_BIT:
         c = np.floor(ctx.clear_color * 255.0 + 0.5).astype(np.uint8)

@@ -322,9 +322,6 @@ def _opaque_depth_func(ops):
     return _OPAQUE_FUNCS.get(int(ops[O_DEPTH_FUNC]))
 
 
-_NO_TILES = np.zeros(0, np.uint8)     # raster_gl_opaque's pending tiles: none
-
-
 def _raster_rect(ctx):
     x, y, w, h = ctx.viewport
     x0, y0, x1, y1 = max(x, 0), max(y, 0), min(x + w, ctx.width), min(y + h, ctx.height)
@@ -594,16 +591,8 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
                 (params[P_SHADE] != SHADE_PHONG or not params[P_LIGHTING]) and texture is None
                 and params[P_FOG_MODE] == 0
                 and not (maybe_secondary and (fsec if params[P_SHADE] == SHADE_FLAT else vsec).any()))
-            # a deferred glClear is done here for the tiles the draw touches, as each is
-            # loaded (the buffers themselves, not the properties that would clear first)
-            pending = ctx.pending_clear
-            if pending is None:
-                tiles, word, cdepth = _NO_TILES, np.uint32(0), np.float32(1.0)
-            else:
-                tiles, word, cdepth = pending.tiles, pending.word, pending.depth
-            raster_gl_opaque(tile_start, rxy, rz, R[10], ntx, nty, vp, ctx._depth, ctx._color, S,
-                             interpolated_only, func, bool(ops[O_DEPTH_TEST]), tiles, word,
-                             cdepth)
+            raster_gl_opaque(tile_start, rxy, rz, R[10], ntx, nty, vp, ctx.depth, ctx.color, S,
+                             interpolated_only, func, bool(ops[O_DEPTH_TEST]))
         return
     tile_start, tile_tris = bin_triangles(R, ntx, nty)
     if len(tile_tris) == 0:

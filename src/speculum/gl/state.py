@@ -101,25 +101,6 @@ CLIENT_ARRAYS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_TE
                  C.GL_FOG_COORD_ARRAY)
 
 
-class PendingClear:
-    """A deferred glClear of the colour and depth buffers: the 8-bit clear colour as one
-    pixel word, the depth, and which TILE x TILE tiles (the opaque path's, row-major from
-    the bottom left) are still to be cleared."""
-
-    def __init__(self, word, depth, ntx, nty):
-        self.word = np.uint32(word)
-        self.depth = np.float32(depth)
-        self.ntx, self.nty = ntx, nty
-        self.tiles = np.ones(ntx * nty, np.uint8)
-
-    def apply(self, ctx):
-        """Clear the tiles still pending, and forget the clear."""
-        from ..raster.fragment_ops import clear_tiles
-        ctx.pending_clear = None
-        clear_tiles(self.tiles, self.ntx, ctx._color.view(np.uint32)[:, :, 0], self.word,
-                    ctx._depth, self.depth)
-
-
 class Context:
     """An offscreen RGBA8 context with a 24-bit depth and an 8-bit stencil buffer."""
 
@@ -127,43 +108,12 @@ class Context:
         from ..raster.pipeline import check_size
         check_size(width, height)
         self.width, self.height = int(width), int(height)
-        self.pending_clear = None
         self.color = np.zeros((self.height, self.width, 4), np.uint8)
         self.depth = np.ones((self.height, self.width), np.float32)
         self.stencil = np.zeros((self.height, self.width), np.uint8)
         self.error = C.GL_NO_ERROR
         self.raise_errors = True
         self.reset_state()
-
-    # The colour and depth buffers.  glClear of both, over the whole window, is deferred
-    # (as llvmpipe bins a clear into its scene): ``pending_clear`` is then a
-    # ``PendingClear``, and a draw of the opaque path clears each tile it draws into as
-    # it loads the tile.  Every other reader and writer goes through these properties,
-    # which first clear the tiles still pending; glFinish and glFlush do too, so a frame
-    # timed up to glFinish has done all of its clear.
-    @property
-    def color(self):
-        if self.pending_clear is not None:
-            self.pending_clear.apply(self)
-        return self._color
-
-    @color.setter
-    def color(self, value):
-        if self.pending_clear is not None:
-            self.pending_clear.apply(self)
-        self._color = value
-
-    @property
-    def depth(self):
-        if self.pending_clear is not None:
-            self.pending_clear.apply(self)
-        return self._depth
-
-    @depth.setter
-    def depth(self, value):
-        if self.pending_clear is not None:
-            self.pending_clear.apply(self)
-        self._depth = value
 
     def reset_state(self):
         self.enabled = dict(CAPABILITIES)

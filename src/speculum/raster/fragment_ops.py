@@ -348,7 +348,7 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
 
 @parallel_kernel
 def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
-                     interpolated_only, func, write_depth, pending, clear_word, clear_depth):
+                     interpolated_only, func, write_depth):
     """``raster_gl`` for the plain state of an opaque draw: depth test GL_LESS, GL_LEQUAL
     or GL_ALWAYS with the depth written, or no depth test (``func``: ``scan.DEPTH_*``;
     write_depth False for no test), all colour channels written, no alpha or stencil
@@ -362,10 +362,6 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
     depth: (H, W) float32; color: (H, W, 4) uint8; rows bottom first.
     interpolated_only: no per-pixel lighting, texture, fog or secondary colour in the draw
     (``_opaque_row_interpolated``).
-    pending: (ntx * nty,) uint8, the tiles of a deferred glClear still to be cleared
-    (``gl.state.PendingClear``), or empty: a pending tile the draw touches is cleared here
-    to clear_word (a pixel's uint32) and clear_depth as it is loaded (its depth not read,
-    its colour filled before its visible fragments are stored), and marked done.
     """
     H, W = depth.shape
     pixels = color.reshape(-1).view(np.uint32)      # (H * W,): a pixel's 4 bytes per element
@@ -388,23 +384,13 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
             ni = min(TILE, W - tx0)
             # pixels of the tile outside the framebuffer are never covered (the
             # triangles' boxes are cut to the raster rectangle)
+            tz[:] = np.float32(1.0)
             tid[:] = np.int32(-1)
-            if pending.shape[0] > 0 and pending[k] != 0:
-                pending[k] = 0
-                tz[:] = clear_depth
-                for jj in range(nj):
-                    j = ty0 + jj
-                    pixels[j * W + tx0:j * W + tx0 + ni] = clear_word
-                    if not (write_depth and interpolated_only):
-                        # (else every depth of the tile is stored back below)
-                        depth[j, tx0:tx0 + ni] = clear_depth
-            else:
-                tz[:] = np.float32(1.0)
-                for jj in range(nj):
-                    drow = depth[ty0 + jj, tx0:tx0 + ni]
-                    zr = tz[jj * TILE:jj * TILE + ni]
-                    for i in range(ni):
-                        zr[i] = drow[i]
+            for jj in range(nj):
+                drow = depth[ty0 + jj, tx0:tx0 + ni]
+                zr = tz[jj * TILE:jj * TILE + ni]
+                for i in range(ni):
+                    zr[i] = drow[i]
             visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func)
             if interpolated_only:
                 for jj in range(nj):
@@ -434,26 +420,6 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
                     for q in range(n):
                         for c in range(4):
                             color[j, xs[q], c] = _rgba8(out[q, c])
-
-
-@parallel_kernel
-def clear_tiles(pending, ntx, pixels, word, depth, z):
-    """The TILE x TILE tiles k with pending[k] of a deferred glClear: pixels (H, W)
-    uint32 (a pixel's 4 bytes) <- word, depth (H, W) float32 <- z; pending cleared.
-    Tiles are split over the threads (each owns its own)."""
-    H, W = depth.shape
-    for k in prange(pending.shape[0]):
-        if pending[k] == 0:
-            continue
-        pending[k] = 0
-        ty0 = (k // ntx) * TILE
-        tx0 = (k % ntx) * TILE
-        for j in range(ty0, min(ty0 + TILE, H)):
-            prow = pixels[j, tx0:min(tx0 + TILE, W)]
-            drow = depth[j, tx0:min(tx0 + TILE, W)]
-            for i in range(prow.shape[0]):
-                prow[i] = word
-                drow[i] = z
 
 
 @parallel_kernel

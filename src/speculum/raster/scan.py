@@ -252,13 +252,18 @@ def _tile_offsets(counts, tile_start, fill):
     first slot: the tile's start plus what earlier chunks put there.  (One call: the six
     NumPy operations it replaces cost more than binning a small draw.)"""
     C, T = counts.shape
-    tile_start[0] = 0
+    # in row order (counts is chunk-major): each tile's running total in tile_start[1:],
+    # then their prefix sum, then each tile's start added
+    tile_start[:] = 0
+    for c in range(C):
+        for t in range(T):
+            fill[c, t] = tile_start[t + 1]
+            tile_start[t + 1] += counts[c, t]
     for t in range(T):
-        at = tile_start[t]
-        for c in range(C):
-            fill[c, t] = at
-            at += counts[c, t]
-        tile_start[t + 1] = at
+        tile_start[t + 1] += tile_start[t]
+    for c in range(C):
+        for t in range(T):
+            fill[c, t] += tile_start[t]
 
 
 def bin_triangles(R, ntx, nty, records=False):
