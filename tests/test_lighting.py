@@ -209,6 +209,29 @@ def test_lights_in_camera_space_follow_the_camera():
     np.testing.assert_allclose(d[0, :4], [0, 0, 1, 0], atol=1e-12)   # towards the light
 
 
+def test_pack_lights_gives_each_lights_own_packed_row():
+    """pack_lights transforms all the lights at once; each row must be what the light
+    packs on its own: every kind, in world and camera space, mixed in one list."""
+    rng = np.random.default_rng(7)
+    view = sp.look_at((3, 1, 4), (0.2, -0.1, 0), (0, 1, 0)) @ np.diag([1.0, 1.0, 1.0, 1.0])
+    view[:3, 3] += (0.5, -2.0, 0.25)
+    lights = []
+    for space in ("world", "camera"):
+        c = dict(ambient=rng.random(3), diffuse=rng.random(3), specular=rng.random(3),
+                 space=space)
+        lights += [sp.DirectionalLight(rng.normal(size=3), **c),
+                   sp.PointLight(rng.normal(size=3), attenuation=(1, 0.1, 0.01), **c),
+                   sp.SpotLight(rng.normal(size=3), rng.normal(size=3), cutoff=25,
+                                exponent=3, attenuation=(0.5, 0.2, 0), **c),
+                   sp.SpotLight(rng.normal(size=3), rng.normal(size=3), cutoff=180, **c),
+                   sp.RectLight(rng.normal(size=3), **c)]
+    rng.shuffle(lights)
+    rows = pack_lights(lights, view)
+    assert rows.shape == (len(lights), LIGHT_SIZE)
+    for row, lt in zip(rows, lights):
+        np.testing.assert_allclose(row, lt.packed(view), rtol=1e-13, atol=1e-14)
+    assert pack_lights([], view).shape == (1, LIGHT_SIZE)
+
 def test_light_and_material_validation():
     with pytest.raises(ValueError, match="cutoff"):
         sp.SpotLight(cutoff=95)

@@ -328,11 +328,11 @@ class Mesh:
 
     @property
     def n_vertices(self):
-        return len(self.positions)
+        return len(self._positions)
 
     @property
     def n_faces(self):
-        return len(self.faces)
+        return len(self._faces)
 
     @property
     def bounds(self):

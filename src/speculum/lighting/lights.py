@@ -20,6 +20,7 @@ import math
 import numpy as np
 
 from ..core.color import rgb
+from ..core.jit import inline_kernel, kernel
 
 # Packed layout of one light row (float64), in eye space.
 L_POSITION = 0      # 4: (x, y, z, w); w = 0: directional, xyz = unit vector *towards* the light
@@ -31,6 +32,9 @@ L_COS_CUTOFF = 16   # 1: cos(cutoff); -2 when cutoff = 180 (no spot)
 L_EXPONENT = 17     # 1
 L_ATTEN = 18        # 3: kc, kl, kq
 LIGHT_SIZE = 21
+# (``Light._own_row`` lists a row's fields in this order)
+assert (L_POSITION, L_AMBIENT, L_DIFFUSE, L_SPECULAR, L_SPOT_DIR, L_COS_CUTOFF, L_EXPONENT,
+        L_ATTEN, LIGHT_SIZE) == (0, 4, 7, 10, 13, 16, 17, 18, 21)
 
 NO_SPOT = -2.0
 _SPACES = ("world", "camera")
@@ -70,6 +74,14 @@ class Light:
         row[L_ATTEN:L_ATTEN + 3] = (1.0, 0.0, 0.0)
         return row
 
+    def _own_row(self, position=(0.0, 0.0, 0.0, 0.0), spot_direction=(0.0, 0.0, -1.0),
+                 cos_cutoff=NO_SPOT, exponent=0.0, attenuation=(1.0, 0.0, 0.0)):
+        """The packed row as a list, position and directions in the light's own space
+        (world, or the camera's): what ``pack_lights`` transforms, for all lights at once."""
+        return (list(position) + self.ambient.tolist() + self.diffuse.tolist()
+                + self.specular.tolist() + list(spot_direction) + [cos_cutoff, exponent]
+                + list(attenuation))
+
     def _colors_repr(self):
         f = lambda a: "(" + ", ".join(f"{x:g}" for x in a) + ")"
         return f"ambient={f(self.ambient)}, diffuse={f(self.diffuse)}, specular={f(self.specular)}"
@@ -88,6 +100,10 @@ class DirectionalLight(Light):
         row[L_POSITION:L_POSITION + 3] = -d / np.linalg.norm(d)
         row[L_POSITION + 3] = 0.0
         return row
+
+    def _own_row(self):
+        # (the direction itself: pack_lights turns and reverses it)
+        return super()._own_row(position=self.direction.tolist() + [0.0])
 
     def __repr__(self):
         return f"DirectionalLight(direction={self.direction.tolist()}, {self._colors_repr()})"
@@ -122,6 +138,10 @@ class PointLight(Light):
     def packed(self, eye_from_world):
         return self._position_row(eye_from_world)
 
+    def _own_row(self):
+        return super()._own_row(position=self.position.tolist() + [1.0],
+                                attenuation=self.attenuation.tolist())
+
     def __repr__(self):
         return (f"PointLight(position={self.position.tolist()}, "
                 f"attenuation={self.attenuation.tolist()}, {self._colors_repr()})")
@@ -155,6 +175,12 @@ class SpotLight(PointLight):
         row[L_EXPONENT] = self.exponent
         return row
 
+    def _own_row(self):
+        return Light._own_row(self, position=self.position.tolist() + [1.0],
+                              spot_direction=self.direction.tolist(),
+                              cos_cutoff=NO_SPOT if self.cutoff == 180.0 else math.cos(math.radians(self.cutoff)),
+                              exponent=self.exponent, attenuation=self.attenuation.tolist())
+
     def __repr__(self):
         return (f"SpotLight(position={self.position.tolist()}, direction={self.direction.tolist()}, "
                 f"cutoff={self.cutoff:g}, exponent={self.exponent:g}, "
@@ -163,12 +189,56 @@ class SpotLight(PointLight):
 
 def pack_lights(lights, eye_from_world):
     """(L, LIGHT_SIZE) float64 rows in eye space; L >= 1 rows are always allocated so that
-    kernels compile with one type (the count of real lights is passed separately)."""
-    rows = [lt.packed(np.asarray(eye_from_world, dtype=np.float64)) for lt in lights]
-    out = np.zeros((max(1, len(rows)), LIGHT_SIZE))
-    if rows:
-        out[:len(rows)] = rows
+    kernels compile with one type (the count of real lights is passed separately).
+
+    Row k is ``lights[k].packed(eye_from_world)``, computed for all the lights at once:
+    the rows as the lights give them in their own space (``_own_row``), then one kernel
+    call that takes them to eye space.  (Light by light, with NumPy, eight point lights
+    took 0.2 ms a frame, a tenth of a small frame: measured.)"""
+    out = np.zeros((max(1, len(lights)), LIGHT_SIZE))
+    L = len(lights)
+    if L == 0:
+        return out
+    out[:L] = [lt._own_row() for lt in lights]
+    kinds = np.array([(lt.space != "camera") | (isinstance(lt, SpotLight) << 1) for lt in lights],
+                     np.int8)
+    _rows_to_eye(out, kinds, np.asarray(eye_from_world, dtype=np.float64))
     return out
+
+
+@kernel
+def _rows_to_eye(rows, kinds, e):
+    """pack_lights' rows (L, LIGHT_SIZE) from their lights' own space to eye space, in
+    place: kinds (L,) int8, bit 0 a world-space light (else camera space), bit 1 a spot
+    light; e: (4, 4) eye_from_world.  As each light's ``packed``: a position p -> R p + t,
+    a direction d -> R d (world space only), then towards a directional light -d / |d|
+    and a spot's axis d / |d|."""
+    for k in range(kinds.shape[0]):
+        positional = rows[k, L_POSITION + 3] != 0.0
+        spot = (kinds[k] & 2) != 0
+        if (kinds[k] & 1) != 0:
+            _turn(rows, k, L_POSITION, e, positional)
+            if spot:
+                _turn(rows, k, L_SPOT_DIR, e, False)
+        if not positional:
+            _unit_row(rows, k, L_POSITION, -1.0)
+        if spot:
+            _unit_row(rows, k, L_SPOT_DIR, 1.0)
+
+
+@inline_kernel
+def _turn(rows, k, at, e, translate):
+    x, y, z = rows[k, at], rows[k, at + 1], rows[k, at + 2]
+    for r in range(3):
+        v = e[r, 0] * x + e[r, 1] * y + e[r, 2] * z
+        rows[k, at + r] = v + e[r, 3] if translate else v
+
+
+@inline_kernel
+def _unit_row(rows, k, at, sign):
+    x, y, z = rows[k, at], rows[k, at + 1], rows[k, at + 2]
+    inv = sign / math.sqrt(x * x + y * y + z * z)
+    rows[k, at], rows[k, at + 1], rows[k, at + 2] = x * inv, y * inv, z * inv
 
 
 # ---------------------------------------------------------------------- area lights

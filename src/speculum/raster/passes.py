@@ -19,7 +19,11 @@ from .edges import SUBPIXEL
 from .scan import fetch_triangle, window_depth
 
 
-SHORT_RUN = 8   # runs shorter than this are shaded straight into the buffer
+# runs shorter than this are shaded straight into the buffer, in float64 (the bits of
+# shade_span); longer ones by the float32 rational form (``_resolve_row_interpolated``),
+# which costs less from two pixels on: 8 here took 1.04-1.16x as long on the bunny at
+# 1920x1080 (measured in one process, alternating)
+SHORT_RUN = 2
 
 
 @inline_kernel
@@ -94,7 +98,7 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
          r2, g2, u2, a2) = face_run_data(binv, faces, vcol, f, side)
         n = i_end - i
         if n < SHORT_RUN:
-            # a few pixels (small triangles): straight into the buffer, no planes
+            # a single pixel: straight into the buffer
             for x in range(i, i_end):
                 xn = (x + 0.5 - vp0) * dxn - 1.0
                 b0 = m0 * xn + m1 * yn + m2
@@ -118,51 +122,53 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
         # loop vectorises (a run-time start index would need a wraparound check).  A long
         # run is interpolated in float32 (twice the lanes of float64, and a cheaper
         # division): the colour buffer is float32 anyway, and the rounding, ~1e-7, is far
-        # below the 8-bit output's; b_j at column i + k is c_j + (m_j0 dxn) k
+        # below the 8-bit output's.  Along the row each barycentric numerator is linear
+        # in the pixel's offset k, b_j = c_j + n_j k, and so are their sum s and each
+        # channel times s: v s = v0 b0 + v1 b1 + v2 b2 = P + Q k.  A pixel is then one
+        # division and, per channel, one multiply-add and one multiply: half the time of
+        # normalising the b_j first and interpolating from them (measured, 1.7-1.8x on
+        # 1080p rows).  The terms of P and Q add vertex colours weighted by the positive
+        # b_j of a covered pixel: nothing cancels.
         x00 = (i + 0.5 - vp0) * dxn - 1.0
-        n0, n1, n2 = f4(m0 * dxn), f4(m3 * dxn), f4(m6 * dxn)
-        c0 = f4(m0 * x00 + m1 * yn + m2)
-        c1 = f4(m3 * x00 + m4 * yn + m5)
-        c2 = f4(m6 * x00 + m7 * yn + m8)
-        R0, R1, R2 = f4(r0), f4(r1 - r0), f4(r2 - r0)
-        G0, G1, G2 = f4(g0), f4(g1 - g0), f4(g2 - g0)
-        U0, U1, U2 = f4(u0), f4(u1 - u0), f4(u2 - u0)
-        A0, A1, A2 = f4(a0), f4(a1 - a0), f4(a2 - a0)
+        c0 = m0 * x00 + m1 * yn + m2
+        c1 = m3 * x00 + m4 * yn + m5
+        c2 = m6 * x00 + m7 * yn + m8
+        n0, n1, n2 = m0 * dxn, m3 * dxn, m6 * dxn
+        S0, Sn = f4(c0 + c1 + c2), f4(n0 + n1 + n2)
+        RP, RQ = f4(r0 * c0 + r1 * c1 + r2 * c2), f4(r0 * n0 + r1 * n1 + r2 * n2)
+        GP, GQ = f4(g0 * c0 + g1 * c1 + g2 * c2), f4(g0 * n0 + g1 * n1 + g2 * n2)
+        UP, UQ = f4(u0 * c0 + u1 * c1 + u2 * c2), f4(u0 * n0 + u1 * n1 + u2 * n2)
+        AP, AQ = f4(a0 * c0 + a1 * c1 + a2 * c2), f4(a0 * n0 + a1 * n1 + a2 * n2)
         if packed:
             out32 = px[base_px + i:base_px + i_end]
             for k in range(n):
-                cr, cg, cb, ca = _long_run_pixel(k, c0, c1, c2, n0, n1, n2, R0, R1, R2,
-                                                 G0, G1, G2, U0, U1, U2, A0, A1, A2)
-                out32[k] = rgba8_word(cr, cg, cb, ca)
+                t, inv = _long_run_step(k, S0, Sn)
+                # (rgba8_word clamps each channel to [0, 1] itself)
+                out32[k] = rgba8_word((RP + RQ * t) * inv, (GP + GQ * t) * inv,
+                                      (UP + UQ * t) * inv, (AP + AQ * t) * inv)
         else:
             out = rgba[base + 4 * i:base + 4 * i_end]
+            one = f4(1.0)
             for k in range(n):
-                cr, cg, cb, ca = _long_run_pixel(k, c0, c1, c2, n0, n1, n2, R0, R1, R2,
-                                                 G0, G1, G2, U0, U1, U2, A0, A1, A2)
-                out[4 * k], out[4 * k + 1], out[4 * k + 2], out[4 * k + 3] = cr, cg, cb, ca
+                t, inv = _long_run_step(k, S0, Sn)
+                out[4 * k] = min((RP + RQ * t) * inv, one)
+                out[4 * k + 1] = min((GP + GQ * t) * inv, one)
+                out[4 * k + 2] = min((UP + UQ * t) * inv, one)
+                out[4 * k + 3] = (AP + AQ * t) * inv
         i = i_end
 
 
 @inline_kernel
-def _long_run_pixel(k, c0, c1, c2, n0, n1, n2, R0, R1, R2, G0, G1, G2, U0, U1, U2,
-                    A0, A1, A2):
-    """Pixel k of a long interpolated run, in float32 (``_resolve_row_interpolated``):
-    b_j = c_j + n_j k, normalised, then each channel c0 + b1 c1 + b2 c2, clamped."""
-    f4 = np.float32
-    one = f4(1.0)
+def _long_run_step(k, S0, Sn):
+    """Pixel k of a long interpolated run (``_resolve_row_interpolated``), float32:
+    (k, 1 / s) with s = S0 + Sn k the sum of its barycentric numerators (1 where s is 0)."""
+    one = np.float32(1.0)
     # k through int32 (exact: a run is shorter than 2**24): the compiler converts a
     # vector of int64 to float32 with an instruction that made the whole loop 2.5x
     # slower than int32's conversion (measured)
-    t = f4(np.int32(k))
-    b0 = c0 + n0 * t
-    b1 = c1 + n1 * t
-    b2 = c2 + n2 * t
-    s = b0 + b1 + b2
-    inv = one / s if s != f4(0.0) else one
-    b1 = b1 * inv
-    b2 = b2 * inv
-    return (min(R0 + b1 * R1 + b2 * R2, one), min(G0 + b1 * G1 + b2 * G2, one),
-            min(U0 + b1 * U1 + b2 * U2, one), A0 + b1 * A1 + b2 * A2)
+    t = np.float32(np.int32(k))
+    s = S0 + Sn * t
+    return t, (one / s if s != np.float32(0.0) else one)
 
 
 SPAN = 128     # fragments shaded per shade_span call: its SoA scratch planes stay in L1
