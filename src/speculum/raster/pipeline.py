@@ -280,6 +280,17 @@ def face_normals(p_eye, faces, mirrored, need, out):
         out[f, 0], out[f, 1], out[f, 2] = nx * inv, ny * inv, nz * inv
 
 
+_NO_TEXTURES = []
+
+
+def _no_textures():
+    """``pack_textures([])``, made once: a draw without textures reads these arrays only
+    (and packing them anew cost 20 us a frame, measured on a small frame)."""
+    if not _NO_TEXTURES:
+        _NO_TEXTURES.append(pack_textures([]))
+    return _NO_TEXTURES[0]
+
+
 def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy, facing_out=None,
                records=False):
     """Clip, set up and bin the faces where keep (F,) bool, in their order, or, when order
@@ -369,7 +380,8 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, face_need)
             face_need = face_need[:F]
             vert_need = ws.zeros("draw.vert_need", V, np.bool_)
-            glass = keep & geom.transparent if any_glass else np.zeros(F, np.bool_)
+            # (no transparent faces: read-only zeros, not an (F,) array filled per frame)
+            glass = keep & geom.transparent if any_glass else ws.shared_zeros(F, np.bool_)
             fflags = ws.empty("draw.fflags", F, np.int32)
             # M^-1 of the faces seen; one whose matrix is singular (a sliver whose snapped
             # vertices are apart while the true ones are collinear: rare) cannot be
@@ -429,7 +441,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
                 fsec = ws.empty("draw.fsec", (F, sides, 3))
                 light_faces(geom.p_eye, geom.faces, fnormal, geom.vcolor, geom.vcm,
                             geom.fmat, materials, lights, params, fcol, fsec, face_need)
-        texels, levels, tinfo, tparams = pack_textures(list(textures))
+        texels, levels, tinfo, tparams = pack_textures(list(textures)) if textures else _no_textures()
         S = (geom.faces, binv, fflags, geom.fmat, fnormal, geom.p_eye, geom.n_eye, geom.uv,
              geom.vcolor, vcol, vsec, fcol, fsec, materials, lights, params,
              texels, levels, tinfo, tparams)
@@ -457,7 +469,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             resolve = (_resolve_general, (ids, vp, background, S, interpolated_only))
         resolve[0](color, color32, *resolve[1])
 
-        glass = np.nonzero(glass)[0]
+        glass = np.nonzero(glass)[0] if any_glass else ()
         if len(glass):
             # back to front by the centroid's eye depth (most negative z_eye first)
             zc = p[geom.faces[glass], 2].mean(axis=1)
