@@ -13,6 +13,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import speculum as sp
+from speculum.core.color import to_u8
 from speculum.raster.scan import coverage, first_cover
 
 SUB = 256          # the rasterizer's sub-pixel grid (1/256 pixel)
@@ -688,6 +689,33 @@ def test_small_triangles_of_either_winding_match_the_reference(pts):
     cam = sp.Camera.ortho(0, 6, 0, 6, -1, 1, eye_from_world=np.eye(4))
     fr = sp.render(scene, cam, 6, 6, shading="flat", backface_culling=False)
     np.testing.assert_array_equal(window(fr.face_id) >= 0, ref.astype(bool))
+
+
+@pytest.mark.parametrize("shading", ["gouraud", "phong"])
+def test_unlit_draw_without_vertex_colours_is_each_materials_colour(shading):
+    """Unlit, every pixel of an object is its material's colour on the side seen (the
+    back material's on back faces, two-sided), exactly: in the float colour and in the
+    8-bit image (to_u8 of it), whatever the length of the pixel's run."""
+    scene = sp.Scene(two_sided=True)
+    front = sp.Material(diffuse=(0.8, 0.3, 0.1))
+    back = sp.Material(diffuse=(0.2, 0.5, 0.9))
+    scene.add(sp.Mesh(np.array([[-1, -1, 0], [1, -1, -0.5], [1, 1, 0.3], [-1, 1, -0.2]], float),
+                      [[0, 1, 2], [0, 2, 3]]), front, back_material=back)
+    scene.add(sp.shapes.sphere(stacks=40, slices=40), sp.Material(diffuse=(0.33, 0.66, 0.99)),
+              transform=sp.translate(0.3, 0.1, 0.6) @ sp.scale(0.3))
+    cam = sp.Camera.look_at(eye=(0.2, -0.3, 1.6), target=(0, 0, 0), fovy=70)
+    fr = sp.render(scene, cam, 240, 160, shading=shading, lighting=False)
+    fr_back = sp.render(scene, sp.Camera.look_at(eye=(-0.2, 0.3, -1.6), target=(0, 0, 0), fovy=70),
+                        240, 160, shading=shading, lighting=False)
+    # (from behind, the plane hides the sphere)
+    for frame, seen in ((fr, ((0, front), (1, scene.objects[1].material))), (fr_back, ((0, back),))):
+        lin = frame.linear
+        for obj, mat in seen:
+            sel = frame.object_id == obj
+            assert sel.sum() > 500
+            want = np.float32(np.r_[mat.diffuse[:3], mat.alpha])
+            assert (lin[sel] == want).all(), obj
+            assert (frame.rgba[sel] == to_u8(want)).all(), obj
 
 
 # ---------------------------------------------------------------------- 8-bit resolve

@@ -466,7 +466,19 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             resolve = (_resolve_phong, (ids, vp, background, geom.faces, binv, fflags,
                                         geom.fmat, geom.p_eye, geom.n_eye, params) + tuple(fast))
         else:
-            resolve = (_resolve_general, (ids, vp, background, S, interpolated_only))
+            S_resolve = S
+            if interpolated_only and unlit and not color_material and shade != SHADE_FLAT:
+                # unlit, no vertex colours: every vertex of a face has the face's colour
+                # (its material's, on the side seen), so interpolating gives that colour
+                # (v0 + b1 (v1 - v0) + b2 (v2 - v0), the differences zero): the resolve
+                # copies it from the face's last vertex, GL's flat shading, and
+                # interpolates nothing (the same bits, but for long runs, whose float32
+                # interpolation it rounded)
+                flat_params = params.copy()
+                flat_params[P_SHADE] = SHADE_FLAT
+                flat_params[P_FLAT_VERTEX] = 1.0
+                S_resolve = S[:11] + (vcol, vsec) + S[13:15] + (flat_params,) + S[16:]
+            resolve = (_resolve_general, (ids, vp, background, S_resolve, interpolated_only))
         resolve[0](color, color32, *resolve[1])
 
         glass = np.nonzero(glass)[0] if any_glass else ()
