@@ -213,7 +213,7 @@ def test_pack_lights_gives_each_lights_own_packed_row():
     """pack_lights transforms all the lights at once; each row must be what the light
     packs on its own: every kind, in world and camera space, mixed in one list."""
     rng = np.random.default_rng(7)
-    view = sp.look_at((3, 1, 4), (0.2, -0.1, 0), (0, 1, 0)) @ np.diag([1.0, 1.0, 1.0, 1.0])
+    view = np.array(sp.look_at((3, 1, 4), (0.2, -0.1, 0), (0, 1, 0)), dtype=np.float64)
     view[:3, 3] += (0.5, -2.0, 0.25)
     lights = []
     for space in ("world", "camera"):

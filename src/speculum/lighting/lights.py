@@ -171,14 +171,18 @@ class SpotLight(PointLight):
         row = self._position_row(eye_from_world)
         d = self.direction if self.space == "camera" else eye_from_world[:3, :3] @ self.direction
         row[L_SPOT_DIR:L_SPOT_DIR + 3] = d / np.linalg.norm(d)
-        row[L_COS_CUTOFF] = NO_SPOT if self.cutoff == 180.0 else math.cos(math.radians(self.cutoff))
+        row[L_COS_CUTOFF] = self._cos_cutoff()
         row[L_EXPONENT] = self.exponent
         return row
+
+    def _cos_cutoff(self):
+        """The packed cut-off: cos(cutoff), or NO_SPOT for a cutoff of 180."""
+        return NO_SPOT if self.cutoff == 180.0 else math.cos(math.radians(self.cutoff))
 
     def _own_row(self):
         return Light._own_row(self, position=self.position.tolist() + [1.0],
                               spot_direction=self.direction.tolist(),
-                              cos_cutoff=NO_SPOT if self.cutoff == 180.0 else math.cos(math.radians(self.cutoff)),
+                              cos_cutoff=self._cos_cutoff(),
                               exponent=self.exponent, attenuation=self.attenuation.tolist())
 
     def __repr__(self):

@@ -19,6 +19,7 @@ state machine.  Stages, in the course's order:
 Per-frame arrays come from ``core.workspace`` (memory of earlier frames, reused once
 nothing refers to it).
 """
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -280,15 +281,11 @@ def face_normals(p_eye, faces, mirrored, need, out):
         out[f, 0], out[f, 1], out[f, 2] = nx * inv, ny * inv, nz * inv
 
 
-_NO_TEXTURES = []
-
-
+@functools.cache
 def _no_textures():
     """``pack_textures([])``, made once: a draw without textures reads these arrays only
     (and packing them anew cost 20 us a frame, measured on a small frame)."""
-    if not _NO_TEXTURES:
-        _NO_TEXTURES.append(pack_textures([]))
-    return _NO_TEXTURES[0]
+    return pack_textures([])
 
 
 def _rasterize(geom, keep, order, vp, rect, width, height, gx, gy, facing_out=None,
