@@ -144,6 +144,36 @@ def test_two_sided_back_faces(calls):
     assert_close(fast, ref)
 
 
+def _run_lengths(face_id):
+    """(length, face) of every run of one face along the rows of a face-id image."""
+    out = []
+    for row in face_id:
+        cut = np.flatnonzero(np.diff(row)) + 1
+        starts = np.concatenate(([0], cut))
+        ends = np.concatenate((cut, [len(row)]))
+        out += [(e - s, row[s]) for s, e in zip(starts, ends) if row[s] >= 0]
+    return np.array(out)
+
+
+def test_spans_of_long_and_short_runs(calls):
+    # one material over a dense sphere (short runs: interpolated in one loop over the
+    # span) in front of a coarse plane (long runs: each in its own loop), two-sided with a
+    # back material, so that spans mix both kinds and both sides
+    scene = sp.Scene(two_sided=True, local_viewer=True)
+    mat = sp.Material(diffuse=(0.7, 0.5, 0.3), specular=0.6, shininess=24)
+    scene.add(sp.shapes.sphere(0.6, 48, 64), mat, back_material=sp.Material(diffuse=(0.2, 0.4, 0.8)))
+    scene.add(sp.shapes.plane(3, 3, 2), mat, transform=sp.translate(0, 0, -0.8) @ sp.rotate(80, (1, 0, 0)))
+    scene.add(sp.PointLight(position=(1, 2, 2), attenuation=(1, 0.1, 0.02)))
+    scene.add(sp.SpotLight(position=(-1, 1, 2), direction=(0.4, -0.3, -1), cutoff=30, exponent=5))
+    cam = sp.Camera.look_at(eye=(0, 0.3, 3), target=(0, 0, 0), fovy=45)
+    fast, ref = both(scene, cam, 160, 120)
+    assert calls[0] == 1
+    runs = _run_lengths(fast.face_id)
+    assert (runs[:, 0] < vectorized.LONG_RUN).sum() > 1000
+    assert (runs[:, 0] >= vectorized.LONG_RUN).sum() > 100
+    assert_close(fast, ref)
+
+
 def test_threads_give_the_same_bits():
     import numba
     if numba.config.NUMBA_NUM_THREADS < 2:

@@ -12,10 +12,11 @@ distances, which the compiler proves independent, and the loops vectorise.
 
 The pass, per row of the visibility buffer:
 
-1. fragments are gathered into a span (up to SPAN of them, of one material and side);
-   each run of pixels of one face is interpolated (perspective-correct barycentrics from
-   M^-1, the eye-space point P and the normal N, in float64 as the reference does),
-   then N is renormalised and the view vector V formed in float32, and stored;
+1. fragments (column, face) are gathered into a span (up to SPAN of them, of one
+   material and side), then interpolated in one loop over the span (perspective-correct
+   barycentrics from M^-1, the eye-space point P and the normal N, in float64 as the
+   reference does); N is renormalised and the view vector V formed in float32, and
+   stored;
 2. the lighting equation runs light by light over the span, in float32 (OpenGL's
    precision): direction L and attenuation F per light kind, the spot cone, then
    Lambert and the specular term (Phong's R.V or Blinn's N.H) raised to the integer
@@ -48,6 +49,7 @@ from .fragment import (FACE_FRONT, P_AMBIENT, P_FOG_MODE, P_LIGHTING, P_LOCAL_VI
 from .vertex import front_to_back
 
 SPAN = 128              # fragments per span: the scratch (16 rows) stays in L1
+LONG_RUN = 8            # runs of a face this long are interpolated in their own loop
 MAX_EXPONENT = 128      # GL's range of GL_SHININESS and GL_SPOT_EXPONENT (8 bits)
 POWER_FLOOR = 1e-30     # powers below this are 0 (far from float32's denormals, 1e-38)
 
@@ -235,6 +237,44 @@ def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye
 
 
 @kernel
+def _interpolate_short(sc, n, fs, xs, yn, vp0, dxn, binv, faces, p_eye, n_eye, sgn,
+                       local_viewer, base):
+    """``_interpolate_run`` for the fragments of short runs, in one loop over the span:
+    slot k < n <- the fragment at column xs[k] of face fs[k] (none where fs[k] < 0: its
+    run's own loop has interpolated it).  On a dense mesh runs are short (2.3 pixels on
+    the bunny at 1080p) and a loop per run costs more in its set-up than in its
+    arithmetic; this loop does not vectorise (its loads are gathers), the loop of a long
+    run does, so each kind of run takes its own."""
+    e0, e1, e2 = base[0], base[1], base[2]
+    sgn32 = np.float32(sgn)
+    for k in range(n):
+        f = fs[k]
+        if f < 0:
+            continue
+        xn = (xs[k] + 0.5 - vp0) * dxn - 1.0
+        b0 = binv[f, 0] * xn + binv[f, 1] * yn + binv[f, 2]
+        b1 = binv[f, 3] * xn + binv[f, 4] * yn + binv[f, 5]
+        b2 = binv[f, 6] * xn + binv[f, 7] * yn + binv[f, 8]
+        s = b0 + b1 + b2
+        inv = 1.0 / s if s != 0.0 else 1.0
+        b0, b1, b2 = b0 * inv, b1 * inv, b2 * inv
+        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+        px = b0 * p_eye[i0, 0] + b1 * p_eye[i1, 0] + b2 * p_eye[i2, 0]
+        py = b0 * p_eye[i0, 1] + b1 * p_eye[i1, 1] + b2 * p_eye[i2, 1]
+        pz = b0 * p_eye[i0, 2] + b1 * p_eye[i1, 2] + b2 * p_eye[i2, 2]
+        # P and N interpolated in float64, then in float32 (the lighting's precision):
+        # the renormalisation and the view vector's square roots and divisions run at
+        # twice the lanes (measured: 10 % of an 8-light full-screen frame)
+        nx = np.float32(b0 * n_eye[i0, 0] + b1 * n_eye[i1, 0] + b2 * n_eye[i2, 0])
+        ny = np.float32(b0 * n_eye[i0, 1] + b1 * n_eye[i1, 1] + b2 * n_eye[i2, 1])
+        nz = np.float32(b0 * n_eye[i0, 2] + b1 * n_eye[i1, 2] + b2 * n_eye[i2, 2])
+        nn = math.sqrt(nx * nx + ny * ny + nz * nz)
+        q = sgn32 / nn if nn > np.float32(0.0) else sgn32
+        _start_fragment(sc, k, np.float32(px), np.float32(py), np.float32(pz), nx * q, ny * q,
+                        nz * q, local_viewer, e0, e1, e2)
+
+
+@kernel
 def _power(b, e, floor):
     """b ** e for an integer exponent 0 <= e <= 128 by squaring, branch-free (a select per
     bit, and no squaring past the top bit); b < floor gives 0 (no denormals)."""
@@ -374,9 +414,16 @@ def _store_run32(sc, n, out, alpha, separate):
 
 
 @kernel
-def _flush(sc, n, xs, rgba, row_q, px, row_px, lt, mt, prod, m, side, blinn, separate):
-    shin = int(mt[m, side, U_SHININESS])
-    _light_span(sc, n, lt, prod, m, side, shin, mt[m, side, U_FLOOR], blinn)
+def _flush(sc, n, xs, nq, fs, yn, vp0, dxn, binv, faces, p_eye, n_eye, local_viewer,
+           rgba, row_q, px, row_px, lt, mt, prod, m, side, blinn, separate):
+    """The n fragments of the span (material row m, side), those of short runs (nq,
+    listed in slots, fs) interpolated first, lit and stored."""
+    sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
+    if nq > 0:
+        _interpolate_short(sc, n, fs, xs, yn, vp0, dxn, binv, faces, p_eye, n_eye, sgn,
+                           local_viewer, mt[m, side, U_BASE:U_BASE + 3])
+    _light_span(sc, n, lt, prod, m, side, int(mt[m, side, U_SHININESS]), mt[m, side, U_FLOOR],
+                blinn)
     _store_span(sc, n, xs, rgba, row_q, px, row_px, mt[m, side, U_ALPHA], separate)
 
 
@@ -406,13 +453,14 @@ def resolve_phong(ids, vp, background, color, color32, faces, binv, fflags, fmat
     n_bands = min(H, 64)
     for band in prange(n_bands):
         sc = np.empty(N_ROWS * SPAN, np.float32)
-        xs = np.empty(SPAN, np.int64)
+        xs = np.empty(SPAN, np.int64)       # the span's columns
+        fs = np.empty(SPAN, np.int64)       # their faces (-1: interpolated with its run)
         for j in range(band * H // n_bands, (band + 1) * H // n_bands):
             yn = (j + 0.5 - vp[1]) * dyn - 1.0
             row = ids[j]
             row_q = j * W * 4
             row_px = j * W
-            n = 0
+            n = nq = 0
             span_m, span_side = 0, 0
             i = 0
             while i < W:
@@ -429,30 +477,40 @@ def resolve_phong(ids, vp, background, color, color32, faces, binv, fflags, fmat
                     i = i_end
                     continue
                 side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
-                sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
+                sgn = 1.0 if side == 0 else -1.0
                 m = fmat[f]
                 if n > 0 and (m != span_m or side != span_side):
-                    _flush(sc, n, xs, rgba, row_q, px, row_px, lt, mt, prod, span_m, span_side,
-                           blinn, separate)
-                    n = 0
+                    _flush(sc, n, xs, nq, fs, yn, vp0, dxn, binv, faces, p_eye, n_eye, local_viewer,
+                           rgba, row_q, px, row_px, lt, mt, prod, span_m, span_side, blinn,
+                           separate)
+                    n = nq = 0
                 span_m, span_side = m, side
                 x = i
                 while x < i_end:
                     cnt = min(i_end - x, SPAN - n)
-                    _interpolate_run(sc, n, cnt, x, yn, vp0, dxn, binv, f, faces, p_eye, n_eye,
-                                     sgn, local_viewer, mt[m, side, U_BASE:U_BASE + 3])
+                    if cnt >= LONG_RUN:
+                        _interpolate_run(sc, n, cnt, x, yn, vp0, dxn, binv, f, faces, p_eye,
+                                         n_eye, sgn, local_viewer, mt[m, side, U_BASE:U_BASE + 3])
+                        if nq > 0:
+                            fs[n:n + cnt] = -1      # (done: _interpolate_short skips it)
+                    else:
+                        if nq == 0:
+                            fs[:n] = -1             # the span's runs so far were long
+                        fs[n:n + cnt] = f
+                        nq += cnt
                     for k in range(cnt):
                         xs[n + k] = x + k
                     n += cnt
                     x += cnt
                     if n == SPAN:
-                        _flush(sc, n, xs, rgba, row_q, px, row_px, lt, mt, prod, m, side, blinn,
-                               separate)
-                        n = 0
+                        _flush(sc, n, xs, nq, fs, yn, vp0, dxn, binv, faces, p_eye, n_eye,
+                               local_viewer, rgba, row_q, px, row_px, lt, mt, prod, m, side,
+                               blinn, separate)
+                        n = nq = 0
                 i = i_end
             if n > 0:
-                _flush(sc, n, xs, rgba, row_q, px, row_px, lt, mt, prod, span_m, span_side, blinn,
-                       separate)
+                _flush(sc, n, xs, nq, fs, yn, vp0, dxn, binv, faces, p_eye, n_eye, local_viewer,
+                       rgba, row_q, px, row_px, lt, mt, prod, span_m, span_side, blinn, separate)
 
 
 # --------------------------------------------------------------------------- per vertex
