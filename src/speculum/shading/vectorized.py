@@ -49,7 +49,7 @@ from .fragment import (FACE_FRONT, P_AMBIENT, P_FOG_MODE, P_LIGHTING, P_LOCAL_VI
 from .vertex import front_to_back
 
 SPAN = 128              # fragments per span: the scratch (16 rows) stays in L1
-LONG_RUN = 8            # runs of a face this long are interpolated in their own loop
+LONG_RUN = 16            # runs of a face this long are interpolated in their own loop
 MAX_EXPONENT = 128      # GL's range of GL_SHININESS and GL_SPOT_EXPONENT (8 bits)
 POWER_FLOOR = 1e-30     # powers below this are 0 (far from float32's denormals, 1e-38)
 
