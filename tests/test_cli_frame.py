@@ -20,6 +20,19 @@ def test_demo_writes_an_image(tmp_path):
     assert img.std() > 10                     # a picture, not a flat colour
 
 
+def test_compiled_cache_exists_looks_for_the_named_kernel(tmp_path, monkeypatch):
+    from speculum.core.jit import compiled_cache_exists
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
+    assert not compiled_cache_exists()
+    assert not compiled_cache_exists("shading.vectorized", "resolve_phong")
+    deep = tmp_path / "work" / "speculum" / "shading"
+    deep.mkdir(parents=True)
+    (deep / "vectorized.resolve_phong-401.py311.nbi").write_bytes(b"")
+    assert compiled_cache_exists("shading.vectorized", "resolve_phong")
+    assert not compiled_cache_exists("shading.vectorized", "light_vertices")
+    assert not compiled_cache_exists()
+
+
 def test_render_a_mesh_file(tmp_path, capsys):
     obj = tmp_path / "tet.obj"
     obj.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n")

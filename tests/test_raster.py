@@ -822,3 +822,35 @@ def test_what_keeps_the_float_resolve():
         rgb = fr.linear[:, :, :3]
         want = to_u8(srgb_encode(rgb) if kw.get("output") == "srgb" else rgb)
         assert np.array_equal(fr.color, want)
+
+
+def test_work_is_dealt_out_over_the_whole_image():
+    """``spread`` is a permutation that gives each thread's contiguous block of prange
+    iterations items from the whole range; ``band_rows`` gives every row to one band,
+    in blocks of neighbouring rows."""
+    import numba
+    from speculum.core.jit import SPREAD_GROUPS, _spread, band_rows
+    for n in list(range(1, 260)) + [1000, 4097]:
+        items = [_spread(k, n) for k in range(n)]
+        assert sorted(items) == list(range(n))
+        if n >= 4 * SPREAD_GROUPS:
+            # two threads, each a half of the iterations: each has items from every
+            # quarter of the range
+            for half in (items[:n // 2], items[n // 2:]):
+                assert {4 * i // n for i in half} == {0, 1, 2, 3}
+
+    @numba.njit
+    def rows_of(band, n_bands, H):
+        return band_rows(band, n_bands, H)
+
+    for H in (1, 7, 63, 64, 65, 255, 256, 512, 1080, 2161):
+        n_bands = min(H, 64)
+        bands = [rows_of(b, n_bands, H) for b in range(n_bands)]
+        every = np.concatenate(bands)
+        assert np.array_equal(np.sort(every), np.arange(H))
+        first_half = np.concatenate(bands[:n_bands // 2]) if n_bands > 1 else every
+        if H >= 512:
+            # the first half of the bands (one of two threads) holds rows from every
+            # quarter of the image, and its rows come in blocks of neighbours
+            assert set(4 * first_half // H) == {0, 1, 2, 3}
+            assert np.all(np.diff(bands[0])[: max(1, H // 256) - 1] == 1)

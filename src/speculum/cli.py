@@ -100,15 +100,17 @@ def cmd_demo(args):
         out.paste(img, (k * pw, 0))
     out.save(args.output)
     print(f"{args.output}: {3 * pw}x{H}, flat | gouraud | phong, {time.perf_counter() - t0:.2f} s")
-    _compile_common_paths()
+    from .core.jit import compiled_cache_exists
+    if not compiled_cache_exists("shading.vectorized", "resolve_phong"):
+        _compile_common_paths()
     return 0
 
 
 def _compile_common_paths():
     """The demo doubles as the install check that compiles the kernels: its scene is
     textured and fogged, which per-pixel lighting shades on the reference path, so a
-    tiny untextured frame also compiles the vectorised one that most renders take
-    (a few milliseconds once cached)."""
+    tiny untextured frame also compiles the vectorised one that most renders take (run
+    only while that is not in the cache: loading it costs a warm demo tens of ms)."""
     import speculum as sp
     scene = sp.Scene()
     scene.add(sp.shapes.sphere(1.0, 6, 8), sp.Material(specular=0.5, shininess=20))

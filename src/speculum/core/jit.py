@@ -10,6 +10,7 @@ reassociation.
 import contextlib
 
 import numba
+import numpy as np
 
 _OPTIONS = dict(cache=True, error_model="numpy", nogil=True)
 
@@ -33,6 +34,55 @@ def parallel_kernel(fn):
 
 prange = numba.prange
 
+SPREAD_GROUPS = 64      # groups that ``spread`` deals work items into
+
+
+def _spread(k, n):
+    """The k-th of n work items (0 <= k < n) in the order that deals them out into
+    G = min(n, SPREAD_GROUPS) groups: group g holds items g, g + G, g + 2 G, ..., and
+    the groups come one after another.
+
+    Numba's prange gives each of its T threads one contiguous block of the iterations
+    (static scheduling): a loop over the screen's rows or tiles in order gives one
+    thread the lower part of the image and the other the upper part, whose work differs
+    with what the image shows (the bunny at 1920x1080 has 70 % of its pixels in the lower
+    half of the rows: one thread did 70 % of the shading).  Iteration k taking item
+    spread(k, n) gives every thread's block items from the whole range.  Which thread
+    does an item never changes what it computes: the image is the same for any number
+    of threads."""
+    G = min(n, SPREAD_GROUPS)
+    q, r = n // G, n % G
+    big = r * (q + 1)           # the first r groups hold q + 1 items, the others q
+    if k < big:
+        g, i = k // (q + 1), k % (q + 1)
+    else:
+        g, i = r + (k - big) // q, (k - big) % q
+    return g + i * G
+
+
+spread = inline_kernel(_spread)
+
+
+@inline_kernel
+def band_rows(band, n_bands, H):
+    """The rows of the image (H of them) that band ``band`` of n_bands shades: blocks of
+    R consecutive rows, every n_bands-th block (R = H // (4 n_bands), at least 1: four
+    rounds over the bands or more), so that each thread's bands cover the whole image
+    (``spread``) while a band still takes neighbouring rows, which read the same faces
+    (rows one apart each: the 1.6M-triangle dragon's shading took 1.04x as long).
+    -> (n,) int64 row indices, increasing."""
+    R = max(1, H // (4 * n_bands))
+    n = 0
+    for jb in range(band * R, H, n_bands * R):
+        n += min(R, H - jb)
+    rows = np.empty(n, np.int64)
+    n = 0
+    for jb in range(band * R, H, n_bands * R):
+        for j in range(jb, min(jb + R, H)):
+            rows[n] = j
+            n += 1
+    return rows
+
 
 @contextlib.contextmanager
 def threads(n):
@@ -51,13 +101,15 @@ def threads(n):
         numba.set_num_threads(old)
 
 
-def compiled_cache_exists():
-    """Whether compiled kernels of the pipeline are in Numba's on-disk cache (a first run
-    compiles them: tens of seconds, once)."""
+def compiled_cache_exists(module="raster.passes", name="resolve_visibility"):
+    """Whether kernel ``name`` of speculum's ``module`` is in Numba's on-disk cache (a
+    first run compiles the pipeline's kernels: tens of seconds, once)."""
     import glob
     import os
     root = os.environ.get("NUMBA_CACHE_DIR")
     pkg = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    pattern = (os.path.join(root, "**", "passes.resolve_visibility*.nbi") if root else
-               os.path.join(pkg, "raster", "__pycache__", "passes.resolve_visibility*.nbi"))
+    *folders, stem = module.split(".")
+    index = f"{stem}.{name}-*.nbi"
+    pattern = (os.path.join(root, "**", index) if root else
+               os.path.join(pkg, *folders, "__pycache__", index))
     return bool(glob.glob(pattern, recursive=True))

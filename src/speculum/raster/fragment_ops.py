@@ -10,7 +10,7 @@ on the thread count.
 import numpy as np
 
 from ..core.color import RGBA_SHIFTS
-from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
+from ..core.jit import inline_kernel, kernel, parallel_kernel, prange, spread
 from ..shading.fragment import FACE_FRONT, barycentric, shade_span, span_scratch
 from .edges import SUBPIXEL
 from .passes import face_run_data, interpolated_row_state
@@ -206,7 +206,8 @@ def raster_gl(R, tile_start, tile_tris, tile, ntx, nty, vp, ops, opsf, offset, p
     # can discard or count the fragment (alpha test, stencil)
     early_z = ops[O_ALPHA_TEST] == 0 and ops[O_DEPTH_TEST] != 0 and ops[O_STENCIL_TEST] == 0
     faces, binv, p_eye = S[0], S[1], S[5]
-    for k in prange(ntx * nty):
+    for kk in prange(ntx * nty):
+        k = spread(kk, ntx * nty)   # each thread's tiles from the whole image
         fids = np.empty(tile, np.int32)
         xs = np.empty(tile, np.int64)
         zs = np.empty(tile, np.float32)
@@ -375,7 +376,8 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
         scr = span_scratch(TILE)
         out = scr[0]
         words = np.empty(8, np.uint32)
-        for k in range(g * n_tiles // n_groups, (g + 1) * n_tiles // n_groups):
+        # every n_groups-th tile: each thread's groups cover the whole image (``spread``)
+        for k in range(g, n_tiles, n_groups):
             if tile_start[k] == tile_start[k + 1]:
                 continue
             ty0 = (k // ntx) * TILE

@@ -11,7 +11,7 @@ Both call the same ``shade_fragment``, so they give the same colour for the same
 import numpy as np
 
 from ..core.color import rgba8_word
-from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
+from ..core.jit import inline_kernel, kernel, parallel_kernel, prange, spread, band_rows
 from ..core.runs import fill_run, run_end
 from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_SHADE, P_TWO_SIDED, SHADE_FLAT,
                                 shade_span, span_scratch, surface_aux)
@@ -221,7 +221,8 @@ def resolve_visibility(ids, vp, background, color, color32, S, interpolated_only
     color, a quarter of the memory traffic (color32 is (0, 0) otherwise).  S: the
     shading-input tuple.  interpolated_only: the draw has no per-pixel lighting, texture,
     fog or secondary colour (a faster loop).
-    Rows are processed in a fixed number of bands, each with its scratch allocated once.
+    Rows are processed in a fixed number of bands (``band_rows``), each with its scratch
+    allocated once.
     """
     H = ids.shape[0]
     n_bands = min(H, 64)
@@ -231,7 +232,7 @@ def resolve_visibility(ids, vp, background, color, color32, S, interpolated_only
         fids = np.empty(SPAN, np.int32)
         xs = np.empty(SPAN, np.int64)
         scr = span_scratch(SPAN)
-        for j in range(band * H // n_bands, (band + 1) * H // n_bands):
+        for j in band_rows(band, n_bands, H):
             if interpolated_only:
                 _resolve_row_interpolated(j, ids, vp, background, rgba, px, S)
             else:
@@ -246,7 +247,8 @@ def resolve_aux(ids, vp, normal, z_eye, S):
     H, W = ids.shape
     dxn = 2.0 / vp[2]
     dyn = 2.0 / vp[3]
-    for j in prange(H):
+    for jj in prange(H):
+        j = spread(jj, H)
         aux = np.empty(4)
         yn = (j + 0.5 - vp[1]) * dyn - 1.0
         for i in range(W):
@@ -269,7 +271,8 @@ def raster_forward(R, tile_start, tile_tris, tile, ntx, nty, vp, depth, depth_wr
     Destination alpha becomes a_s + a_d (1 - a_s) (the "over" operator), so frame.alpha
     is the coverage of the composited image.
     """
-    for k in prange(ntx * nty):
+    for kk in prange(ntx * nty):
+        k = spread(kk, ntx * nty)
         fids = np.empty(tile, np.int32)
         xs = np.empty(tile, np.int64)
         scr = span_scratch(tile)

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import workspace as ws
-from ..core.jit import inline_kernel, parallel_kernel, prange, threads
+from ..core.jit import inline_kernel, parallel_kernel, prange, spread, threads
 from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_FOG_MODE, P_LIGHTING,
                                 P_SEPARATE_SPECULAR, P_SHADE, P_SIZE, SHADE_FLAT,
                                 SHADE_GOURAUD, SHADE_PHONG)
@@ -54,6 +54,12 @@ def check_size(width, height):
     if width * height > MAX_PIXELS:
         raise ValueError(f"{width}x{height} is {width * height / 1e6:.0f} Mpixel; "
                          f"the limit is {MAX_PIXELS // (1024 * 1024)} Mpixel per frame")
+
+
+# per-face loops run over blocks of this many consecutive faces, dealt out to the threads
+# by ``spread``: the faces a frame needs (those seen) lie in parts of a spatially ordered
+# mesh (the bunny at 1080p: 80 % of them in the second half of its faces)
+FACE_BLOCK = 1024
 
 
 @dataclass
@@ -161,32 +167,35 @@ def face_setup(clip, faces, mirrored, ndc, need, binv, front, ok):
     affine = ndc.shape[0] > 0
     inverses = binv.shape[0] > 0
     invalid = 0
-    for f in prange(F):
-        if inverses and need.shape[0] > 0 and not need[f]:
-            continue
-        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-        # columns = vertices: rows X, Y, W (``clip.facing``'s matrix)
-        a, b, c = clip[i0, 0], clip[i1, 0], clip[i2, 0]
-        d, e, g = clip[i0, 1], clip[i1, 1], clip[i2, 1]
-        h, k, m = clip[i0, 3], clip[i1, 3], clip[i2, 3]
-        det, valid = det_validity(a, b, c, d, e, g, h, k, m)
-        if not (inverses and need.shape[0] > 0):
-            # (with need: the facing the draw was decided with stays)
-            front[f] = (det > 0.0) != mirrored[f]
-        if affine and h > 0.0 and k > 0.0 and m > 0.0:
-            # screen-linear interpolation: rows x, y, 1 of the projected vertices
-            a, b, c = ndc[i0, 0], ndc[i1, 0], ndc[i2, 0]
-            d, e, g = ndc[i0, 1], ndc[i1, 1], ndc[i2, 1]
-            h, k, m = 1.0, 1.0, 1.0
-            det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
-            if det == 0.0:
-                valid = False
-        ok[f] = valid
-        if not valid:
-            invalid += 1
-        if not valid or not inverses:
-            continue
-        _inverse_into(binv, f, a, b, c, d, e, g, h, k, m, 1.0 / det)
+    n_blocks = (F + FACE_BLOCK - 1) // FACE_BLOCK
+    for bb in prange(n_blocks):
+        blk = spread(bb, n_blocks)   # (the faces needed lie in parts of the mesh)
+        for f in range(blk * FACE_BLOCK, min(F, (blk + 1) * FACE_BLOCK)):
+            if inverses and need.shape[0] > 0 and not need[f]:
+                continue
+            i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+            # columns = vertices: rows X, Y, W (``clip.facing``'s matrix)
+            a, b, c = clip[i0, 0], clip[i1, 0], clip[i2, 0]
+            d, e, g = clip[i0, 1], clip[i1, 1], clip[i2, 1]
+            h, k, m = clip[i0, 3], clip[i1, 3], clip[i2, 3]
+            det, valid = det_validity(a, b, c, d, e, g, h, k, m)
+            if not (inverses and need.shape[0] > 0):
+                # (with need: the facing the draw was decided with stays)
+                front[f] = (det > 0.0) != mirrored[f]
+            if affine and h > 0.0 and k > 0.0 and m > 0.0:
+                # screen-linear interpolation: rows x, y, 1 of the projected vertices
+                a, b, c = ndc[i0, 0], ndc[i1, 0], ndc[i2, 0]
+                d, e, g = ndc[i0, 1], ndc[i1, 1], ndc[i2, 1]
+                h, k, m = 1.0, 1.0, 1.0
+                det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
+                if det == 0.0:
+                    valid = False
+            ok[f] = valid
+            if not valid:
+                invalid += 1
+            if not valid or not inverses:
+                continue
+            _inverse_into(binv, f, a, b, c, d, e, g, h, k, m, 1.0 / det)
     return invalid
 
 
@@ -203,25 +212,28 @@ def setup_seen(clip, faces, mirrored, vcm, extra, face_need, vert_need, binv, ok
     code of its first vertex << 8.  Returns the number of needed faces that are not
     valid (a sliver whose matrix is singular: the draw leaves it out and runs again)."""
     invalid = 0
-    for f in prange(faces.shape[0]):
-        if extra[f]:
-            face_need[f] = True
-        if not face_need[f]:
-            continue
-        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-        vert_need[i0] = True
-        vert_need[i1] = True
-        vert_need[i2] = True
-        fflags[f] = (FACE_FRONT if front[f] else 0) | (np.int32(vcm[i0]) << 8)
-        a, b, c = clip[i0, 0], clip[i1, 0], clip[i2, 0]
-        d, e, g = clip[i0, 1], clip[i1, 1], clip[i2, 1]
-        h, k, m = clip[i0, 3], clip[i1, 3], clip[i2, 3]
-        det, valid = det_validity(a, b, c, d, e, g, h, k, m)
-        ok[f] = valid
-        if not valid:
-            invalid += 1
-            continue
-        _inverse_into(binv, f, a, b, c, d, e, g, h, k, m, 1.0 / det)
+    n_blocks = (faces.shape[0] + FACE_BLOCK - 1) // FACE_BLOCK
+    for bb in prange(n_blocks):
+        blk = spread(bb, n_blocks)   # (the faces needed lie in parts of the mesh)
+        for f in range(blk * FACE_BLOCK, min(faces.shape[0], (blk + 1) * FACE_BLOCK)):
+            if extra[f]:
+                face_need[f] = True
+            if not face_need[f]:
+                continue
+            i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+            vert_need[i0] = True
+            vert_need[i1] = True
+            vert_need[i2] = True
+            fflags[f] = (FACE_FRONT if front[f] else 0) | (np.int32(vcm[i0]) << 8)
+            a, b, c = clip[i0, 0], clip[i1, 0], clip[i2, 0]
+            d, e, g = clip[i0, 1], clip[i1, 1], clip[i2, 1]
+            h, k, m = clip[i0, 3], clip[i1, 3], clip[i2, 3]
+            det, valid = det_validity(a, b, c, d, e, g, h, k, m)
+            ok[f] = valid
+            if not valid:
+                invalid += 1
+                continue
+            _inverse_into(binv, f, a, b, c, d, e, g, h, k, m, 1.0 / det)
     return invalid
 
 
@@ -243,9 +255,12 @@ def _inverse_into(binv, f, a, b, c, d, e, g, h, k, m, inv):
 def face_flags(front, vcm, faces, need, fflags):
     """fflags[f] = FACE_FRONT if front[f], | the colour-material code of the face's first
     vertex << 8 (the shading pass reads both), written where need (F,) bool."""
-    for f in prange(faces.shape[0]):
-        if need[f]:
-            fflags[f] = (FACE_FRONT if front[f] else 0) | (np.int32(vcm[faces[f, 0]]) << 8)
+    n_blocks = (faces.shape[0] + FACE_BLOCK - 1) // FACE_BLOCK
+    for bb in prange(n_blocks):
+        blk = spread(bb, n_blocks)   # (the faces needed lie in parts of the mesh)
+        for f in range(blk * FACE_BLOCK, min(faces.shape[0], (blk + 1) * FACE_BLOCK)):
+            if need[f]:
+                fflags[f] = (FACE_FRONT if front[f] else 0) | (np.int32(vcm[faces[f, 0]]) << 8)
 
 
 @parallel_kernel
@@ -255,13 +270,16 @@ def mark_needed(faces, extra, face_need, vert_need):
     ones, drawn after); vert_need (V,) bool, out, cleared by the caller: their vertices.
     (Threads may store the same True to the same byte: the result does not depend on the
     order.)"""
-    for f in prange(faces.shape[0]):
-        if extra[f]:
-            face_need[f] = True
-        if face_need[f]:
-            vert_need[faces[f, 0]] = True
-            vert_need[faces[f, 1]] = True
-            vert_need[faces[f, 2]] = True
+    n_blocks = (faces.shape[0] + FACE_BLOCK - 1) // FACE_BLOCK
+    for bb in prange(n_blocks):
+        blk = spread(bb, n_blocks)   # (the faces needed lie in parts of the mesh)
+        for f in range(blk * FACE_BLOCK, min(faces.shape[0], (blk + 1) * FACE_BLOCK)):
+            if extra[f]:
+                face_need[f] = True
+            if face_need[f]:
+                vert_need[faces[f, 0]] = True
+                vert_need[faces[f, 1]] = True
+                vert_need[faces[f, 2]] = True
 
 
 @parallel_kernel
@@ -269,16 +287,19 @@ def face_normals(p_eye, faces, mirrored, need, out):
     """Unit eye-space face normals (F, 3) from counter-clockwise windings (flipped for
     mirrored transforms, zero for degenerate faces), where need (F,) bool (empty: all)."""
     every = need.shape[0] == 0
-    for f in prange(faces.shape[0]):
-        if not every and not need[f]:
-            continue
-        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-        ax, ay, az = p_eye[i1, 0] - p_eye[i0, 0], p_eye[i1, 1] - p_eye[i0, 1], p_eye[i1, 2] - p_eye[i0, 2]
-        bx, by, bz = p_eye[i2, 0] - p_eye[i0, 0], p_eye[i2, 1] - p_eye[i0, 1], p_eye[i2, 2] - p_eye[i0, 2]
-        nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-        ln = np.sqrt(nx * nx + ny * ny + nz * nz)
-        inv = (-1.0 if mirrored[f] else 1.0) / ln if ln > 0.0 else 0.0
-        out[f, 0], out[f, 1], out[f, 2] = nx * inv, ny * inv, nz * inv
+    n_blocks = (faces.shape[0] + FACE_BLOCK - 1) // FACE_BLOCK
+    for bb in prange(n_blocks):
+        blk = spread(bb, n_blocks)   # (the faces needed lie in parts of the mesh)
+        for f in range(blk * FACE_BLOCK, min(faces.shape[0], (blk + 1) * FACE_BLOCK)):
+            if not every and not need[f]:
+                continue
+            i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+            ax, ay, az = p_eye[i1, 0] - p_eye[i0, 0], p_eye[i1, 1] - p_eye[i0, 1], p_eye[i1, 2] - p_eye[i0, 2]
+            bx, by, bz = p_eye[i2, 0] - p_eye[i0, 0], p_eye[i2, 1] - p_eye[i0, 1], p_eye[i2, 2] - p_eye[i0, 2]
+            nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+            ln = np.sqrt(nx * nx + ny * ny + nz * nz)
+            inv = (-1.0 if mirrored[f] else 1.0) / ln if ln > 0.0 else 0.0
+            out[f, 0], out[f, 1], out[f, 2] = nx * inv, ny * inv, nz * inv
 
 
 @functools.cache

@@ -583,7 +583,8 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
 
     Each tile is drawn into a tile-sized depth and id buffer (in cache, cleared there),
     then written out once, which also spares clearing the full-screen buffers.  Tiles are
-    split into a fixed number of groups, each with its buffers allocated once.
+    dealt into a fixed number of groups (every n_groups-th tile), each with its buffers
+    allocated once.
     """
     H, W = ids.shape
     keep_depth = depth.shape[0] > 0
@@ -593,7 +594,8 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
     for g in prange(n_groups):
         tz = np.empty(TILE_BUFFER, np.float32)
         tid = np.empty(TILE_BUFFER, np.int32)
-        for k in range(g * n_tiles // n_groups, (g + 1) * n_tiles // n_groups):
+        # every n_groups-th tile: each thread's groups cover the whole image (``spread``)
+        for k in range(g, n_tiles, n_groups):
             ty0 = (k // ntx) * TILE
             tx0 = (k % ntx) * TILE
             _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid)

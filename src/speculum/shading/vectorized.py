@@ -36,7 +36,7 @@ import math
 import numpy as np
 
 from ..core.color import rgba8_word
-from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
+from ..core.jit import inline_kernel, kernel, parallel_kernel, prange, spread, band_rows
 from ..core.runs import fill_run, run_end
 from ..lighting.lights import (L_AMBIENT, L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT,
                                L_POSITION, L_SPECULAR, L_SPOT_DIR)
@@ -436,7 +436,8 @@ def resolve_phong(ids, vp, background, color, color32, faces, binv, fflags, fmat
     color: (H, W, 4) float32 out (C-contiguous), or (0, 0, 4) with color32 (H, W) uint32
     out, the 8-bit image (``raster.passes.resolve_visibility``); faces, binv, fflags,
     fmat, p_eye, n_eye: the draw's shading inputs (``raster.pipeline.draw``); params: (P_SIZE,);
-    lt, mt, prod: ``tables(...)``.  Rows are processed in a fixed number of bands.
+    lt, mt, prod: ``tables(...)``.  Rows are processed in a fixed number of bands
+    (``band_rows``).
     """
     H, W = ids.shape
     rgba = color.reshape(-1)
@@ -455,7 +456,7 @@ def resolve_phong(ids, vp, background, color, color32, faces, binv, fflags, fmat
         sc = np.empty(N_ROWS * SPAN, np.float32)
         xs = np.empty(SPAN, np.int64)       # the span's columns
         fs = np.empty(SPAN, np.int64)       # their faces (-1: interpolated with its run)
-        for j in range(band * H // n_bands, (band + 1) * H // n_bands):
+        for j in band_rows(band, n_bands, H):
             yn = (j + 0.5 - vp[1]) * dyn - 1.0
             row = ids[j]
             row_q = j * W * 4
@@ -563,7 +564,9 @@ def light_vertices(p_eye, n_eye, vmat, need, params, lt, mt, prod, vcol, vsec):
     local_viewer = params[P_LOCAL_VIEWER] != 0.0
     blinn = int(params[P_SPECULAR]) == SPECULAR_BLINN
     separate = params[P_SEPARATE_SPECULAR] != 0.0
-    for block in prange((V + SPAN - 1) // SPAN):
+    n_blocks = (V + SPAN - 1) // SPAN
+    for bb in prange(n_blocks):
+        block = spread(bb, n_blocks)     # the vertices needed lie in parts of the mesh
         sc = np.empty(N_ROWS * SPAN, np.float32)
         vs = np.empty(SPAN, np.int64)
         n = 0

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from ..core.jit import inline_kernel, parallel_kernel, prange
+from ..core.jit import inline_kernel, parallel_kernel, prange, spread
 from ..lighting.equation import illuminate
 from ..lighting.material import M_ALPHA, M_DIFFUSE, MATERIAL_SIZE, apply_color_material
 from .fragment import P_AMBIENT, P_LIGHTING, P_LOCAL_VIEWER, P_N_LIGHTS, P_SEPARATE_SPECULAR, \
@@ -81,7 +81,8 @@ def light_vertices(p_eye, n_eye, vcolor, vcm, vmat, materials, lights, params,
     every = need.shape[0] == 0
     sides = 2 if params[P_TWO_SIDED] != 0.0 else 1
     n_chunks = (V + 1023) // 1024
-    for chunk in prange(n_chunks):
+    for cc in prange(n_chunks):
+        chunk = spread(cc, n_chunks)     # (the vertices needed lie in parts of the mesh)
         mat = np.empty(MATERIAL_SIZE)
         lit = np.empty(6)
         for v in range(chunk * 1024, min(V, chunk * 1024 + 1024)):
@@ -110,7 +111,8 @@ def light_faces(p_eye, faces, fnormal, vcolor, vcm, fmat, materials, lights, par
     sides = 2 if params[P_TWO_SIDED] != 0.0 else 1
     n_chunks = (F + 1023) // 1024
     third = 1.0 / 3.0
-    for chunk in prange(n_chunks):
+    for cc in prange(n_chunks):
+        chunk = spread(cc, n_chunks)     # (the vertices needed lie in parts of the mesh)
         mat = np.empty(MATERIAL_SIZE)
         lit = np.empty(6)
         for f in range(chunk * 1024, min(F, chunk * 1024 + 1024)):
