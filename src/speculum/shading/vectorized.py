@@ -12,11 +12,12 @@ distances, which the compiler proves independent, and the loops vectorise.
 
 The pass, per row of the visibility buffer:
 
-1. fragments (column, face) are gathered into a span (up to SPAN of them, of one
-   material and side), then interpolated in one loop over the span (perspective-correct
-   barycentrics from M^-1, the eye-space point P and the normal N, in float64 as the
-   reference does); N is renormalised and the view vector V formed in float32, and
-   stored;
+1. fragments are gathered into a span (up to SPAN of them, of one material and side)
+   and interpolated (perspective-correct barycentrics from M^-1, the eye-space point P
+   and the normal N, in float64 as the reference does): a run of LONG_RUN pixels of one
+   face or more in its own loop, which vectorises, the fragments of shorter runs
+   together in one loop over the span at its flush; N is renormalised and the view
+   vector V formed in float32, and stored;
 2. the lighting equation runs light by light over the span, in float32 (OpenGL's
    precision): direction L and attenuation F per light kind, the spot cone, then
    Lambert and the specular term (Phong's R.V or Blinn's N.H) raised to the integer
@@ -49,7 +50,7 @@ from .fragment import (FACE_FRONT, P_AMBIENT, P_FOG_MODE, P_LIGHTING, P_LOCAL_VI
 from .vertex import front_to_back
 
 SPAN = 128              # fragments per span: the scratch (16 rows) stays in L1
-LONG_RUN = 16            # runs of a face this long are interpolated in their own loop
+LONG_RUN = 16           # runs of a face this long are interpolated in their own loop
 MAX_EXPONENT = 128      # GL's range of GL_SHININESS and GL_SPOT_EXPONENT (8 bits)
 POWER_FLOOR = 1e-30     # powers below this are 0 (far from float32's denormals, 1e-38)
 
@@ -416,8 +417,9 @@ def _store_run32(sc, n, out, alpha, separate):
 @kernel
 def _flush(sc, n, xs, nq, fs, yn, vp0, dxn, binv, faces, p_eye, n_eye, local_viewer,
            rgba, row_q, px, row_px, lt, mt, prod, m, side, blinn, separate):
-    """The n fragments of the span (material row m, side), those of short runs (nq,
-    listed in slots, fs) interpolated first, lit and stored."""
+    """The n fragments of the span (material row m, side), at columns xs: those of short
+    runs (nq of them; fs: their faces, -1 for the others) interpolated, then all lit and
+    stored."""
     sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
     if nq > 0:
         _interpolate_short(sc, n, fs, xs, yn, vp0, dxn, binv, faces, p_eye, n_eye, sgn,
