@@ -348,6 +348,50 @@ def test_visibility_pass_keeps_the_first_of_equal_depths():
     np.testing.assert_array_equal(first_cover(tris, 140, 110), want)
 
 
+
+@pytest.mark.parametrize("W, H", [(512, 512), (200, 131), (64, 64), (70, 3)])
+def test_tiles_covered_by_one_triangle_match_the_tile_loop(W, H):
+    """A tile that one triangle covers whole while the tile's other triangles miss it is
+    written straight to the frame (``scan._covered_tile``); any other goes through the
+    tile buffers.  The same triangles drawn twice (the copies at the same depths, which
+    LESS rejects) never take the shortcut: ids, depth bits and the faces marked seen
+    must be the same either way."""
+    from speculum.raster.clip import GUARD_BAND_PX, prepare_triangles
+    from speculum.raster.scan import TILE, bin_triangles, raster_visibility
+    rng = np.random.default_rng(5)
+    # a tilted quad over the whole window (depth varies over it), a small face over part
+    # of it, a large face past the window's corner, and part of the window left empty
+    clip = np.array([[-1.2, -1.3, 0.2, 1.0], [1.1, -1.2, 0.9, 1.0], [1.2, 1.1, 0.6, 1.0],
+                     [-1.1, 0.7, -0.3, 1.0],
+                     [0.1, 0.1, -0.9, 1.0], [0.3, 0.15, -0.9, 1.0], [0.2, 0.4, -0.9, 1.0],
+                     [0.5, 0.8, -0.5, 1.0], [3.0, 0.9, -0.5, 1.0], [0.9, 3.0, -0.5, 1.0]])
+    clip[:, :3] += rng.uniform(-0.01, 0.01, (len(clip), 3))
+    faces = np.array([[0, 1, 2], [0, 2, 3], [4, 5, 6], [7, 8, 9]], np.int32)
+
+    def visibility(faces):
+        F = len(faces)
+        R = prepare_triangles(clip, faces, np.ones(F, np.bool_), np.array([0.0, 0.0, W, H]),
+                              np.array([0.0, 1.0]), 1.0 + 2.0 * GUARD_BAND_PX / W,
+                              1.0 + 2.0 * GUARD_BAND_PX / H, np.array([0, 0, W, H]),
+                              fid=np.arange(F, dtype=np.int32) % 4)
+        ntx, nty = (W + TILE - 1) // TILE, (H + TILE - 1) // TILE
+        tile_start, rxy, rz = bin_triangles(R, ntx, nty, records=True)
+        depth = np.full((H, W), np.nan, np.float32)
+        ids = np.full((H, W), -7, np.int32)
+        seen = np.zeros(F + 1, np.bool_)
+        raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, seen)
+        return ids, depth, np.concatenate([seen[:4] | seen[4:F].reshape(-1, 4).any(axis=0)
+                                           if F > 4 else seen[:4], seen[-1:]])
+
+    ids, depth, seen = visibility(faces)
+    ids2, depth2, seen2 = visibility(np.concatenate([faces, faces]))
+    np.testing.assert_array_equal(ids, ids2)
+    np.testing.assert_array_equal(depth.view(np.int32), depth2.view(np.int32))
+    np.testing.assert_array_equal(seen, seen2)
+    assert (ids >= -1).all() and np.isfinite(depth).all()
+    if W * H > 4096:
+        assert set(np.unique(ids)) >= {0, 1, 3}
+
 # ---------------------------------------------------------------------- 4. full pipeline
 def screen_triangles(mesh, transform, cam, W, H):
     """Window-space (pixels, y up) triangles of a mesh for an orthographic camera."""
@@ -748,6 +792,39 @@ def _eight_bit_scene(kind):
     scene.add(sp.DirectionalLight(direction=(0.3, -1, -0.4), diffuse=0.6))
     return scene
 
+
+
+@pytest.mark.parametrize("eight_bit", [True, False])
+def test_a_plane_under_a_directional_light_has_one_colour(eight_bit, monkeypatch):
+    """Gouraud shading of a plane lit by a directional light, seen by an infinite viewer:
+    every vertex has the same colour, so every pixel has exactly that colour (GL's
+    interpolation of equal values), ka Ia + kd Id cos 45 here, in every run of every
+    row (the resolve fills a run whose face has one colour; interpolating in float32
+    would wander by an ulp along a long run)."""
+    import sys
+    render_module = sys.modules["speculum.render"]
+    if not eight_bit:
+        draw = render_module.draw
+        monkeypatch.setattr(render_module, "draw", lambda *a, **k: draw(*a, **dict(k, rgba8=False)))
+    scene = sp.Scene(ambient=(0.2, 0.2, 0.2))
+    kd, ka = np.array([0.8, 0.55, 0.3]), np.array([0.5, 0.4, 0.3])
+    # the plane (normal +y) turned 60 degrees towards the eye, seen in perspective (its
+    # depth varies along the rows), the light 45 degrees from its normal
+    tilt = sp.rotate(60, (1, 0, 0))
+    scene.add(sp.shapes.plane(12.0, 12.0, subdivisions=3),
+              sp.Material(ambient=ka, diffuse=kd, specular=(0, 0, 0)), transform=tilt)
+    scene.add(sp.DirectionalLight(direction=-(tilt[:3, :3] @ (0, 1, 1))))
+    fr = sp.render(scene, sp.Camera.look_at(eye=(0, 0, 3), target=(0, 0, 0), fovy=60), 300, 200,
+                   shading="gouraud")
+    assert (fr._rgba8 is not None) == eight_bit
+    covered = fr.face_id >= 0
+    assert covered.all()
+    want = 0.2 * ka + kd / math.sqrt(2)
+    assert np.array_equal(np.unique(fr.rgba[covered][:, :3], axis=0), to_u8(want)[None])
+    if not eight_bit:
+        values = np.unique(fr.linear[covered], axis=0)
+        assert len(values) == 1
+        np.testing.assert_allclose(values[0], list(want) + [1.0], rtol=1e-6)
 
 EIGHT_BIT_CASES = [("gouraud", "plain"), ("flat", "plain"), ("flat_provoking", "plain"),
                    ("gouraud", "vertex_colors"), ("unlit", "vertex_colors"),

@@ -39,6 +39,13 @@ def face_run_data(binv, faces, vcol, f, side):
 
 
 @inline_kernel
+def _uniform_colours(r0, g0, u0, a0, r1, g1, u1, a1, r2, g2, u2, a2):
+    """Whether three vertex colours (RGBA) are the same."""
+    return ((r0 == r1) & (r0 == r2) & (g0 == g1) & (g0 == g2) & (u0 == u1) & (u0 == u2)
+            & (a0 == a1) & (a0 == a2))
+
+
+@inline_kernel
 def interpolated_row_state(vp, j, params):
     """What a row of colour-interpolating resolve reads of the draw: (dxn, the viewport's
     x0, the row's NDC y, two-sided lighting, flat shading, flat from the last vertex)."""
@@ -97,6 +104,17 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
         (m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, g0, u0, a0, r1, g1, u1, a1,
          r2, g2, u2, a2) = face_run_data(binv, faces, vcol, f, side)
         n = i_end - i
+        if n >= SHORT_RUN and _uniform_colours(r0, g0, u0, a0, r1, g1, u1, a1, r2, g2, u2, a2):
+            # the face's three vertex colours are one (a plane under a directional
+            # light, seen from an infinite viewer): every pixel has that colour, the
+            # value a single pixel gets below (v0 + b1 0 + b2 0), filled
+            cr, cg, cb = min(r0, 1.0), min(g0, 1.0), min(u0, 1.0)
+            if packed:
+                px[base_px + i:base_px + i_end] = rgba8_word(f4(cr), f4(cg), f4(cb), f4(a0))
+            else:
+                fill_run(rgba[base + 4 * i:base + 4 * i_end], n, cr, cg, cb, a0)
+            i = i_end
+            continue
         if n < SHORT_RUN:
             # a single pixel: straight into the buffer
             for x in range(i, i_end):

@@ -569,6 +569,97 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
                     e2 += step2
 
 
+@inline_kernel
+def _tile_box(rxy, rect, q, tx0, ty0):
+    """Record q's vertices, its pixel box cut to the tile from (tx0, ty0) (i0, i1, j0,
+    j1; empty: i0 > i1 or j0 > j1), as ``visibility_records`` reads them."""
+    x0, y0, x1, y1 = np.int64(rxy[q, 0]), np.int64(rxy[q, 1]), np.int64(rxy[q, 2]), np.int64(rxy[q, 3])
+    x2, y2 = np.int64(rxy[q, 4]), np.int64(rxy[q, 5])
+    bi0, bj0, bi1, bj1 = bbox(x0, y0, x1, y1, x2, y2, rect)
+    i0, i1 = max(bi0, tx0), min(bi1, tx0 + TILE - 1)
+    j0, j1 = max(bj0, ty0), min(bj1, ty0 + TILE - 1)
+    return x0, y0, x1, y1, x2, y2, i0, i1, j0, j1
+
+
+@inline_kernel
+def _misses_box(x0, y0, x1, y1, x2, y2, i0, i1, j0, j1):
+    """Whether the triangle covers no pixel centre of the box, by the test of
+    ``visibility_records`` (an empty box, or an edge with every centre outside)."""
+    if i0 > i1 or j0 > j1:
+        return True
+    A0, B0, C0, A1, B1, C1, A2, B2, C2 = edge_functions(x0, y0, x1, y1, x2, y2)
+    return (_box_coverage(i0, i1, j0, j1, A0, B0, C0) < 0
+            or _box_coverage(i0, i1, j0, j1, A1, B1, C1) < 0
+            or _box_coverage(i0, i1, j0, j1, A2, B2, C2) < 0)
+
+
+@kernel
+def _one_cover(tile_start, rxy, rect, k, tx0, ty0, ni, nj):
+    """Whether tile k (ni x nj pixels from (tx0, ty0)) has no triangle, or a first one
+    that covers every pixel centre of it while every later one covers none: then the
+    visibility pass's result there is the first one's depth test against the cleared
+    depth, pixel by pixel (``_covered_tile``)."""
+    q0, q1 = tile_start[k], tile_start[k + 1]
+    if q0 == q1:
+        return True
+    x0, y0, x1, y1, x2, y2, i0, i1, j0, j1 = _tile_box(rxy, rect, q0, tx0, ty0)
+    if i0 != tx0 or i1 != tx0 + ni - 1 or j0 != ty0 or j1 != ty0 + nj - 1:
+        return False
+    A0, B0, C0, A1, B1, C1, A2, B2, C2 = edge_functions(x0, y0, x1, y1, x2, y2)
+    if (_box_coverage(i0, i1, j0, j1, A0, B0, C0) + _box_coverage(i0, i1, j0, j1, A1, B1, C1)
+            + _box_coverage(i0, i1, j0, j1, A2, B2, C2)) != 3:
+        return False
+    for q in range(q0 + 1, q1):
+        x0, y0, x1, y1, x2, y2, i0, i1, j0, j1 = _tile_box(rxy, rect, q, tx0, ty0)
+        if not _misses_box(x0, y0, x1, y1, x2, y2, i0, i1, j0, j1):
+            return False
+    return True
+
+
+@kernel
+def _covered_tile(tile_start, rxy, rz, k, tx0, ty0, ni, nj, depth, ids, seen):
+    """Tile k when ``_one_cover``: the first triangle's depth plane tested (LESS) against
+    the cleared depth 1.0 at each pixel, written to the frame's ids (and depth when it
+    has rows) directly; its face, or the background (seen's spare last entry), marked
+    seen where it shows.  The same depths as the tile loop of ``visibility_records``
+    (the plane from the tile's first column)."""
+    keep_depth = depth.shape[0] > 0
+    spare = seen.shape[0] - 1
+    q0 = tile_start[k]
+    if q0 == tile_start[k + 1]:
+        for jj in range(nj):
+            irow = ids[ty0 + jj, tx0:tx0 + ni]
+            irow[:] = np.int32(-1)
+            if keep_depth:
+                depth[ty0 + jj, tx0:tx0 + ni] = np.float32(1.0)
+        seen[spare] = True
+        return
+    f32 = rxy[q0, 6]
+    zx, zy, zc = rz[q0, 0], rz[q0, 1], rz[q0, 2]
+    px0 = tx0 * SUBPIXEL + SUBPIXEL // 2
+    zstep = zx * SUBPIXEL
+    one = np.float32(1.0)
+    shown = 0
+    for jj in range(nj):
+        py = (ty0 + jj) * SUBPIXEL + SUBPIXEL // 2
+        zrow = zx * px0 + zy * py + zc
+        irow = ids[ty0 + jj, tx0:tx0 + ni]
+        for i in range(ni):
+            z = window_depth(zrow + i * zstep)
+            hit = depth_passes(z, one, DEPTH_LESS)
+            irow[i] = f32 if hit else np.int32(-1)
+            shown += np.int64(hit)
+        if keep_depth:
+            drow = depth[ty0 + jj, tx0:tx0 + ni]
+            for i in range(ni):
+                z = window_depth(zrow + i * zstep)
+                drow[i] = z if depth_passes(z, one, DEPTH_LESS) else one
+    if shown > 0:
+        seen[f32] = True
+    if shown < ni * nj:
+        seen[spare] = True
+
+
 @parallel_kernel
 def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
     """The visibility pass: nearest triangle per pixel (depth test LESS, depth written).
@@ -592,16 +683,27 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
     n_tiles = ntx * nty
     n_groups = min(n_tiles, 64)
     for g in prange(n_groups):
-        tz = np.empty(TILE_BUFFER, np.float32)
-        tid = np.empty(TILE_BUFFER, np.int32)
+        # (allocated when the group first needs them: a tile ``_covered_tile`` writes
+        # does not)
+        tz = np.empty(0, np.float32)
+        tid = np.empty(0, np.int32)
         # every n_groups-th tile: each thread's groups cover the whole image (``spread``)
         for k in range(g, n_tiles, n_groups):
             ty0 = (k // ntx) * TILE
             tx0 = (k % ntx) * TILE
-            _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid)
-            # write the tile out and mark the faces it shows
             nj = min(TILE, H - ty0)
             ni = min(TILE, W - tx0)
+            if _one_cover(tile_start, rxy, rect, k, tx0, ty0, ni, nj):
+                # one triangle covers the tile whole and no other touches it (a large
+                # triangle's inner tiles, or no triangle at all): straight into the
+                # frame's rows, without the tile buffers' clear, test and copy
+                _covered_tile(tile_start, rxy, rz, k, tx0, ty0, ni, nj, depth, ids, seen)
+                continue
+            if tz.shape[0] == 0:
+                tz = np.empty(TILE_BUFFER, np.float32)
+                tid = np.empty(TILE_BUFFER, np.int32)
+            _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid)
+            # write the tile out and mark the faces it shows
             last = -1
             for jj in range(nj):
                 irow = ids[ty0 + jj, tx0:tx0 + ni]
