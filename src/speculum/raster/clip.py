@@ -290,10 +290,14 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
     any_excluded = exclude.shape[0] > 0
     r0, r1, r2, r3 = rect[0], rect[1], rect[2], rect[3]
     for c in prange(N_CHUNKS):
+        start, stop = chunk_range(c, K)
+        if start >= stop:
+            # (a draw of fewer faces than chunks: no scratch for the empty ones)
+            partial[c] = 0
+            continue
         inp = np.empty((8, BLOCK), np.int64)
         out = np.empty((4, BLOCK), np.int64)
         n = 0
-        start, stop = chunk_range(c, K)
         for b0 in range(start, stop, BLOCK):
             m = min(BLOCK, stop - b0)
             # gather the block's vertices (unsigned indices: no negative-index checks);

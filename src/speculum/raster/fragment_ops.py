@@ -208,6 +208,9 @@ def raster_gl(R, tile_start, tile_tris, tile, ntx, nty, vp, ops, opsf, offset, p
     faces, binv, p_eye = S[0], S[1], S[5]
     for kk in prange(ntx * nty):
         k = spread(kk, ntx * nty)   # each thread's tiles from the whole image
+        if tile_start[k] == tile_start[k + 1]:
+            # (no triangle here: no scratch, 21 arrays a tile, allocated for nothing)
+            continue
         fids = np.empty(tile, np.int32)
         xs = np.empty(tile, np.int64)
         zs = np.empty(tile, np.float32)
@@ -371,30 +374,18 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
     for g in prange(n_groups):
         tz = np.empty(TILE_BUFFER, np.float32)
         tid = np.empty(TILE_BUFFER, np.int32)
-        fids = np.empty(TILE, np.int32)
-        xs = np.empty(TILE, np.int64)
-        scr = span_scratch(TILE)
-        out = scr[0]
         words = np.empty(8, np.uint32)
-        # every n_groups-th tile: each thread's groups cover the whole image (``spread``)
-        for k in range(g, n_tiles, n_groups):
-            if tile_start[k] == tile_start[k + 1]:
-                continue
-            ty0 = (k // ntx) * TILE
-            tx0 = (k % ntx) * TILE
-            nj = min(TILE, H - ty0)
-            ni = min(TILE, W - tx0)
-            # pixels of the tile outside the framebuffer are never covered (the
-            # triangles' boxes are cut to the raster rectangle)
-            tz[:] = np.float32(1.0)
-            tid[:] = np.int32(-1)
-            for jj in range(nj):
-                drow = depth[ty0 + jj, tx0:tx0 + ni]
-                zr = tz[jj * TILE:jj * TILE + ni]
-                for i in range(ni):
-                    zr[i] = drow[i]
-            visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func)
-            if interpolated_only:
+        if interpolated_only:
+            # (no span scratch: 18 arrays a group, for nothing)
+            # every n_groups-th tile: each thread's groups cover the whole image (``spread``)
+            for k in range(g, n_tiles, n_groups):
+                if tile_start[k] == tile_start[k + 1]:
+                    continue
+                ty0 = (k // ntx) * TILE
+                tx0 = (k % ntx) * TILE
+                nj = min(TILE, H - ty0)
+                ni = min(TILE, W - tx0)
+                _draw_tile(tile_start, rxy, rz, rect, k, tx0, ty0, ni, nj, depth, tz, tid, func)
                 for jj in range(nj):
                     j = ty0 + jj
                     # tz is the depth buffer wherever nothing was drawn: all of it goes back
@@ -405,7 +396,19 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
                             drow[i] = zr[i]
                     _opaque_row_interpolated(tid[jj * TILE:jj * TILE + ni], tx0, j, vp,
                                              pixels[j * W:(j + 1) * W], S, words)
+            continue
+        fids = np.empty(TILE, np.int32)
+        xs = np.empty(TILE, np.int64)
+        scr = span_scratch(TILE)
+        out = scr[0]
+        for k in range(g, n_tiles, n_groups):
+            if tile_start[k] == tile_start[k + 1]:
                 continue
+            ty0 = (k // ntx) * TILE
+            tx0 = (k % ntx) * TILE
+            nj = min(TILE, H - ty0)
+            ni = min(TILE, W - tx0)
+            _draw_tile(tile_start, rxy, rz, rect, k, tx0, ty0, ni, nj, depth, tz, tid, func)
             for jj in range(nj):
                 j = ty0 + jj
                 n = 0
@@ -422,6 +425,22 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
                     for q in range(n):
                         for c in range(4):
                             color[j, xs[q], c] = _rgba8(out[q, c])
+
+
+@inline_kernel
+def _draw_tile(tile_start, rxy, rz, rect, k, tx0, ty0, ni, nj, depth, tz, tid, func):
+    """Tile k's triangles (ni x nj pixels from (tx0, ty0)) into the tile buffers tz, tid,
+    tz loaded from the depth buffer first (``visibility_records``; tid cleared).  Pixels
+    of the tile outside the framebuffer are never covered (the triangles' boxes are cut
+    to the raster rectangle)."""
+    tz[:] = np.float32(1.0)
+    tid[:] = np.int32(-1)
+    for jj in range(nj):
+        drow = depth[ty0 + jj, tx0:tx0 + ni]
+        zr = tz[jj * TILE:jj * TILE + ni]
+        for i in range(ni):
+            zr[i] = drow[i]
+    visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func)
 
 
 @parallel_kernel

@@ -247,14 +247,17 @@ def resolve_visibility(ids, vp, background, color, color32, S, interpolated_only
     rgba = color.reshape(-1)
     px = color32.reshape(-1)
     for band in prange(n_bands):
+        if interpolated_only:
+            # (no scratch: a band's 18 arrays, 64 bands, were a tenth of a small frame's
+            # resolve)
+            for j in band_rows(band, n_bands, H):
+                _resolve_row_interpolated(j, ids, vp, background, rgba, px, S)
+            continue
         fids = np.empty(SPAN, np.int32)
         xs = np.empty(SPAN, np.int64)
         scr = span_scratch(SPAN)
         for j in band_rows(band, n_bands, H):
-            if interpolated_only:
-                _resolve_row_interpolated(j, ids, vp, background, rgba, px, S)
-            else:
-                _resolve_row(j, ids, vp, background, color, px, S, fids, xs, scr)
+            _resolve_row(j, ids, vp, background, color, px, S, fids, xs, scr)
 
 
 @parallel_kernel
