@@ -7,7 +7,8 @@ import pytest
 
 import speculum as sp
 from speculum.lighting.equation import illuminate
-from speculum.lighting.lights import LIGHT_SIZE, pack_lights
+from speculum.lighting.lights import (L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT, L_POSITION,
+                                      L_SPOT_DIR, LIGHT_SIZE, pack_lights)
 from speculum.lighting.material import Material
 from speculum.lighting.models import SPECULAR_BLINN, SPECULAR_PHONG
 from speculum.lighting.reference import lighting_terms
@@ -231,6 +232,39 @@ def test_pack_lights_gives_each_lights_own_packed_row():
     for row, lt in zip(rows, lights):
         np.testing.assert_allclose(row, lt.packed(view), rtol=1e-13, atol=1e-14)
     assert pack_lights([], view).shape == (1, LIGHT_SIZE)
+
+def test_changing_a_light_after_construction_changes_what_is_drawn():
+    """A light's attributes can be assigned (checked as the constructor checks them) or
+    changed in place; the next pack (what a render lights with) has the new values, and
+    a copy of a light is a light of its own."""
+    import copy
+    lt = sp.SpotLight((0, 0, 0), (0, 0, -1), cutoff=30, space="camera")
+    lt.position = (1, 2, 3)
+    lt.diffuse[1] = 0.25
+    lt.cutoff = 60
+    lt.exponent = 2
+    lt.direction = (0, 0, -2)
+    lt.attenuation = (1, 0.5, 0)
+    row = pack_lights([lt], np.eye(4))[0]
+    np.testing.assert_allclose(row[L_POSITION:L_POSITION + 4], (1, 2, 3, 1))
+    np.testing.assert_allclose(row[L_DIFFUSE:L_DIFFUSE + 3], (1, 0.25, 1))
+    np.testing.assert_allclose(row[L_SPOT_DIR:L_SPOT_DIR + 3], (0, 0, -1))
+    assert row[L_COS_CUTOFF] == pytest.approx(0.5) and row[L_EXPONENT] == 2
+    np.testing.assert_allclose(row[L_ATTEN:L_ATTEN + 3], (1, 0.5, 0))
+    for name, bad in (("cutoff", 95), ("exponent", -1), ("attenuation", (0, 0, 0)),
+                      ("direction", (0, 0, 0)), ("position", (np.nan, 0, 0)),
+                      ("specular", (1, 2))):
+        with pytest.raises(ValueError):
+            setattr(lt, name, bad)
+    np.testing.assert_array_equal(pack_lights([lt], np.eye(4))[0], row)   # nothing changed
+    twin = copy.copy(lt)
+    twin.diffuse = (0, 0, 0)
+    twin.position[0] = 9
+    np.testing.assert_array_equal(pack_lights([lt], np.eye(4))[0], row)
+    d = sp.DirectionalLight((0, -3, 0), space="camera")
+    d.direction = (0, 0, -5)
+    np.testing.assert_allclose(pack_lights([d], np.eye(4))[0][:4], (0, 0, 1, 0))
+
 
 def test_light_and_material_validation():
     with pytest.raises(ValueError, match="cutoff"):

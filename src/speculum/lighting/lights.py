@@ -32,9 +32,6 @@ L_COS_CUTOFF = 16   # 1: cos(cutoff); -2 when cutoff = 180 (no spot)
 L_EXPONENT = 17     # 1
 L_ATTEN = 18        # 3: kc, kl, kq
 LIGHT_SIZE = 21
-# (``Light._own_row`` lists a row's fields in this order)
-assert (L_POSITION, L_AMBIENT, L_DIFFUSE, L_SPECULAR, L_SPOT_DIR, L_COS_CUTOFF, L_EXPONENT,
-        L_ATTEN, LIGHT_SIZE) == (0, 4, 7, 10, 13, 16, 17, 18, 21)
 
 NO_SPOT = -2.0
 _SPACES = ("world", "camera")
@@ -50,19 +47,70 @@ def _unit(v, name):
     return a / n
 
 
+def _finite3(v, name):
+    a = np.asarray(v, dtype=np.float64).reshape(-1)
+    if a.shape != (3,) or not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be 3 finite numbers, got {v!r}")
+    return a
+
+
+class _RowField:
+    """A light's 3-vector attribute, kept in the light's own packed row (``Light._own``):
+    reading it gives a view of the row, assigning it checks the value (``check(value,
+    name)``) and writes it there.  ``pack_lights`` then copies whole rows, one per light,
+    instead of assembling each from its attributes (that took 2 us a light, a tenth of
+    a small frame with eight lights: measured)."""
+
+    def __init__(self, offset, check):
+        self.offset = offset
+        self.check = check
+
+    def __set_name__(self, owner, name):
+        self.name = name
+
+    def __get__(self, light, owner=None):
+        if light is None:
+            return self
+        return light._own[self.offset:self.offset + 3]
+
+    def __set__(self, light, value):
+        light._own[self.offset:self.offset + 3] = self.check(value, self.name)
+
+
 class Light:
-    """Common colours of every light.  Not used directly: see the three kinds below."""
+    """Common colours of every light.  Not used directly: see the three kinds below.
+
+    The attributes (colours, position, direction, attenuation, cut-off, exponent) can be
+    changed after construction, checked as the constructor checks them; the vectors are
+    views of the light's packed row (``_own``: position and directions in the light's own
+    space, world or camera), so changing one in place changes the light."""
+
+    ambient = _RowField(L_AMBIENT, rgb)
+    diffuse = _RowField(L_DIFFUSE, rgb)
+    specular = _RowField(L_SPECULAR, rgb)
 
     def __init__(self, color=None, intensity=1.0, ambient=(0.0, 0.0, 0.0), diffuse=None,
                  specular=None, space="world"):
+        own = np.zeros(LIGHT_SIZE)
+        own[L_SPOT_DIR:L_SPOT_DIR + 3] = (0.0, 0.0, -1.0)
+        own[L_COS_CUTOFF] = NO_SPOT
+        own[L_ATTEN:L_ATTEN + 3] = (1.0, 0.0, 0.0)
+        self._own = own
         base = rgb(1.0 if color is None else color, "color")
         k = rgb(intensity, "intensity")
-        self.ambient = rgb(ambient, "ambient")
+        self.ambient = ambient
         self.diffuse = rgb(base if diffuse is None else diffuse, "diffuse") * k
         self.specular = rgb(base if specular is None else specular, "specular") * k
         if space not in _SPACES:
             raise ValueError(f"space must be one of {_SPACES}, got {space!r}")
         self.space = space
+
+    def __copy__(self):
+        # a copy has a row of its own (the attributes are views of it)
+        twin = object.__new__(type(self))
+        twin.__dict__.update(self.__dict__)
+        twin._own = self._own.copy()
+        return twin
 
     def _row(self):
         row = np.zeros(LIGHT_SIZE)
@@ -74,14 +122,6 @@ class Light:
         row[L_ATTEN:L_ATTEN + 3] = (1.0, 0.0, 0.0)
         return row
 
-    def _own_row(self, position=(0.0, 0.0, 0.0, 0.0), spot_direction=(0.0, 0.0, -1.0),
-                 cos_cutoff=NO_SPOT, exponent=0.0, attenuation=(1.0, 0.0, 0.0)):
-        """The packed row as a list, position and directions in the light's own space
-        (world, or the camera's): what ``pack_lights`` transforms, for all lights at once."""
-        return (list(position) + self.ambient.tolist() + self.diffuse.tolist()
-                + self.specular.tolist() + list(spot_direction) + [cos_cutoff, exponent]
-                + list(attenuation))
-
     def _colors_repr(self):
         f = lambda a: "(" + ", ".join(f"{x:g}" for x in a) + ")"
         return f"ambient={f(self.ambient)}, diffuse={f(self.diffuse)}, specular={f(self.specular)}"
@@ -90,9 +130,13 @@ class Light:
 class DirectionalLight(Light):
     """Light from infinitely far away travelling along ``direction``: L = -D everywhere."""
 
+    # (unit, in the position's slot of the own row, w = 0: pack_lights turns it to eye
+    # space and reverses it)
+    direction = _RowField(L_POSITION, _unit)
+
     def __init__(self, direction=(0.0, 0.0, -1.0), **colors):
         super().__init__(**colors)
-        self.direction = _unit(direction, "direction")
+        self.direction = direction
 
     def packed(self, eye_from_world):
         row = self._row()
@@ -100,10 +144,6 @@ class DirectionalLight(Light):
         row[L_POSITION:L_POSITION + 3] = -d / np.linalg.norm(d)
         row[L_POSITION + 3] = 0.0
         return row
-
-    def _own_row(self):
-        # (the direction itself: pack_lights turns and reverses it)
-        return super()._own_row(position=self.direction.tolist() + [0.0])
 
     def __repr__(self):
         return f"DirectionalLight(direction={self.direction.tolist()}, {self._colors_repr()})"
@@ -119,13 +159,14 @@ def _attenuation(att):
 class PointLight(Light):
     """Light radiating from ``position``; ``attenuation=(kc, kl, kq)``."""
 
+    position = _RowField(L_POSITION, _finite3)
+    attenuation = _RowField(L_ATTEN, lambda v, name: _attenuation(v))
+
     def __init__(self, position=(0.0, 0.0, 1.0), attenuation=(1.0, 0.0, 0.0), **colors):
         super().__init__(**colors)
-        p = np.asarray(position, dtype=np.float64).reshape(-1)
-        if p.shape != (3,) or not np.all(np.isfinite(p)):
-            raise ValueError(f"position must be 3 finite numbers, got {position!r}")
-        self.position = p
-        self.attenuation = _attenuation(attenuation)
+        self.position = position
+        self._own[L_POSITION + 3] = 1.0
+        self.attenuation = attenuation
 
     def _position_row(self, eye_from_world):
         row = self._row()
@@ -137,10 +178,6 @@ class PointLight(Light):
 
     def packed(self, eye_from_world):
         return self._position_row(eye_from_world)
-
-    def _own_row(self):
-        return super()._own_row(position=self.position.tolist() + [1.0],
-                                attenuation=self.attenuation.tolist())
 
     def __repr__(self):
         return (f"PointLight(position={self.position.tolist()}, "
@@ -157,15 +194,34 @@ class SpotLight(PointLight):
     def __init__(self, position=(0.0, 0.0, 1.0), direction=(0.0, 0.0, -1.0), cutoff=30.0,
                  exponent=0.0, attenuation=(1.0, 0.0, 0.0), **colors):
         super().__init__(position, attenuation, **colors)
-        self.direction = _unit(direction, "direction")
+        self.direction = direction
+        self.cutoff = cutoff
+        self.exponent = exponent
+
+    direction = _RowField(L_SPOT_DIR, _unit)
+
+    @property
+    def cutoff(self):
+        return self._cutoff
+
+    @cutoff.setter
+    def cutoff(self, cutoff):
         cutoff = float(cutoff)
         if not (0.0 <= cutoff <= 90.0 or cutoff == 180.0):
             raise ValueError(f"cutoff must be in [0, 90] degrees or 180, got {cutoff}")
+        self._cutoff = cutoff
+        self._own[L_COS_CUTOFF] = self._cos_cutoff()
+
+    @property
+    def exponent(self):
+        return float(self._own[L_EXPONENT])
+
+    @exponent.setter
+    def exponent(self, exponent):
         exponent = float(exponent)
         if not (np.isfinite(exponent) and exponent >= 0):
             raise ValueError(f"exponent must be >= 0, got {exponent}")
-        self.cutoff = cutoff
-        self.exponent = exponent
+        self._own[L_EXPONENT] = exponent
 
     def packed(self, eye_from_world):
         row = self._position_row(eye_from_world)
@@ -179,12 +235,6 @@ class SpotLight(PointLight):
         """The packed cut-off: cos(cutoff), or NO_SPOT for a cutoff of 180."""
         return NO_SPOT if self.cutoff == 180.0 else math.cos(math.radians(self.cutoff))
 
-    def _own_row(self):
-        return Light._own_row(self, position=self.position.tolist() + [1.0],
-                              spot_direction=self.direction.tolist(),
-                              cos_cutoff=self._cos_cutoff(),
-                              exponent=self.exponent, attenuation=self.attenuation.tolist())
-
     def __repr__(self):
         return (f"SpotLight(position={self.position.tolist()}, direction={self.direction.tolist()}, "
                 f"cutoff={self.cutoff:g}, exponent={self.exponent:g}, "
@@ -196,14 +246,13 @@ def pack_lights(lights, eye_from_world):
     kernels compile with one type (the count of real lights is passed separately).
 
     Row k is ``lights[k].packed(eye_from_world)``, computed for all the lights at once:
-    the rows as the lights give them in their own space (``_own_row``), then one kernel
-    call that takes them to eye space.  (Light by light, with NumPy, eight point lights
-    took 0.2 ms a frame, a tenth of a small frame: measured.)"""
-    out = np.zeros((max(1, len(lights)), LIGHT_SIZE))
+    the rows the lights keep in their own space (``Light._own``), then one kernel call
+    that takes them to eye space.  (Light by light, with NumPy, eight point lights took
+    0.2 ms a frame, a tenth of a small frame: measured.)"""
     L = len(lights)
     if L == 0:
-        return out
-    out[:L] = [lt._own_row() for lt in lights]
+        return np.zeros((1, LIGHT_SIZE))
+    out = np.array([lt._own for lt in lights])
     kinds = np.array([(lt.space != "camera") | (isinstance(lt, SpotLight) << 1) for lt in lights],
                      np.int8)
     _rows_to_eye(out, kinds, np.asarray(eye_from_world, dtype=np.float64))
