@@ -5,6 +5,7 @@ the light model and fog) to the pipeline's arrays and calls ``raster.pipeline.dr
 the same call the GL state machine makes.
 """
 import io
+import math
 
 import numpy as np
 
@@ -308,7 +309,11 @@ def lower_scene(scene, camera, width, height, spatial=True):
         v_off += V
         face_offsets.append(f_off + F)
     geom = Geometry(p_eye=p_eye, n_eye=n_eye, clip=clip, uv=uv, vcolor=vcolor, vcm=vcm,
-                    vmat=vmat, faces=faces, fmat=fmat, mirrored=mirrored, transparent=transparent)
+                    vmat=vmat, faces=faces, fmat=fmat, mirrored=mirrored, transparent=transparent,
+                    any_transparent=any(t and o.mesh.n_faces > 0
+                                        for t, o in zip(see_through, objects)),
+                    any_color_material=any(o.mesh.colors is not None and o.mesh.n_vertices > 0
+                                           for o in objects))
     materials = (np.array(mat_rows, dtype=np.float64) if mat_rows
                  else np.zeros((1, 2, MATERIAL_SIZE)))
     if not mat_rows:
@@ -357,7 +362,7 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
     _check_choice("specular", specular, SPECULAR_MODELS)
     _check_choice("flat", flat, ("centroid", "provoking"))
     _check_choice("output", output, OUTPUTS)
-    k = int(round(np.sqrt(samples))) if isinstance(samples, (int, np.integer)) and samples > 0 else 0
+    k = math.isqrt(int(samples)) if isinstance(samples, (int, np.integer)) and samples > 0 else 0
     if k * k != samples:
         raise ValueError(f"samples must be a square number (1, 4, 9, 16, ...), got {samples!r}")
     check_size(width, height)

@@ -7,7 +7,6 @@ cost time and block vectorisation; ``cache=True`` keeps compiled code across run
 ``fastmath`` stays off: results are compared with Mesa to 1/255 and must not depend on
 reassociation.
 """
-import contextlib
 
 import numba
 import numpy as np
@@ -84,21 +83,38 @@ def band_rows(band, n_bands, H):
     return rows
 
 
-@contextlib.contextmanager
+class _Threads:
+    """``threads(n)``'s context (a class, not a generator: entered once a frame, and a
+    generator's context cost 3 us of a small frame's 100)."""
+    __slots__ = ("n", "old")
+
+    def __init__(self, n):
+        self.n = n
+        self.old = None
+
+    def __enter__(self):
+        if self.n is None:
+            return None
+        n = int(self.n)
+        if not 1 <= n <= numba.config.NUMBA_NUM_THREADS:
+            raise ValueError(f"threads must be in 1..{numba.config.NUMBA_NUM_THREADS}, got {n}")
+        self.old = numba.get_num_threads()
+        numba.set_num_threads(n)
+        return None
+
+    def __exit__(self, *exc):
+        if self.old is not None:
+            numba.set_num_threads(self.old)
+            self.old = None
+        return False
+
+
+_SAME_THREADS = _Threads(None)
+
+
 def threads(n):
     """Run the enclosed renders on ``n`` threads (``None``: leave Numba's setting)."""
-    if n is None:
-        yield
-        return
-    n = int(n)
-    if not 1 <= n <= numba.config.NUMBA_NUM_THREADS:
-        raise ValueError(f"threads must be in 1..{numba.config.NUMBA_NUM_THREADS}, got {n}")
-    old = numba.get_num_threads()
-    numba.set_num_threads(n)
-    try:
-        yield
-    finally:
-        numba.set_num_threads(old)
+    return _SAME_THREADS if n is None else _Threads(n)
 
 
 def compiled_cache_exists(module="raster.passes", name="resolve_visibility"):

@@ -139,7 +139,7 @@ class Material:
 
     def packed(self, texture_index=-1):
         """(MATERIAL_SIZE,) float64 row for the kernels."""
-        row = np.zeros(MATERIAL_SIZE)
+        row = np.empty(MATERIAL_SIZE)          # (every field is written below)
         row[M_EMISSION:M_EMISSION + 3] = self.emission
         row[M_AMBIENT:M_AMBIENT + 3] = self.ambient
         row[M_DIFFUSE:M_DIFFUSE + 3] = self.diffuse

@@ -437,7 +437,7 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
                          np.ascontiguousarray(rect, dtype=np.int64), codes, counts, front, ok,
                          ntx, tile_counts, ftile)
     partial = np.zeros(N_CHUNKS + 1, np.int64)
-    np.cumsum(counts, out=partial[1:])
+    np.add.accumulate(counts, out=partial[1:])      # (np.cumsum's wrapper costs 2 us more)
     P = int(partial[-1])
     sx = np.empty((P * SUB_SLOTS, 3), np.int64)
     sy = np.empty((P * SUB_SLOTS, 3), np.int64)

@@ -71,6 +71,8 @@ class Geometry:
     (``lighting.material.CM_*``: what the vertex colour replaces); vmat: (V,) int32;
     faces: (F, 3) int32; fmat: (F,) int32; mirrored: (F,) bool (the face's transform
     flips handedness, so its window winding is reversed); transparent: (F,) bool.
+    any_transparent, any_color_material: whether transparent, vcm have a nonzero entry,
+    when the caller knows (None: the draw looks).
     """
     p_eye: np.ndarray
     n_eye: np.ndarray
@@ -83,6 +85,8 @@ class Geometry:
     fmat: np.ndarray
     mirrored: np.ndarray
     transparent: np.ndarray
+    any_transparent: bool = None
+    any_color_material: bool = None
 
 
 class Buffers:
@@ -368,7 +372,8 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             w = geom.clip[:, 3:4]
             ndc = np.divide(geom.clip[:, :2], w, out=np.zeros((V, 2)), where=w > 0)
         no_mask = np.zeros(0, np.bool_)
-        any_glass = bool(geom.transparent.any())
+        any_glass = (bool(geom.transparent.any()) if geom.any_transparent is None
+                     else geom.any_transparent)
 
         # visibility first: what shading needs is then computed only for the faces that
         # are seen (and the transparent ones, drawn after), and their vertices
@@ -430,7 +435,8 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         fcol = np.zeros((1, sides, 4))
         fsec = np.zeros((1, sides, 3))
         unlit = params[P_LIGHTING] == 0.0
-        color_material = bool(geom.vcm.any())
+        color_material = (bool(geom.vcm.any()) if geom.any_color_material is None
+                          else geom.any_color_material)
         # per-vertex colours: Gouraud, GL's provoking-vertex flat shading, and unlit Phong
         # (which then just interpolates the unlit colours)
         if shade == SHADE_GOURAUD or (shade == SHADE_FLAT and flat_provoking) or \
