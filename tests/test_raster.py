@@ -826,6 +826,31 @@ def test_a_plane_under_a_directional_light_has_one_colour(eight_bit, monkeypatch
         assert len(values) == 1
         np.testing.assert_allclose(values[0], list(want) + [1.0], rtol=1e-6)
 
+
+def test_an_opaque_gouraud_surface_has_alpha_exactly_one():
+    """The three vertices of an opaque face have alpha 1, so every pixel has alpha 1
+    exactly (interpolating equal values), in the float colour and the 8-bit image, also
+    where the colours vary (a point light near a tilted plane, in perspective)."""
+    import sys
+    render_module = sys.modules["speculum.render"]
+    scene = sp.Scene(ambient=(0.2, 0.2, 0.2))
+    scene.add(sp.shapes.plane(12.0, 12.0, subdivisions=2), sp.Material(),
+              transform=sp.rotate(60, (1, 0, 0)))
+    scene.add(sp.PointLight(position=(0.3, 0.5, 1.0)))
+    cam = sp.Camera.look_at(eye=(0, 0, 3), target=(0, 0, 0), fovy=60)
+    eight = sp.render(scene, cam, 300, 200, shading="gouraud")
+    assert eight._rgba8 is not None
+    draw = render_module.draw
+    render_module.draw = lambda *a, **k: draw(*a, **dict(k, rgba8=False))
+    try:
+        flt = sp.render(scene, cam, 300, 200, shading="gouraud")
+    finally:
+        render_module.draw = draw
+    covered = flt.face_id >= 0
+    assert covered.all() and len(np.unique(flt.linear[..., 0])) > 100   # colours vary
+    assert (flt.linear[..., 3] == 1.0).all()
+    assert (eight.rgba[..., 3] == 255).all()
+
 EIGHT_BIT_CASES = [("gouraud", "plain"), ("flat", "plain"), ("flat_provoking", "plain"),
                    ("gouraud", "vertex_colors"), ("unlit", "vertex_colors"),
                    ("phong", "plain"), ("phong", "fog"), ("phong", "texture"),

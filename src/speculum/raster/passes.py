@@ -157,13 +157,24 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
         GP, GQ = f4(g0 * c0 + g1 * c1 + g2 * c2), f4(g0 * n0 + g1 * n1 + g2 * n2)
         UP, UQ = f4(u0 * c0 + u1 * c1 + u2 * c2), f4(u0 * n0 + u1 * n1 + u2 * n2)
         AP, AQ = f4(a0 * c0 + a1 * c1 + a2 * c2), f4(a0 * n0 + a1 * n1 + a2 * n2)
+        # one alpha at the three vertices (an opaque surface's 1): every pixel has it,
+        # as a single pixel would (v0 + b1 0 + b2 0), and the loop has a channel less
+        same_alpha = (a0 == a1) & (a0 == a2)
         if packed:
             out32 = px[base_px + i:base_px + i_end]
-            for k in range(n):
-                t, inv = _long_run_step(k, S0, Sn)
-                # (rgba8_word clamps each channel to [0, 1] itself)
-                out32[k] = rgba8_word((RP + RQ * t) * inv, (GP + GQ * t) * inv,
-                                      (UP + UQ * t) * inv, (AP + AQ * t) * inv)
+            if same_alpha:
+                # (the alpha byte alone; rgba8_word of a zero alpha has none)
+                alpha = rgba8_word(f4(0.0), f4(0.0), f4(0.0), f4(a0))
+                for k in range(n):
+                    t, inv = _long_run_step(k, S0, Sn)
+                    out32[k] = rgba8_word((RP + RQ * t) * inv, (GP + GQ * t) * inv,
+                                          (UP + UQ * t) * inv, f4(0.0)) | alpha
+            else:
+                for k in range(n):
+                    t, inv = _long_run_step(k, S0, Sn)
+                    # (rgba8_word clamps each channel to [0, 1] itself)
+                    out32[k] = rgba8_word((RP + RQ * t) * inv, (GP + GQ * t) * inv,
+                                          (UP + UQ * t) * inv, (AP + AQ * t) * inv)
         else:
             out = rgba[base + 4 * i:base + 4 * i_end]
             one = f4(1.0)
@@ -172,7 +183,7 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
                 out[4 * k] = min((RP + RQ * t) * inv, one)
                 out[4 * k + 1] = min((GP + GQ * t) * inv, one)
                 out[4 * k + 2] = min((UP + UQ * t) * inv, one)
-                out[4 * k + 3] = (AP + AQ * t) * inv
+                out[4 * k + 3] = f4(a0) if same_alpha else (AP + AQ * t) * inv
         i = i_end
 
 
