@@ -368,7 +368,7 @@ def test_tiles_covered_by_one_triangle_match_the_tile_loop(W, H):
     clip[:, :3] += rng.uniform(-0.01, 0.01, (len(clip), 3))
     faces = np.array([[0, 1, 2], [0, 2, 3], [4, 5, 6], [7, 8, 9]], np.int32)
 
-    def visibility(faces):
+    def visibility(faces, keep_depth=True):
         F = len(faces)
         R = prepare_triangles(clip, faces, np.ones(F, np.bool_), np.array([0.0, 0.0, W, H]),
                               np.array([0.0, 1.0]), 1.0 + 2.0 * GUARD_BAND_PX / W,
@@ -376,7 +376,8 @@ def test_tiles_covered_by_one_triangle_match_the_tile_loop(W, H):
                               fid=np.arange(F, dtype=np.int32) % 4)
         ntx, nty = (W + TILE - 1) // TILE, (H + TILE - 1) // TILE
         tile_start, rxy, rz = bin_triangles(R, ntx, nty, records=True)
-        depth = np.full((H, W), np.nan, np.float32)
+        depth = (np.full((H, W), np.nan, np.float32) if keep_depth
+                 else np.zeros((0, 0), np.float32))
         ids = np.full((H, W), -7, np.int32)
         seen = np.zeros(F + 1, np.bool_)
         raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, seen)
@@ -389,6 +390,11 @@ def test_tiles_covered_by_one_triangle_match_the_tile_loop(W, H):
     np.testing.assert_array_equal(depth.view(np.int32), depth2.view(np.int32))
     np.testing.assert_array_equal(seen, seen2)
     assert (ids >= -1).all() and np.isfinite(depth).all()
+    # without a depth buffer (the scene API's draws), a tile whose plane is below 1 at
+    # its corners is filled with the face's id: the same ids and faces seen
+    ids3, _, seen3 = visibility(faces, keep_depth=False)
+    np.testing.assert_array_equal(ids3, ids)
+    np.testing.assert_array_equal(seen3, seen)
     if W * H > 4096:
         assert set(np.unique(ids)) >= {0, 1, 3}
 

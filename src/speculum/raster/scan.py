@@ -639,6 +639,18 @@ def _covered_tile(tile_start, rxy, rz, k, tx0, ty0, ni, nj, depth, ids, seen):
     px0 = tx0 * SUBPIXEL + SUBPIXEL // 2
     zstep = zx * SUBPIXEL
     one = np.float32(1.0)
+    if not keep_depth:
+        # the plane is linear: its largest value over the tile's centres is at a corner;
+        # below 1 - 2^-23 there, every centre's float32 depth is below 1 and passes
+        # (LESS against the cleared 1.0): the face's id fills the tile
+        zlo = zx * px0 + zy * (ty0 * SUBPIXEL + SUBPIXEL // 2) + zc
+        zhi = zlo + zy * ((nj - 1) * SUBPIXEL)
+        zend = (ni - 1) * zstep
+        if max(max(zlo, zlo + zend), max(zhi, zhi + zend)) < 1.0 - 2.0 ** -23:
+            for jj in range(nj):
+                ids[ty0 + jj, tx0:tx0 + ni] = f32
+            seen[f32] = True
+            return
     shown = 0
     for jj in range(nj):
         py = (ty0 + jj) * SUBPIXEL + SUBPIXEL // 2
