@@ -379,13 +379,10 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
             # (no span scratch: 18 arrays a group, for nothing)
             # every n_groups-th tile: each thread's groups cover the whole image (``spread``)
             for k in range(g, n_tiles, n_groups):
-                if tile_start[k] == tile_start[k + 1]:
+                drawn, tx0, ty0, ni, nj = _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth,
+                                                     tz, tid, func)
+                if not drawn:
                     continue
-                ty0 = (k // ntx) * TILE
-                tx0 = (k % ntx) * TILE
-                nj = min(TILE, H - ty0)
-                ni = min(TILE, W - tx0)
-                _draw_tile(tile_start, rxy, rz, rect, k, tx0, ty0, ni, nj, depth, tz, tid, func)
                 for jj in range(nj):
                     j = ty0 + jj
                     # tz is the depth buffer wherever nothing was drawn: all of it goes back
@@ -402,13 +399,10 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
         scr = span_scratch(TILE)
         out = scr[0]
         for k in range(g, n_tiles, n_groups):
-            if tile_start[k] == tile_start[k + 1]:
+            drawn, tx0, ty0, ni, nj = _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth, tz,
+                                                 tid, func)
+            if not drawn:
                 continue
-            ty0 = (k // ntx) * TILE
-            tx0 = (k % ntx) * TILE
-            nj = min(TILE, H - ty0)
-            ni = min(TILE, W - tx0)
-            _draw_tile(tile_start, rxy, rz, rect, k, tx0, ty0, ni, nj, depth, tz, tid, func)
             for jj in range(nj):
                 j = ty0 + jj
                 n = 0
@@ -428,11 +422,19 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
 
 
 @inline_kernel
-def _draw_tile(tile_start, rxy, rz, rect, k, tx0, ty0, ni, nj, depth, tz, tid, func):
-    """Tile k's triangles (ni x nj pixels from (tx0, ty0)) into the tile buffers tz, tid,
-    tz loaded from the depth buffer first (``visibility_records``; tid cleared).  Pixels
-    of the tile outside the framebuffer are never covered (the triangles' boxes are cut
-    to the raster rectangle)."""
+def _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth, tz, tid, func):
+    """Tile k's triangles into the tile buffers tz, tid, tz loaded from the depth buffer
+    first (``visibility_records``; tid cleared).  Pixels of the tile outside the
+    framebuffer are never covered (the triangles' boxes are cut to the raster
+    rectangle).  -> (drawn, tx0, ty0, ni, nj): the tile's first pixel and size, drawn
+    False (and the buffers untouched) for a tile no triangle touches."""
+    H, W = depth.shape
+    ty0 = (k // ntx) * TILE
+    tx0 = (k % ntx) * TILE
+    nj = min(TILE, H - ty0)
+    ni = min(TILE, W - tx0)
+    if tile_start[k] == tile_start[k + 1]:
+        return False, tx0, ty0, ni, nj
     tz[:] = np.float32(1.0)
     tid[:] = np.int32(-1)
     for jj in range(nj):
@@ -441,6 +443,7 @@ def _draw_tile(tile_start, rxy, rz, rect, k, tx0, ty0, ni, nj, depth, tz, tid, f
         for i in range(ni):
             zr[i] = drow[i]
     visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func)
+    return True, tx0, ty0, ni, nj
 
 
 @parallel_kernel
