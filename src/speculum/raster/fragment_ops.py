@@ -291,12 +291,11 @@ def _pixel32(r, g, b, a):
 
 
 @kernel
-def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
+def _opaque_row_interpolated(tid, i_first, j, vp, crow, S):
     """The visible fragments of one tile row whose colours are only interpolated
     (Gouraud) or copied (flat): no per-pixel lighting, texture, fog or colour sum in the
     draw.  tid: (n,) the row's face ids (-1: not drawn), from column i_first; crow: the
-    colour buffer's row j as (W,) uint32, a pixel's four bytes per element; words: (8,)
-    uint32 scratch.
+    colour buffer's row j as (W,) uint32, a pixel's four bytes per element.
 
     The arithmetic is ``shade_span``'s, operation for operation (barycentric(), then
     v0 + b1 (v1 - v0) + b2 (v2 - v0), the colour sum with a zero secondary colour and the
@@ -332,6 +331,11 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
             # eight pixels at a time, a fixed trip count the compiler turns into one
             # vector iteration (runs are a few pixels: a variable-length loop would
             # only ever run its scalar remainder)
+            # (the pixels of the step past the run are computed and not stored: a masked
+            # store, where staging the eight words in scratch and copying the run's part
+            # took 1.1x as long, measured on the GL sphere)
+            m = i_end - i - c0
+            dst = out[c0:]
             for k in range(8):
                 xn = (x0 + c0 + k + 0.5 - vp0) * dxn - 1.0
                 b0 = m0 * xn + m1 * yn + m2
@@ -341,12 +345,12 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
                 inv = 1.0 / s if s != 0.0 else 1.0
                 b1 = b1 * inv
                 b2 = b2 * inv
-                words[k] = _pixel32(min(r0 + b1 * dr1 + b2 * dr2 + 0.0, 1.0),
-                                    min(g0 + b1 * dg1 + b2 * dg2 + 0.0, 1.0),
-                                    min(u0 + b1 * du1 + b2 * du2 + 0.0, 1.0),
-                                    a0 + b1 * da1 + b2 * da2)
-            for k in range(min(8, i_end - i - c0)):
-                out[c0 + k] = words[k]
+                word = _pixel32(min(r0 + b1 * dr1 + b2 * dr2 + 0.0, 1.0),
+                                min(g0 + b1 * dg1 + b2 * dg2 + 0.0, 1.0),
+                                min(u0 + b1 * du1 + b2 * du2 + 0.0, 1.0),
+                                a0 + b1 * da1 + b2 * da2)
+                if k < m:
+                    dst[k] = word
         i = i_end
 
 
@@ -374,7 +378,6 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
     for g in prange(n_groups):
         tz = np.empty(TILE_BUFFER, np.float32)
         tid = np.empty(TILE_BUFFER, np.int32)
-        words = np.empty(8, np.uint32)
         if interpolated_only:
             # (no span scratch: 18 arrays a group, for nothing)
             # every n_groups-th tile: each thread's groups cover the whole image (``spread``)
@@ -392,7 +395,7 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
                         for i in range(ni):
                             drow[i] = zr[i]
                     _opaque_row_interpolated(tid[jj * TILE:jj * TILE + ni], tx0, j, vp,
-                                             pixels[j * W:(j + 1) * W], S, words)
+                                             pixels[j * W:(j + 1) * W], S)
             continue
         fids = np.empty(TILE, np.int32)
         xs = np.empty(TILE, np.int64)
