@@ -37,21 +37,19 @@ NO_SPOT = -2.0
 _SPACES = ("world", "camera")
 
 
-def _unit(v, name):
-    a = np.asarray(v, dtype=np.float64).reshape(-1)
-    if a.shape != (3,) or not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} must be 3 finite numbers, got {v!r}")
-    n = np.linalg.norm(a)
-    if n == 0:
-        raise ValueError(f"{name} must be non-zero")
-    return a / n
-
-
 def _finite3(v, name):
     a = np.asarray(v, dtype=np.float64).reshape(-1)
     if a.shape != (3,) or not np.all(np.isfinite(a)):
         raise ValueError(f"{name} must be 3 finite numbers, got {v!r}")
     return a
+
+
+def _unit(v, name):
+    a = _finite3(v, name)
+    n = np.linalg.norm(a)
+    if n == 0:
+        raise ValueError(f"{name} must be non-zero")
+    return a / n
 
 
 class _RowField:

@@ -368,6 +368,18 @@ def fetch_triangle(R, t, tx0, ty0, tile):
 
 
 @inline_kernel
+def _tile_box(rxy, rect, q, tx0, ty0):
+    """Record q's vertices, its pixel box cut to the tile from (tx0, ty0) (i0, i1, j0,
+    j1; empty: i0 > i1 or j0 > j1), as ``visibility_records`` reads them."""
+    x0, y0, x1, y1 = np.int64(rxy[q, 0]), np.int64(rxy[q, 1]), np.int64(rxy[q, 2]), np.int64(rxy[q, 3])
+    x2, y2 = np.int64(rxy[q, 4]), np.int64(rxy[q, 5])
+    bi0, bj0, bi1, bj1 = bbox(x0, y0, x1, y1, x2, y2, rect)
+    i0, i1 = max(bi0, tx0), min(bi1, tx0 + TILE - 1)
+    j0, j1 = max(bj0, ty0), min(bj1, ty0 + TILE - 1)
+    return x0, y0, x1, y1, x2, y2, i0, i1, j0, j1
+
+
+@inline_kernel
 def _box_coverage(i0, i1, j0, j1, A, B, C):
     """How an edge E = A x + B y + C (``edge_functions``) meets the pixel centres of the
     box i0..i1, j0..j1: 1 all inside (E >= 0 at its four corner centres: E is linear),
@@ -496,11 +508,7 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
     covers them all takes a loop with no edge tests (a large triangle covers most of its
     tiles), and only the tiles along its edges are walked with the edge functions."""
     for q in range(tile_start[k], tile_start[k + 1]):
-        x0, y0, x1, y1 = np.int64(rxy[q, 0]), np.int64(rxy[q, 1]), np.int64(rxy[q, 2]), np.int64(rxy[q, 3])
-        x2, y2 = np.int64(rxy[q, 4]), np.int64(rxy[q, 5])
-        bi0, bj0, bi1, bj1 = bbox(x0, y0, x1, y1, x2, y2, rect)
-        i0, i1 = max(bi0, tx0), min(bi1, tx0 + TILE - 1)
-        j0, j1 = max(bj0, ty0), min(bj1, ty0 + TILE - 1)
+        x0, y0, x1, y1, x2, y2, i0, i1, j0, j1 = _tile_box(rxy, rect, q, tx0, ty0)
         if i0 > i1 or j0 > j1:
             continue
         A0, B0, C0, A1, B1, C1, A2, B2, C2 = edge_functions(x0, y0, x1, y1, x2, y2)
@@ -570,27 +578,12 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
 
 
 @inline_kernel
-def _tile_box(rxy, rect, q, tx0, ty0):
-    """Record q's vertices, its pixel box cut to the tile from (tx0, ty0) (i0, i1, j0,
-    j1; empty: i0 > i1 or j0 > j1), as ``visibility_records`` reads them."""
-    x0, y0, x1, y1 = np.int64(rxy[q, 0]), np.int64(rxy[q, 1]), np.int64(rxy[q, 2]), np.int64(rxy[q, 3])
-    x2, y2 = np.int64(rxy[q, 4]), np.int64(rxy[q, 5])
-    bi0, bj0, bi1, bj1 = bbox(x0, y0, x1, y1, x2, y2, rect)
-    i0, i1 = max(bi0, tx0), min(bi1, tx0 + TILE - 1)
-    j0, j1 = max(bj0, ty0), min(bj1, ty0 + TILE - 1)
-    return x0, y0, x1, y1, x2, y2, i0, i1, j0, j1
-
-
-@inline_kernel
-def _misses_box(x0, y0, x1, y1, x2, y2, i0, i1, j0, j1):
-    """Whether the triangle covers no pixel centre of the box, by the test of
-    ``visibility_records`` (an empty box, or an edge with every centre outside)."""
-    if i0 > i1 or j0 > j1:
-        return True
+def _box_classes(x0, y0, x1, y1, x2, y2, i0, i1, j0, j1):
+    """``_box_coverage`` of each of the triangle's three edges over the box (non-empty):
+    (c0, c1, c2), each 1 all inside, -1 all outside, 0 some of each."""
     A0, B0, C0, A1, B1, C1, A2, B2, C2 = edge_functions(x0, y0, x1, y1, x2, y2)
-    return (_box_coverage(i0, i1, j0, j1, A0, B0, C0) < 0
-            or _box_coverage(i0, i1, j0, j1, A1, B1, C1) < 0
-            or _box_coverage(i0, i1, j0, j1, A2, B2, C2) < 0)
+    return (_box_coverage(i0, i1, j0, j1, A0, B0, C0), _box_coverage(i0, i1, j0, j1, A1, B1, C1),
+            _box_coverage(i0, i1, j0, j1, A2, B2, C2))
 
 
 @kernel
@@ -605,14 +598,17 @@ def _one_cover(tile_start, rxy, rect, k, tx0, ty0, ni, nj):
     x0, y0, x1, y1, x2, y2, i0, i1, j0, j1 = _tile_box(rxy, rect, q0, tx0, ty0)
     if i0 != tx0 or i1 != tx0 + ni - 1 or j0 != ty0 or j1 != ty0 + nj - 1:
         return False
-    A0, B0, C0, A1, B1, C1, A2, B2, C2 = edge_functions(x0, y0, x1, y1, x2, y2)
-    if (_box_coverage(i0, i1, j0, j1, A0, B0, C0) + _box_coverage(i0, i1, j0, j1, A1, B1, C1)
-            + _box_coverage(i0, i1, j0, j1, A2, B2, C2)) != 3:
+    c0, c1, c2 = _box_classes(x0, y0, x1, y1, x2, y2, i0, i1, j0, j1)
+    if c0 + c1 + c2 != 3:
         return False
+    # every later triangle misses the tile: an empty box, or an edge with every centre
+    # outside (as ``visibility_records`` skips it)
     for q in range(q0 + 1, q1):
         x0, y0, x1, y1, x2, y2, i0, i1, j0, j1 = _tile_box(rxy, rect, q, tx0, ty0)
-        if not _misses_box(x0, y0, x1, y1, x2, y2, i0, i1, j0, j1):
-            return False
+        if i0 <= i1 and j0 <= j1:
+            c0, c1, c2 = _box_classes(x0, y0, x1, y1, x2, y2, i0, i1, j0, j1)
+            if min(c0, min(c1, c2)) >= 0:
+                return False
     return True
 
 
