@@ -12,7 +12,7 @@ process (the mesh uploaded once into a VBO + IBO; a timed frame is glClear +
 glDrawElements + glFinish).  Fixed-function modes use GL's lighting on the Mesa side and
 the matching shading model here; per-pixel modes use a GLSL Blinn-Phong shader there and
 shading="phong" here.  Runs alternate between the two sides, each timing its frames (at
-least 3, and for 0.1 s) after 0.6 s of warm-up frames (``timed_frames``); the table gives
+least 3, and for 0.1 s) after 1.5 s of warm-up frames (``timed_frames``); the table gives
 medians, the ratio speculum / llvmpipe, speculum's peak memory for the frame (tracemalloc: NumPy
 and Numba arrays), and the mean absolute difference of the two images over pixels that
 both cover away from silhouettes, so that a fast wrong image cannot win.
@@ -274,20 +274,23 @@ def speculum_frame_fn(name, mode, w, h, threads=None):
 
 
 # --------------------------------------------------------------------------- timing
-WARM_UP_S = 0.6
+WARM_UP_S = 1.5
 TIMED_S = 0.1
 
 
 def timed_frames(frame, n):
     """Times (s) of at least n calls of frame() and as many as fit in TIMED_S, after
     warm-up calls for at least WARM_UP_S (and at least one), on either side.  On this kind
-    of machine a process that has been idle, while the other side ran, computes at about
-    half speed for a few tenths of a second after it wakes, with both CPUs busy and no
-    steal time reported (measured: after a 3 s sleep, a subprocess of any kind, or a Mesa
-    run, the bunny's 512x512 frames took 14-20 ms for the first 0.3-0.5 s, then 8-10 ms;
-    with 0.25 s of warm-up the first mode timed after each Mesa run, the bunny's unlit,
-    read 15-19 ms against 9-11 ms for the others).  The warm-up outlasts that, on both
-    sides alike; and three timed 1 ms frames are one interruption from a wrong median."""
+    of machine a process that has been idle while the other side ran computes slowly for
+    a while after it wakes, with both CPUs busy and no steal time reported.  Measured: on
+    one machine (AVX-512) the bunny's 512x512 frames took 14-20 ms for the first 0.3-0.5 s
+    after a Mesa run, then 8-10 ms; on another (AVX2, 2026-12-21) the immediate-mode
+    sphere's frames took 36 ms for the first second after a Mesa run against 19-21 ms
+    before it, while after a 3 s sleep or a 3 s busy subprocess they took 19-22 ms from
+    the start; with 0.6 s of warm-up the timed frames after each Mesa run read 37, 27, 22,
+    21 ms, with 1.5 s 19, 20, 20, 20.  The warm-up outlasts that, on both sides alike
+    (the Mesa worker times its frames with this function too); and three timed 1 ms
+    frames are one interruption from a wrong median."""
     t_end = time.perf_counter() + WARM_UP_S
     frame()
     while time.perf_counter() < t_end:

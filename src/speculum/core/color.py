@@ -32,9 +32,11 @@ def _u8_of_f32(c):
     """``to_u8`` of one float32 channel, in float32 arithmetic as NumPy does it for a
     float32 array (no fused multiply-add: the compiler does not contract without
     fastmath).  The conversion truncates, which for 255 c + 0.5 >= 0.5 is the floor:
-    the same integer without a rounding instruction per channel."""
+    the same integer without a rounding instruction per channel.  It goes through int32
+    (the value is in [0.5, 255.5]: the same integer): AVX2 converts float32 lanes to
+    int32 in one instruction and has none for uint32 (five instead, measured)."""
     zero, one = np.float32(0.0), np.float32(1.0)
-    return np.uint32(min(max(c, zero), one) * np.float32(255.0) + np.float32(0.5))
+    return np.uint32(np.int32(min(max(c, zero), one) * np.float32(255.0) + np.float32(0.5)))
 
 
 @inline_kernel

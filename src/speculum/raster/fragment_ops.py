@@ -283,11 +283,16 @@ def _pixel32(r, g, b, a):
     """The four channels (``_rgba8``'s conversion each) packed as the pixel's uint32: one
     store a pixel instead of four byte stores, which lets the row loops vectorise.  The
     conversion to an integer truncates, the floor of 255 v + 0.5 >= 0.5: the same bits
-    as ``_rgba8`` without a rounding instruction per channel."""
-    return ((np.uint32(min(max(r, 0.0), 1.0) * 255.0 + 0.5) << _SR)
-            | (np.uint32(min(max(g, 0.0), 1.0) * 255.0 + 0.5) << _SG)
-            | (np.uint32(min(max(b, 0.0), 1.0) * 255.0 + 0.5) << _SB)
-            | (np.uint32(min(max(a, 0.0), 1.0) * 255.0 + 0.5) << _SA))
+    as ``_rgba8`` without a rounding instruction per channel.  Through int32 (the value
+    is in [0.5, 255.5]: the same integer): AVX2 converts float64 lanes to int32 in one
+    instruction and to uint32 in none (the compiler then converts lane by lane)."""
+    return ((_byte(r) << _SR) | (_byte(g) << _SG) | (_byte(b) << _SB) | (_byte(a) << _SA))
+
+
+@inline_kernel
+def _byte(v):
+    """``_rgba8`` of one channel as a uint32 (``_pixel32``)."""
+    return np.uint32(np.int32(min(max(v, 0.0), 1.0) * 255.0 + 0.5))
 
 
 @kernel
@@ -337,7 +342,9 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S):
             m = i_end - i - c0
             dst = out[c0:]
             for k in range(8):
-                xn = (x0 + c0 + k + 0.5 - vp0) * dxn - 1.0
+                # (the column through int32: the same float64, and a vector conversion
+                # on AVX2, which has none from int64)
+                xn = (np.float64(np.int32(x0 + c0 + k)) + 0.5 - vp0) * dxn - 1.0
                 b0 = m0 * xn + m1 * yn + m2
                 b1 = m3 * xn + m4 * yn + m5
                 b2 = m6 * xn + m7 * yn + m8

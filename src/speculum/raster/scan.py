@@ -418,7 +418,7 @@ def _small_box(i0, j0, wide, tall, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2,
             inside = (((e0 + di * A0 * SUBPIXEL) | (e1 + di * A1 * SUBPIXEL)
                        | (e2 + di * A2 * SUBPIXEL)) >= 0) & (di <= wide) & (dj <= tall)
             o = o00 + dj * TILE + di if inside else o00
-            z = window_depth(zrow + di * zstep)
+            z = depth_at(zrow, di, zstep)
             hit = inside & depth_passes(z, tz[o], func)
             tz[o] = z if hit else tz[o]
             tid[o] = f if hit else tid[o]
@@ -460,11 +460,10 @@ def _lane_rows(i0, j0, j1, n, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, 
         for i in range(LANES):
             ii = np.int32(i)
             # the same depth, zrow + i * zstep in float64, as every other pass
-            z = window_depth(zrow + i * zstep)
+            z = depth_at(zrow, i, zstep)
             hit = (((e0 + ii * s0) | (e1 + ii * s1) | (e2 + ii * s2)) >= 0) & (ii < nn)
-            hit = hit & depth_passes(z, zr[i], func)
-            zr[i] = z if hit else zr[i]
-            ir[i] = f if hit else ir[i]
+            z_old, f_old = zr[i], ir[i]
+            store_nearest(zr, ir, i, z, f, hit & depth_passes(z, z_old, func), z_old, f_old)
 
 
 @inline_kernel
@@ -476,6 +475,16 @@ def window_depth(z):
     return np.float32(min(max(z, 0.0), 1.0))
 
 
+@inline_kernel
+def depth_at(zrow, k, zstep):
+    """``window_depth`` of the plane at column offset k of a row, zrow + k * zstep.  k
+    goes to float64 through int32 (exact: k < 2^31), the same value as from int64; AVX2
+    has a vector instruction for the int32 conversion and none for int64's, which a
+    vectorised row loop then does lane by lane (measured on an AVX2 machine: 1.8x the
+    time of the whole row loop, with the int64 edge products below)."""
+    return window_depth(zrow + np.float64(np.int32(k)) * zstep)
+
+
 DEPTH_LESS, DEPTH_LEQUAL, DEPTH_ALWAYS = 0, 1, 2
 
 
@@ -485,6 +494,18 @@ def depth_passes(z, stored, func):
     API; GL's default), DEPTH_LEQUAL, or DEPTH_ALWAYS (GL_ALWAYS, or the depth test
     disabled: the last fragment wins)."""
     return (z < stored) | ((func == DEPTH_LEQUAL) & (z == stored)) | (func == DEPTH_ALWAYS)
+
+
+@inline_kernel
+def store_nearest(zr, ir, i, z, f, hit, z_old, f_old):
+    """zr[i], ir[i] <- (z, f) where hit, else (z_old, f_old), the values they hold (a
+    row loop's selects).  The min with 1 and the max with -1 change no value a tile
+    buffer holds (depths in [0, 1], ids >= -1) but keep the stores plain: the store of
+    an unchanged value is otherwise dropped and the rest turned into a masked store,
+    which AMD's Zen 2 and 3 run many times slower than a plain one (measured there: the
+    selecting row loop 1.7x as long)."""
+    zr[i] = min(z if hit else z_old, np.float32(1.0))
+    ir[i] = max(f if hit else f_old, np.int32(-1))
 
 
 @kernel
@@ -549,26 +570,29 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
                 zr = tz[o:o + n]
                 ir = tid[o:o + n]
                 for i in range(n):
-                    z = window_depth(zrow + i * zstep)
-                    hit = depth_passes(z, zr[i], func)
-                    zr[i] = z if hit else zr[i]
-                    ir[i] = f32 if hit else ir[i]
+                    z = depth_at(zrow, i, zstep)
+                    z_old, f_old = zr[i], ir[i]
+                    store_nearest(zr, ir, i, z, f32, depth_passes(z, z_old, func), z_old, f_old)
             elif n >= SELECT_MIN:
                 # a row of SELECT_MIN pixels or more: branch-free selects over a view
-                # indexed from 0 (vectorises)
+                # indexed from 0 (vectorises).  The edge functions step by addition: as
+                # e + i * step, the compiler multiplied int64 lanes, which AVX2 has no
+                # instruction for (the row loop 1.8x as long, measured)
                 zr = tz[o:o + n]
                 ir = tid[o:o + n]
                 for i in range(n):
-                    z = window_depth(zrow + i * zstep)
-                    hit = ((e0 + i * step0) | (e1 + i * step1) | (e2 + i * step2)) >= 0
-                    hit = hit & depth_passes(z, zr[i], func)
-                    zr[i] = z if hit else zr[i]
-                    ir[i] = f32 if hit else ir[i]
+                    z = depth_at(zrow, i, zstep)
+                    z_old, f_old = zr[i], ir[i]
+                    hit = ((e0 | e1 | e2) >= 0) & depth_passes(z, z_old, func)
+                    store_nearest(zr, ir, i, z, f32, hit, z_old, f_old)
+                    e0 += step0
+                    e1 += step1
+                    e2 += step2
             else:
                 # a short one (small triangles): a plain loop costs less to enter
                 for i in range(n):
                     if (e0 | e1 | e2) >= 0:
-                        z = window_depth(zrow + i * zstep)
+                        z = depth_at(zrow, i, zstep)
                         if depth_passes(z, tz[o + i], func):
                             tz[o + i] = z
                             tid[o + i] = f32
@@ -588,41 +612,44 @@ def _box_classes(x0, y0, x1, y1, x2, y2, i0, i1, j0, j1):
 
 @kernel
 def _one_cover(tile_start, rxy, rect, k, tx0, ty0, ni, nj):
-    """Whether tile k (ni x nj pixels from (tx0, ty0)) has no triangle, or a first one
-    that covers every pixel centre of it while every later one covers none: then the
-    visibility pass's result there is the first one's depth test against the cleared
-    depth, pixel by pixel (``_covered_tile``)."""
-    q0, q1 = tile_start[k], tile_start[k + 1]
-    if q0 == q1:
-        return True
-    x0, y0, x1, y1, x2, y2, i0, i1, j0, j1 = _tile_box(rxy, rect, q0, tx0, ty0)
-    if i0 != tx0 or i1 != tx0 + ni - 1 or j0 != ty0 or j1 != ty0 + nj - 1:
-        return False
-    c0, c1, c2 = _box_classes(x0, y0, x1, y1, x2, y2, i0, i1, j0, j1)
-    if c0 + c1 + c2 != 3:
-        return False
-    # every later triangle misses the tile: an empty box, or an edge with every centre
-    # outside (as ``visibility_records`` skips it)
-    for q in range(q0 + 1, q1):
+    """How the visibility pass can write tile k (ni x nj pixels from (tx0, ty0)) without
+    its tile buffers: -1 when none of its triangles covers a pixel centre of it (the
+    background), the record q of the one triangle that touches it when that one covers
+    every pixel centre of it (the result is then its depth test against the cleared
+    depth, pixel by pixel: ``_covered_tile``), -2 otherwise (the tile loop).  A triangle
+    misses the tile when its box there is empty or one of its edges has every centre of
+    the box outside, as ``visibility_records`` skips it; since the others miss, the
+    covering one need not be the first (a quad's second triangle covers the tiles on its
+    side of the diagonal)."""
+    cover = -1
+    for q in range(tile_start[k], tile_start[k + 1]):
         x0, y0, x1, y1, x2, y2, i0, i1, j0, j1 = _tile_box(rxy, rect, q, tx0, ty0)
-        if i0 <= i1 and j0 <= j1:
-            c0, c1, c2 = _box_classes(x0, y0, x1, y1, x2, y2, i0, i1, j0, j1)
-            if min(c0, min(c1, c2)) >= 0:
-                return False
-    return True
+        if i0 > i1 or j0 > j1:
+            continue
+        c0, c1, c2 = _box_classes(x0, y0, x1, y1, x2, y2, i0, i1, j0, j1)
+        if min(c0, min(c1, c2)) < 0:
+            continue
+        # it may touch the tile: the shortcut needs it to be the only one, and to cover
+        # the whole tile
+        if cover >= 0 or c0 + c1 + c2 != 3:
+            return -2
+        if i0 != tx0 or i1 != tx0 + ni - 1 or j0 != ty0 or j1 != ty0 + nj - 1:
+            return -2
+        cover = q
+    return cover
 
 
 @kernel
-def _covered_tile(tile_start, rxy, rz, k, tx0, ty0, ni, nj, depth, ids, seen):
-    """Tile k when ``_one_cover``: the first triangle's depth plane tested (LESS) against
-    the cleared depth 1.0 at each pixel, written to the frame's ids (and depth when it
-    has rows) directly; its face, or the background (seen's spare last entry), marked
-    seen where it shows.  The same depths as the tile loop of ``visibility_records``
-    (the plane from the tile's first column)."""
+def _covered_tile(q0, rxy, rz, tx0, ty0, ni, nj, depth, ids, seen):
+    """The tile of ni x nj pixels from (tx0, ty0) where ``_one_cover`` found record q0
+    alone (or, q0 = -1, nothing): its depth plane tested (LESS) against the cleared
+    depth 1.0 at each pixel, written to the frame's ids (and depth when it has rows)
+    directly; its face, or the background (seen's spare last entry), marked seen where
+    it shows.  The same depths as the tile loop of ``visibility_records`` (the plane from
+    the tile's first column)."""
     keep_depth = depth.shape[0] > 0
     spare = seen.shape[0] - 1
-    q0 = tile_start[k]
-    if q0 == tile_start[k + 1]:
+    if q0 < 0:
         for jj in range(nj):
             irow = ids[ty0 + jj, tx0:tx0 + ni]
             irow[:] = np.int32(-1)
@@ -653,14 +680,14 @@ def _covered_tile(tile_start, rxy, rz, k, tx0, ty0, ni, nj, depth, ids, seen):
         zrow = zx * px0 + zy * py + zc
         irow = ids[ty0 + jj, tx0:tx0 + ni]
         for i in range(ni):
-            z = window_depth(zrow + i * zstep)
+            z = depth_at(zrow, i, zstep)
             hit = depth_passes(z, one, DEPTH_LESS)
             irow[i] = f32 if hit else np.int32(-1)
             shown += np.int64(hit)
         if keep_depth:
             drow = depth[ty0 + jj, tx0:tx0 + ni]
             for i in range(ni):
-                z = window_depth(zrow + i * zstep)
+                z = depth_at(zrow, i, zstep)
                 drow[i] = z if depth_passes(z, one, DEPTH_LESS) else one
     if shown > 0:
         seen[f32] = True
@@ -701,11 +728,12 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
             tx0 = (k % ntx) * TILE
             nj = min(TILE, H - ty0)
             ni = min(TILE, W - tx0)
-            if _one_cover(tile_start, rxy, rect, k, tx0, ty0, ni, nj):
+            cover = _one_cover(tile_start, rxy, rect, k, tx0, ty0, ni, nj)
+            if cover >= -1:
                 # one triangle covers the tile whole and no other touches it (a large
-                # triangle's inner tiles, or no triangle at all): straight into the
-                # frame's rows, without the tile buffers' clear, test and copy
-                _covered_tile(tile_start, rxy, rz, k, tx0, ty0, ni, nj, depth, ids, seen)
+                # triangle's inner tiles), or none touches it: straight into the frame's
+                # rows, without the tile buffers' clear, test and copy
+                _covered_tile(cover, rxy, rz, tx0, ty0, ni, nj, depth, ids, seen)
                 continue
             if tz.shape[0] == 0:
                 tz = np.empty(TILE_BUFFER, np.float32)

@@ -215,7 +215,9 @@ def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye
     sgn32 = np.float32(sgn)
     sc = sc[n0:]        # slot k of the view: indices provably >= 0, the loop vectorises
     for k in range(cnt):
-        xn = (x0 + k + 0.5 - vp0) * dxn - 1.0
+        # (the column through int32: the same float64, and a vector conversion on AVX2,
+        # which has none from int64)
+        xn = (np.float64(np.int32(x0 + k)) + 0.5 - vp0) * dxn - 1.0
         b0 = m0 * xn + m1 * yn + m2
         b1 = m3 * xn + m4 * yn + m5
         b2 = m6 * xn + m7 * yn + m8
