@@ -295,7 +295,7 @@ def _byte(v):
     return np.uint32(np.int32(min(max(v, 0.0), 1.0) * 255.0 + 0.5))
 
 
-@kernel
+@inline_kernel
 def _opaque_row_interpolated(tid, i_first, j, vp, crow, S):
     """The visible fragments of one tile row whose colours are only interpolated
     (Gouraud) or copied (flat): no per-pixel lighting, texture, fog or colour sum in the

@@ -55,7 +55,7 @@ def interpolated_row_state(vp, j, params):
             params[P_FLAT_VERTEX] != 0.0)
 
 
-@kernel
+@inline_kernel
 def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
     """A row whose colours are only interpolated (Gouraud) or copied (flat): no per-pixel
     lighting, texture, fog or secondary colour in the draw.  The arithmetic of
@@ -66,7 +66,9 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
     float32 colours the float buffer would hold).  A long run is written through a view
     of the buffer from the run's first pixel, indexed from 0: that loop vectorises (2-d
     indexing does not), and it costs half of computing the run into channel planes and
-    interleaving them in a second loop (measured)."""
+    interleaving them in a second loop (measured).  Inlined into the pass: as a call per
+    row (its arguments a tuple of 20 arrays) it cost 0.87x as much on a full-screen quad
+    at 512x512 (measured on an AVX2 machine; the bunny 0.97-0.98x)."""
     faces, binv, fflags, vcol, fcol, params = S[0], S[1], S[2], S[9], S[11], S[15]
     W = ids.shape[1]
     packed = px.shape[0] > 0
@@ -161,20 +163,30 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
         # as a single pixel would (v0 + b1 0 + b2 0), and the loop has a channel less
         same_alpha = (a0 == a1) & (a0 == a2)
         if packed:
-            out32 = px[base_px + i:base_px + i_end]
-            if same_alpha:
-                # (the alpha byte alone; rgba8_word of a zero alpha has none)
-                alpha = rgba8_word(f4(0.0), f4(0.0), f4(0.0), f4(a0))
-                for k in range(n):
-                    t, inv = _long_run_step(k, S0, Sn)
-                    out32[k] = rgba8_word((RP + RQ * t) * inv, (GP + GQ * t) * inv,
-                                          (UP + UQ * t) * inv, f4(0.0)) | alpha
-            else:
-                for k in range(n):
-                    t, inv = _long_run_step(k, S0, Sn)
-                    # (rgba8_word clamps each channel to [0, 1] itself)
-                    out32[k] = rgba8_word((RP + RQ * t) * inv, (GP + GQ * t) * inv,
-                                          (UP + UQ * t) * inv, (AP + AQ * t) * inv)
+            # (the alpha byte alone; rgba8_word of a zero alpha has none)
+            alpha = rgba8_word(f4(0.0), f4(0.0), f4(0.0), f4(a0))
+            # the vector loop runs over a multiple of 8 pixels, without the scalar
+            # remainder that cost as much as the vector part on a full-screen quad's runs
+            # (measured): rounded up where the row has the room (the pixels past the run
+            # are written again by the row's later runs, left to right), else rounded
+            # down and the last 8 pixels done in one more vector step (pixels computed
+            # twice get the same word)
+            n_vec = (n + 7) & ~7
+            if i + n_vec > W:
+                n_vec = n & ~7
+            out32 = px[base_px + i:base_px + i + max(n, n_vec)]
+            for k in range(n_vec):
+                out32[k] = _run_word(k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, same_alpha)
+            if n_vec < n:
+                if n >= 8:
+                    tail = out32[n - 8:]
+                    for k in range(8):
+                        tail[k] = _run_word(n - 8 + k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ,
+                                            alpha, same_alpha)
+                else:
+                    for k in range(n):
+                        out32[k] = _run_word(k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha,
+                                             same_alpha)
         else:
             out = rgba[base + 4 * i:base + 4 * i_end]
             one = f4(1.0)
@@ -185,6 +197,19 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
                 out[4 * k + 2] = min((UP + UQ * t) * inv, one)
                 out[4 * k + 3] = f4(a0) if same_alpha else (AP + AQ * t) * inv
         i = i_end
+
+
+@inline_kernel
+def _run_word(k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, same_alpha):
+    """Pixel k of a long interpolated run as its 8-bit word (``rgba8_word``: it clamps
+    each channel to [0, 1]); alpha: the alpha byte alone, used when same_alpha (one
+    alpha at the three vertices, an opaque surface's: a channel less to compute)."""
+    t, inv = _long_run_step(k, S0, Sn)
+    if same_alpha:
+        return rgba8_word((RP + RQ * t) * inv, (GP + GQ * t) * inv, (UP + UQ * t) * inv,
+                          np.float32(0.0)) | alpha
+    return rgba8_word((RP + RQ * t) * inv, (GP + GQ * t) * inv, (UP + UQ * t) * inv,
+                      (AP + AQ * t) * inv)
 
 
 @inline_kernel
