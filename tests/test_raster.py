@@ -903,6 +903,38 @@ def test_the_8bit_resolve_writes_to_u8_of_the_float_colour(shading, kind, monkey
     assert np.array_equal(direct.face_id, ref.face_id)
 
 
+@pytest.mark.parametrize("W", [61, 64, 7])
+def test_the_8bit_resolve_of_runs_that_end_the_row(W, monkeypatch):
+    """A Gouraud plane over the whole window, cut by its diagonal: each row is two runs,
+    the second ending at the row's last pixel, of every length from 0 to W.  The 8-bit
+    resolve steps its vector loop over a multiple of 8 pixels: past a run's end where the
+    row has room (the next run writes those pixels again), else with a last step that
+    overlaps the one before, or pixel by pixel for a run under 8 pixels at the row's
+    end.  Every pixel must still be to_u8 of the float colour."""
+    import sys
+    from speculum.core.color import to_u8
+    render_module = sys.modules["speculum.render"]
+    scene = sp.Scene(background=(0.0, 0.0, 0.0, 1.0))
+    scene.add(sp.shapes.plane(4, 4), sp.Material(diffuse=(0.8, 0.6, 0.3), specular=0.6,
+                                                 shininess=20),
+              transform=sp.rotate(70, (1, 0, 0)) @ sp.rotate(15, (0, 0, 1)))
+    scene.add(sp.PointLight(position=(0.5, 0.8, 1.5), attenuation=(1, 0.2, 0.1)))
+    cam = sp.Camera.orthographic(1.2, eye=(0, 0, 5), near=1.0, far=10.0)
+    H = 23
+    direct = sp.render(scene, cam, W, H, shading="gouraud")
+    assert direct._rgba8 is not None, "the frame did not take the 8-bit resolve"
+    assert (direct.face_id >= 0).all()                # the plane covers the window
+    draw = render_module.draw
+    monkeypatch.setattr(render_module, "draw", lambda *a, **k: draw(*a, **dict(k, rgba8=False)))
+    ref = sp.render(scene, cam, W, H, shading="gouraud")
+    monkeypatch.undo()
+    assert ref._rgba8 is None
+    ends = [(row != row[-1]).nonzero()[0] for row in ref.face_id]
+    lengths = {W - (e[-1] + 1 if len(e) else 0) for e in ends}
+    assert len(lengths) > min(W, H) // 2               # rows end with runs of many lengths
+    assert np.array_equal(direct.rgba, to_u8(ref.linear))
+
+
 def test_a_frame_shades_its_float_colour_from_its_own_draw():
     """The float colour of a frame resolved into 8 bits is shaded when first read, after
     other frames have reused the pipeline's memory: it is still this frame's."""
