@@ -800,6 +800,15 @@ def _eight_bit_scene(kind):
 
 
 
+def _float_colour_draws(monkeypatch):
+    """Until monkeypatch.undo(), the scene API's draws resolve into the float colour
+    buffer, as before the 8-bit resolve (the reference the 8-bit image is checked by)."""
+    import sys
+    render_module = sys.modules["speculum.render"]       # (speculum.render is the function)
+    draw = render_module.draw
+    monkeypatch.setattr(render_module, "draw", lambda *a, **k: draw(*a, **dict(k, rgba8=False)))
+
+
 @pytest.mark.parametrize("eight_bit", [True, False])
 def test_a_plane_under_a_directional_light_has_one_colour(eight_bit, monkeypatch):
     """Gouraud shading of a plane lit by a directional light, seen by an infinite viewer:
@@ -807,11 +816,8 @@ def test_a_plane_under_a_directional_light_has_one_colour(eight_bit, monkeypatch
     interpolation of equal values), ka Ia + kd Id cos 45 here, in every run of every
     row (the resolve fills a run whose face has one colour; interpolating in float32
     would wander by an ulp along a long run)."""
-    import sys
-    render_module = sys.modules["speculum.render"]
     if not eight_bit:
-        draw = render_module.draw
-        monkeypatch.setattr(render_module, "draw", lambda *a, **k: draw(*a, **dict(k, rgba8=False)))
+        _float_colour_draws(monkeypatch)
     scene = sp.Scene(ambient=(0.2, 0.2, 0.2))
     kd, ka = np.array([0.8, 0.55, 0.3]), np.array([0.5, 0.4, 0.3])
     # the plane (normal +y) turned 60 degrees towards the eye, seen in perspective (its
@@ -833,12 +839,10 @@ def test_a_plane_under_a_directional_light_has_one_colour(eight_bit, monkeypatch
         np.testing.assert_allclose(values[0], list(want) + [1.0], rtol=1e-6)
 
 
-def test_an_opaque_gouraud_surface_has_alpha_exactly_one():
+def test_an_opaque_gouraud_surface_has_alpha_exactly_one(monkeypatch):
     """The three vertices of an opaque face have alpha 1, so every pixel has alpha 1
     exactly (interpolating equal values), in the float colour and the 8-bit image, also
     where the colours vary (a point light near a tilted plane, in perspective)."""
-    import sys
-    render_module = sys.modules["speculum.render"]
     scene = sp.Scene(ambient=(0.2, 0.2, 0.2))
     scene.add(sp.shapes.plane(12.0, 12.0, subdivisions=2), sp.Material(),
               transform=sp.rotate(60, (1, 0, 0)))
@@ -846,12 +850,9 @@ def test_an_opaque_gouraud_surface_has_alpha_exactly_one():
     cam = sp.Camera.look_at(eye=(0, 0, 3), target=(0, 0, 0), fovy=60)
     eight = sp.render(scene, cam, 300, 200, shading="gouraud")
     assert eight._rgba8 is not None
-    draw = render_module.draw
-    render_module.draw = lambda *a, **k: draw(*a, **dict(k, rgba8=False))
-    try:
-        flt = sp.render(scene, cam, 300, 200, shading="gouraud")
-    finally:
-        render_module.draw = draw
+    _float_colour_draws(monkeypatch)
+    flt = sp.render(scene, cam, 300, 200, shading="gouraud")
+    monkeypatch.undo()
     covered = flt.face_id >= 0
     assert covered.all() and len(np.unique(flt.linear[..., 0])) > 100   # colours vary
     assert (flt.linear[..., 3] == 1.0).all()
@@ -865,11 +866,8 @@ EIGHT_BIT_CASES = [("gouraud", "plain"), ("flat", "plain"), ("flat_provoking", "
 
 
 def _render_case(shading, kind, monkeypatch=None, float_only=False):
-    import sys
-    render_module = sys.modules["speculum.render"]       # (speculum.render is the function)
     if float_only:       # the draw as before the 8-bit resolve: the float buffer, converted
-        draw = render_module.draw
-        monkeypatch.setattr(render_module, "draw", lambda *a, **k: draw(*a, **dict(k, rgba8=False)))
+        _float_colour_draws(monkeypatch)
     cam = sp.Camera.look_at(eye=(0.3, 1.2, 3.6), target=(0, 0, 0), fovy=50)
     fr = sp.render(_eight_bit_scene(kind), cam, 161, 113,
                    shading="flat" if shading.startswith("flat") else
@@ -911,9 +909,6 @@ def test_the_8bit_resolve_of_runs_that_end_the_row(W, monkeypatch):
     row has room (the next run writes those pixels again), else with a last step that
     overlaps the one before, or pixel by pixel for a run under 8 pixels at the row's
     end.  Every pixel must still be to_u8 of the float colour."""
-    import sys
-    from speculum.core.color import to_u8
-    render_module = sys.modules["speculum.render"]
     scene = sp.Scene(background=(0.0, 0.0, 0.0, 1.0))
     scene.add(sp.shapes.plane(4, 4), sp.Material(diffuse=(0.8, 0.6, 0.3), specular=0.6,
                                                  shininess=20),
@@ -924,8 +919,7 @@ def test_the_8bit_resolve_of_runs_that_end_the_row(W, monkeypatch):
     direct = sp.render(scene, cam, W, H, shading="gouraud")
     assert direct._rgba8 is not None, "the frame did not take the 8-bit resolve"
     assert (direct.face_id >= 0).all()                # the plane covers the window
-    draw = render_module.draw
-    monkeypatch.setattr(render_module, "draw", lambda *a, **k: draw(*a, **dict(k, rgba8=False)))
+    _float_colour_draws(monkeypatch)
     ref = sp.render(scene, cam, W, H, shading="gouraud")
     monkeypatch.undo()
     assert ref._rgba8 is None
