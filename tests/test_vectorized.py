@@ -174,6 +174,29 @@ def test_spans_of_long_and_short_runs(calls):
     assert_close(fast, ref)
 
 
+@pytest.mark.parametrize("size", [10, 1000])
+def test_long_runs_in_strong_perspective(size, calls):
+    # a wall of two triangles seen at a grazing angle: depth changes along every row (the
+    # perspective divisor runs from the near edge to the vanishing point within a run),
+    # the runs are hundreds of pixels long and a highlight of shininess 128 lies on
+    # them, which magnifies an interpolated normal's error 128-fold
+    scene = sp.Scene(ambient=(0.1, 0.1, 0.1), local_viewer=True)
+    scene.add(sp.shapes.plane(size, size, 1),
+              sp.Material(diffuse=(0.6, 0.6, 0.5), specular=0.8, shininess=128),
+              transform=sp.translate(0.5, 0, 0) @ sp.rotate(90, (0, 0, 1)))
+    scene.add(sp.PointLight(position=(0.3, 1.0, -2), attenuation=(1, 0.05, 0.02)))
+    scene.add(sp.DirectionalLight(direction=(0.2, -1, -3), diffuse=0.3))
+    cam = sp.Camera.look_at(eye=(0, 0.3, 2), target=(0, 0.25, -10), fovy=60, near=0.05,
+                            far=2 * size)
+    fast, ref = both(scene, cam, 320, 240)
+    assert calls[0] == 1
+    runs = _run_lengths(fast.face_id)
+    assert runs[:, 0].max() > 100
+    z = np.where(fast.face_id >= 0, fast.depth, np.nan)
+    assert np.nanmax(np.nanmax(z, axis=1) - np.nanmin(z, axis=1)) > 0.1    # depth varies along rows
+    assert_close(fast, ref)
+
+
 def test_threads_give_the_same_bits():
     import numba
     if numba.config.NUMBA_NUM_THREADS < 2:

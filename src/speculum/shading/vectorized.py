@@ -13,11 +13,12 @@ distances, which the compiler proves independent, and the loops vectorise.
 The pass, per row of the visibility buffer:
 
 1. fragments are gathered into a span (up to SPAN of them, of one material and side)
-   and interpolated (perspective-correct barycentrics from M^-1, the eye-space point P
-   and the normal N, in float64 as the reference does): a run of LONG_RUN pixels of one
-   face or more in its own loop, which vectorises, the fragments of shorter runs
-   together in one loop over the span at its flush; N is renormalised and the view
-   vector V formed in float32, and stored;
+   and interpolated, perspective-correct, the eye-space point P and the normal N: a
+   run of LONG_RUN pixels of one face or more in its own loop, which vectorises (each
+   attribute a line in the column over the perspective divisor, in float32, set up
+   from M^-1 in float64), the fragments of shorter runs together in one loop over the
+   span at its flush (barycentrics from M^-1 in float64, as the reference does); N is
+   renormalised and the view vector V formed in float32, and stored;
 2. the lighting equation runs light by light over the span, in float32 (OpenGL's
    precision): direction L and attenuation F per light kind, the spot cone, then
    Lambert and the specular term (Phong's R.V or Blinn's N.H) raised to the integer
@@ -49,7 +50,9 @@ from .fragment import (FACE_FRONT, P_AMBIENT, P_FOG_MODE, P_LIGHTING, P_LOCAL_VI
                        SHADE_PHONG)
 from .vertex import front_to_back
 
-SPAN = 128              # fragments per span: the scratch (16 rows) stays in L1
+SPAN = 256              # fragments per span: the scratch (19 rows, 19.5 KB) stays in L1
+# (128: the full-screen quad's per-pixel pass took 1.1x as long, the set-up of a span's
+# loops spread over half the fragments; 512: 0.98x, and 39 KB, over Zen 3's 32 KB L1)
 LONG_RUN = 16           # runs of a face this long are interpolated in their own loop
 MAX_EXPONENT = 128      # GL's range of GL_SHININESS and GL_SPOT_EXPONENT (8 bits)
 POWER_FLOOR = 1e-30     # powers below this are 0 (far from float32's denormals, 1e-38)
@@ -199,44 +202,60 @@ def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye
                      local_viewer, base):
     """Span slots n0..n0+cnt-1 <- the fragments at columns x0..x0+cnt-1 of face f: P, N
     (renormalised, times sgn), V, and the primary / secondary accumulators (base (3,),
-    0).  Interpolation in float64, as ``fragment._interpolate_run``; the normalisations
-    in float32."""
-    m0, m1, m2 = binv[f, 0], binv[f, 1], binv[f, 2]
-    m3, m4, m5 = binv[f, 3], binv[f, 4], binv[f, 5]
-    m6, m7, m8 = binv[f, 6], binv[f, 7], binv[f, 8]
+    0).
+
+    Along a row the unnormalised barycentrics are linear in the column offset k,
+    b_i = g_i k + h_i, and so is each attribute's numerator sum_i b_i a_i = G k + H: the
+    run's slopes and intercepts are formed once, in float64 from M^-1 (whose entries
+    are large for small faces, where float32 would cancel), scaled so that
+    s = sum_i b_i is 1 at the run's first pixel, and rounded to float32; a fragment then
+    costs one multiply-add per attribute and the perspective division by s, in float32,
+    eight lanes to a vector (OpenGL interpolates in float32 too).  Measured on one
+    thread, AVX2, a run of 128: 4.3-5.0 ns a fragment with the three barycentrics and a
+    weighted sum of three vertices per attribute in float64, 2.7 with these lines in
+    float64, 1.55 in float32; against the float64 reference (``shade_span``) the
+    largest difference on the tests' scenes and a wall seen at a grazing angle (depth
+    changing along the row) is unchanged (``tests/test_vectorized.py``)."""
+    f4 = np.float32
+    xa = (np.float64(x0) + 0.5 - vp0) * dxn - 1.0       # the run's first column, in NDC
     i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-    pax, pay, paz = p_eye[i0, 0], p_eye[i0, 1], p_eye[i0, 2]
-    pbx, pby, pbz = p_eye[i1, 0], p_eye[i1, 1], p_eye[i1, 2]
-    pcx, pcy, pcz = p_eye[i2, 0], p_eye[i2, 1], p_eye[i2, 2]
-    nax, nay, naz = n_eye[i0, 0], n_eye[i0, 1], n_eye[i0, 2]
-    nbx, nby, nbz = n_eye[i1, 0], n_eye[i1, 1], n_eye[i1, 2]
-    ncx, ncy, ncz = n_eye[i2, 0], n_eye[i2, 1], n_eye[i2, 2]
+    g0, g1, g2 = binv[f, 0] * dxn, binv[f, 3] * dxn, binv[f, 6] * dxn
+    h0 = binv[f, 0] * xa + binv[f, 1] * yn + binv[f, 2]
+    h1 = binv[f, 3] * xa + binv[f, 4] * yn + binv[f, 5]
+    h2 = binv[f, 6] * xa + binv[f, 7] * yn + binv[f, 8]
+    hs = h0 + h1 + h2
+    r = 1.0 / hs if hs != 0.0 else 1.0
+    g0, g1, g2, h0, h1, h2 = g0 * r, g1 * r, g2 * r, h0 * r, h1 * r, h2 * r
+    gs, hs = f4(g0 + g1 + g2), f4(h0 + h1 + h2)
+    gpx, hpx = _attribute_line(g0, g1, g2, h0, h1, h2, p_eye[i0, 0], p_eye[i1, 0], p_eye[i2, 0])
+    gpy, hpy = _attribute_line(g0, g1, g2, h0, h1, h2, p_eye[i0, 1], p_eye[i1, 1], p_eye[i2, 1])
+    gpz, hpz = _attribute_line(g0, g1, g2, h0, h1, h2, p_eye[i0, 2], p_eye[i1, 2], p_eye[i2, 2])
+    gnx, hnx = _attribute_line(g0, g1, g2, h0, h1, h2, n_eye[i0, 0], n_eye[i1, 0], n_eye[i2, 0])
+    gny, hny = _attribute_line(g0, g1, g2, h0, h1, h2, n_eye[i0, 1], n_eye[i1, 1], n_eye[i2, 1])
+    gnz, hnz = _attribute_line(g0, g1, g2, h0, h1, h2, n_eye[i0, 2], n_eye[i1, 2], n_eye[i2, 2])
     e0, e1, e2 = base[0], base[1], base[2]
-    sgn32 = np.float32(sgn)
+    sgn32 = f4(sgn)
+    zero = f4(0.0)
+    one = f4(1.0)
     sc = sc[n0:]        # slot k of the view: indices provably >= 0, the loop vectorises
     for k in range(cnt):
-        # (the column through int32: the same float64, and a vector conversion on AVX2,
-        # which has none from int64)
-        xn = (np.float64(np.int32(x0 + k)) + 0.5 - vp0) * dxn - 1.0
-        b0 = m0 * xn + m1 * yn + m2
-        b1 = m3 * xn + m4 * yn + m5
-        b2 = m6 * xn + m7 * yn + m8
-        s = b0 + b1 + b2
-        inv = 1.0 / s if s != 0.0 else 1.0
-        b0, b1, b2 = b0 * inv, b1 * inv, b2 * inv
-        px = b0 * pax + b1 * pbx + b2 * pcx
-        py = b0 * pay + b1 * pby + b2 * pcy
-        pz = b0 * paz + b1 * pbz + b2 * pcz
-        # P and N interpolated in float64, then in float32 (the lighting's precision):
-        # the renormalisation and the view vector's square roots and divisions run at
-        # twice the lanes (measured: 10 % of an 8-light full-screen frame)
-        nx = np.float32(b0 * nax + b1 * nbx + b2 * ncx)
-        ny = np.float32(b0 * nay + b1 * nby + b2 * ncy)
-        nz = np.float32(b0 * naz + b1 * nbz + b2 * ncz)
+        kf = f4(np.int32(k))        # (through int32: AVX2 has no int64 vector conversion)
+        s = gs * kf + hs
+        inv = one / s if s != zero else one
+        nx = (gnx * kf + hnx) * inv
+        ny = (gny * kf + hny) * inv
+        nz = (gnz * kf + hnz) * inv
         nn = math.sqrt(nx * nx + ny * ny + nz * nz)
-        q = sgn32 / nn if nn > np.float32(0.0) else sgn32
-        _start_fragment(sc, k, np.float32(px), np.float32(py), np.float32(pz), nx * q, ny * q,
-                        nz * q, local_viewer, e0, e1, e2)
+        q = sgn32 / nn if nn > zero else sgn32
+        _start_fragment(sc, k, (gpx * kf + hpx) * inv, (gpy * kf + hpy) * inv,
+                        (gpz * kf + hpz) * inv, nx * q, ny * q, nz * q, local_viewer, e0, e1, e2)
+
+
+@inline_kernel
+def _attribute_line(g0, g1, g2, h0, h1, h2, a0, a1, a2):
+    """The slope and intercept in k of sum_i b_i a_i, for barycentrics b_i = g_i k + h_i
+    and vertex values a_i (float64), rounded to float32."""
+    return (np.float32(g0 * a0 + g1 * a1 + g2 * a2), np.float32(h0 * a0 + h1 * a1 + h2 * a2))
 
 
 @kernel
@@ -416,7 +435,9 @@ def _store_run32(sc, n, out, alpha, separate):
         out[k] = rgba8_word(cr, cg, cb, alpha)
 
 
-@kernel
+# (inlined into the pass: as a call, its 24 arguments cost the full-screen quad's
+# per-pixel pass 1.04-1.09x, measured)
+@inline_kernel
 def _flush(sc, n, xs, nq, fs, yn, vp0, dxn, binv, faces, p_eye, n_eye, local_viewer,
            rgba, row_q, px, row_px, lt, mt, prod, m, side, blinn, separate):
     """The n fragments of the span (material row m, side), at columns xs: those of short
