@@ -963,15 +963,25 @@ def test_work_is_dealt_out_over_the_whole_image():
     iterations items from the whole range; ``band_rows`` gives every row to one band,
     in blocks of neighbouring rows."""
     import numba
-    from speculum.core.jit import SPREAD_GROUPS, _spread, band_rows
+    from speculum.core.jit import SPREAD_GROUPS, _spread, band_rows, dealt
     for n in list(range(1, 260)) + [1000, 4097]:
         items = [_spread(k, n) for k in range(n)]
         assert sorted(items) == list(range(n))
-        if n >= 4 * SPREAD_GROUPS:
+        if n >= 4 * SPREAD_GROUPS or n in (8, 16, 32, 64):
             # two threads, each a half of the iterations: each has items from every
             # quarter of the range
             for half in (items[:n // 2], items[n // 2:]):
                 assert {4 * i // n for i in half} == {0, 1, 2, 3}
+        elif 4 <= n <= SPREAD_GROUPS:
+            # (one item a group) and from both halves
+            for half in (items[:n // 2], items[n // 2:]):
+                assert {2 * i // n for i in half} == {0, 1}
+    # the 8 x 8 tiles of a 512 x 512 frame, row-major (prange over tile groups): each of
+    # two threads gets half of every row of tiles, each of four a quarter
+    tiles = np.array([dealt(g, 64) for g in range(64)])
+    for parts in (2, 4):
+        for block in np.split(tiles, parts):
+            assert np.array_equal(np.bincount(block // 8, minlength=8), np.full(8, 8 // parts))
 
     @numba.njit
     def rows_of(band, n_bands, H):

@@ -36,20 +36,60 @@ prange = numba.prange
 SPREAD_GROUPS = 64      # groups that ``spread`` deals work items into
 
 
+def _dealt(g, G):
+    """The g-th of 0..G-1 in bit-reversed order (of the next power of two's range, the
+    values from G on left out): 0, G/2, G/4, 3G/4, ... for a power of two.  Any block of
+    consecutive positions, and so each thread's block of prange iterations, takes values
+    from the whole range (the first half of the positions the even values, each quarter
+    every fourth one); for G = 64 it is a bit reversal, a few operations."""
+    # (signed: a prange index is unsigned, and Numba's mixed uint64 / int64 arithmetic
+    # gives floats)
+    g, G = np.int64(g), np.int64(G)
+    b = 0
+    while (1 << b) < G:
+        b += 1
+    if (1 << b) == G:
+        return _reversed_bits(g, b)
+    c = 0
+    for i in range(1 << b):
+        v = _reversed_bits(i, b)
+        if v < G:
+            if c == g:
+                return v
+            c += 1
+    return g
+
+
+def _reversed_bits(i, b):
+    """The b low bits of i (int64) in reverse order."""
+    v = np.int64(0)
+    for t in range(b):
+        v |= ((i >> t) & 1) << (b - 1 - t)
+    return v
+
+
+_reversed_bits = numba.njit(inline="always", **_OPTIONS)(_reversed_bits)
+dealt = numba.njit(inline="always", **_OPTIONS)(_dealt)
+
+
 def _spread(k, n):
     """The k-th of n work items (0 <= k < n) in the order that deals them out into
     G = min(n, SPREAD_GROUPS) groups: group g holds items g, g + G, g + 2 G, ..., and
-    the groups come one after another.
+    the groups come one after another; n <= SPREAD_GROUPS items (one a group) come in
+    ``dealt`` order.
 
     Numba's prange gives each of its T threads one contiguous block of the iterations
     (static scheduling): a loop over the screen's rows or tiles in order gives one
     thread the lower part of the image and the other the upper part, whose work differs
     with what the image shows (the bunny at 1920x1080 has 70 % of its pixels in the lower
     half of the rows: one thread did 70 % of the shading).  Iteration k taking item
-    spread(k, n) gives every thread's block items from the whole range.  Which thread
-    does an item never changes what it computes: the image is the same for any number
-    of threads."""
-    G = min(n, SPREAD_GROUPS)
+    spread(k, n) gives every thread's block items from the whole range (for 64 items or
+    fewer, the tiles of a 512 x 512 frame, without ``dealt`` one thread took the lower
+    half of the tiles).  Which thread does an item never changes what it computes: the
+    image is the same for any number of threads."""
+    if n <= SPREAD_GROUPS:
+        return dealt(k, n)      # (an int64)
+    G = SPREAD_GROUPS
     q, r = n // G, n % G
     big = r * (q + 1)           # the first r groups hold q + 1 items, the others q
     if k < big:

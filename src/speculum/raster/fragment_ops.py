@@ -10,7 +10,7 @@ on the thread count.
 import numpy as np
 
 from ..core.color import RGBA_SHIFTS
-from ..core.jit import inline_kernel, kernel, parallel_kernel, prange, spread
+from ..core.jit import dealt, inline_kernel, kernel, parallel_kernel, prange, spread
 from ..shading.fragment import FACE_FRONT, barycentric, shade_span, span_scratch
 from .edges import SUBPIXEL
 from .passes import face_run_data, interpolated_row_state
@@ -387,8 +387,9 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
         tid = np.empty(TILE_BUFFER, np.int32)
         if interpolated_only:
             # (no span scratch: 18 arrays a group, for nothing)
-            # every n_groups-th tile: each thread's groups cover the whole image (``spread``)
-            for k in range(g, n_tiles, n_groups):
+            # every n_groups-th tile from the group's first (in ``dealt`` order): each
+            # thread's groups cover the whole image
+            for k in range(dealt(g, n_groups), n_tiles, n_groups):
                 drawn, tx0, ty0, ni, nj = _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth,
                                                      tz, tid, func)
                 if not drawn:
@@ -408,7 +409,7 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
         xs = np.empty(TILE, np.int64)
         scr = span_scratch(TILE)
         out = scr[0]
-        for k in range(g, n_tiles, n_groups):
+        for k in range(dealt(g, n_groups), n_tiles, n_groups):
             drawn, tx0, ty0, ni, nj = _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth, tz,
                                                  tid, func)
             if not drawn:

@@ -12,7 +12,7 @@ number of threads.
 import numpy as np
 
 from ..core import workspace as ws
-from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
+from ..core.jit import dealt, inline_kernel, kernel, parallel_kernel, prange
 from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
 from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_small_box, edge_functions
 
@@ -722,8 +722,9 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
         # does not)
         tz = np.empty(0, np.float32)
         tid = np.empty(0, np.int32)
-        # every n_groups-th tile: each thread's groups cover the whole image (``spread``)
-        for k in range(g, n_tiles, n_groups):
+        # every n_groups-th tile from the group's first (in ``dealt`` order): each
+        # thread's groups cover the whole image
+        for k in range(dealt(g, n_groups), n_tiles, n_groups):
             ty0 = (k // ntx) * TILE
             tx0 = (k % ntx) * TILE
             nj = min(TILE, H - ty0)
