@@ -317,7 +317,7 @@ def test_single_triangle_matches_exact_reference_across_tiles(pts):
 @st.composite
 def lane_boundary_triangles(draw):
     """A triangle from a point of a 700 x 500 raster (or just off it) and two offsets,
-    each of a size from one class: up to 16 pixels (rows of the fixed-lane step), around
+    each of a size from one class: up to 16 pixels (rows of one or two fixed-lane steps), around
     SMALL_EXTENT = 64 (either side of the int32 bound), or thousands (a face a tile cuts
     to short rows, with edge functions far over int32 there)."""
     x, y = draw(coord(-5, 705)), draw(coord(-5, 505))
@@ -329,9 +329,9 @@ def lane_boundary_triangles(draw):
 @settings(max_examples=150, **HYP)
 @given(lane_boundary_triangles())
 def test_visibility_pass_covers_the_reference_centres_around_its_lane_bounds(tri):
-    # the visibility pass takes rows of at most 16 pixels of faces under 64 pixels across
-    # in int32 lanes: faces of every size around those bounds, and large ones cut by the
-    # tiles to short rows, leave exactly the reference's centres
+    # the visibility pass takes rows of at most 32 pixels of faces under 64 pixels across
+    # in one or two steps of 16 int32 lanes: faces of every size around those bounds, and
+    # large ones cut by the tiles to short rows, leave exactly the reference's centres
     ids = first_cover(tri[None], 700, 500)
     np.testing.assert_array_equal(ids >= 0, reference_coverage(tri, 700, 500) > 0)
     assert ids.max() <= 0

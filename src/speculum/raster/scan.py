@@ -22,7 +22,8 @@ WIDE = 16      # boxes at least this wide are first classified against the tile
 # corner of the face in the tile) with branches, cheaper to enter
 SELECT_MIN = 8
 # rows of LANES_MIN to LANES pixels of a face whose own box is under SMALL_EXTENT pixels
-# each way take one fixed LANES-wide step in int32 (``_lane_rows``).  Measured on one
+# each way take one fixed LANES-wide step in int32 (``_lane_rows``), rows of up to
+# 2 LANES two.  Measured on one
 # thread over the captured triangles of a frame, the same depths and ids: the
 # 20k-triangle GL sphere's scan 2.8 -> 1.65 ms at 512x512, 7.6 -> 5.7 ms at 1080p; in
 # the frame's kernels (two threads, in the same process as the code before), the
@@ -31,7 +32,15 @@ SELECT_MIN = 8
 # dragon's 1080p 1.05-1.06x (faces of 2-3 rows of 3 pixels: the step costs a little more).
 # _lane_rows is a call, not inlined: inlined, the scan of the faces around it compiled
 # 1.7x slower for the dragon, whose faces almost all take the 2 x 2 path.  Rows of 1-2
-# pixels stay on the loop with branches, cheaper for them.
+# pixels stay on the loop with branches, cheaper for them.  Rows of LANES + 1 to
+# 2 LANES pixels take two such steps, the second from the box's column LANES (a call
+# each, both with the edge functions and depths from the box's first column): the GL
+# sphere's 1080p faces, boxes of about 20 x 12 pixels, took 85 ns a row in the select
+# loop below, whose vector body covers 16 of the 20 pixels and leaves the rest to its
+# scalar remainder; their scan 10.8 -> 5.8 ms and the frame's whole scan
+# 13.6 -> 8.8 ms on one thread, AVX2, in separate processes: in one process, a second
+# compiled copy of this module ran its lane steps 3.6x slower, whichever code it held,
+# which had hidden this gain in an earlier comparison).
 LANES = 16
 LANES_MIN = 3
 SMALL_EXTENT = 64
@@ -436,32 +445,36 @@ def _small_extent(x0, y0, x1, y1, x2, y2):
 
 
 @kernel
-def _lane_rows(i0, j0, j1, n, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc,
+def _lane_rows(i0, c0, j0, j1, n, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc,
                f, tz, tid, func):
-    """Rows j0..j1 of the face's box from column i0, n <= LANES pixels each, into the
-    tile buffers (TILE_BUFFER long), each row one fixed step of LANES lanes: the edge
-    functions in int32 (``_small_extent`` faces only), the lanes past the row (the next
-    row's pixels, or the padding) masked off and stored back unchanged.  A fixed trip
-    count is one vector iteration where a loop of n would run its scalar remainder for
-    the short rows of small faces; int32 lanes are twice as many per vector as int64."""
+    """Rows j0..j1 of the face's box from column i0 + c0 (c0: 0, or LANES for a row's
+    second step), n <= LANES pixels each, into the tile buffers (TILE_BUFFER long), each
+    row one fixed step of LANES lanes: the edge functions in int32 (``_small_extent``
+    faces only), the lanes past the row (the next row's pixels, or the padding) masked
+    off and stored back unchanged.  A fixed trip count is one vector iteration where a
+    loop of n would run its scalar remainder for the short rows of small faces; int32
+    lanes are twice as many per vector as int64.  Edge functions and depths are taken
+    from the box's first column i0 (column offsets c0 + i), as in every other pass."""
     px0 = i0 * SUBPIXEL + SUBPIXEL // 2
     zstep = zx * SUBPIXEL
     s0, s1, s2 = np.int32(A0 * SUBPIXEL), np.int32(A1 * SUBPIXEL), np.int32(A2 * SUBPIXEL)
     nn = np.int32(n)
+    cc = np.int32(c0)
     for j in range(j0, j1 + 1):
         py = j * SUBPIXEL + SUBPIXEL // 2
         e0 = np.int32(A0 * px0 + B0 * py + C0)
         e1 = np.int32(A1 * px0 + B1 * py + C1)
         e2 = np.int32(A2 * px0 + B2 * py + C2)
         zrow = zx * px0 + zy * py + zc
-        o = (j - ty0) * TILE + (i0 - tx0)
+        o = (j - ty0) * TILE + (i0 + c0 - tx0)
         zr = tz[o:o + LANES]
         ir = tid[o:o + LANES]
         for i in range(LANES):
             ii = np.int32(i)
-            # the same depth, zrow + i * zstep in float64, as every other pass
-            z = depth_at(zrow, i, zstep)
-            hit = (((e0 + ii * s0) | (e1 + ii * s1) | (e2 + ii * s2)) >= 0) & (ii < nn)
+            k = cc + ii
+            # the same depth, zrow + k * zstep in float64, as every other pass
+            z = depth_at(zrow, k, zstep)
+            hit = (((e0 + k * s0) | (e1 + k * s1) | (e2 + k * s2)) >= 0) & (ii < nn)
             z_old, f_old = zr[i], ir[i]
             store_nearest(zr, ir, i, z, f, hit & depth_passes(z, z_old, func), z_old, f_old)
 
@@ -543,9 +556,12 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
                        zx, zy, zc, f32, tz, tid, func)
             continue
         n = i1 - i0 + 1
-        if LANES_MIN <= n <= LANES and _small_extent(x0, y0, x1, y1, x2, y2):
-            _lane_rows(i0, j0, j1, n, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2,
-                       zx, zy, zc, f32, tz, tid, func)
+        if LANES_MIN <= n <= 2 * LANES and _small_extent(x0, y0, x1, y1, x2, y2):
+            _lane_rows(i0, 0, j0, j1, min(n, LANES), tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2,
+                       C2, zx, zy, zc, f32, tz, tid, func)
+            if n > LANES:
+                _lane_rows(i0, LANES, j0, j1, n - LANES, tx0, ty0, A0, B0, C0, A1, B1, C1,
+                           A2, B2, C2, zx, zy, zc, f32, tz, tid, func)
             continue
         full = False
         if n >= WIDE:
