@@ -37,10 +37,11 @@ SELECT_MIN = 8
 # each, both with the edge functions and depths from the box's first column): the GL
 # sphere's 1080p faces, boxes of about 20 x 12 pixels, took 85 ns a row in the select
 # loop below, whose vector body covers 16 of the 20 pixels and leaves the rest to its
-# scalar remainder; their scan 10.8 -> 5.8 ms and the frame's whole scan
-# 13.6 -> 8.8 ms on one thread, AVX2, in separate processes: in one process, a second
-# compiled copy of this module ran its lane steps 3.6x slower, whichever code it held,
-# which had hidden this gain in an earlier comparison).
+# scalar remainder.  Replaying the frame's records through ``visibility_records`` on one
+# thread (AVX2), those faces took 10.8 -> 5.8 ms and all 13.6 -> 8.8 ms; but in
+# ``raster_gl_opaque`` itself, each version loaded from the cache in its own process,
+# three processes each, 18.4-19.2 -> 16.2-19.3 ms on one thread, within the spread
+# between processes, which on this machine reached 1.5x for the same code.)
 LANES = 16
 LANES_MIN = 3
 SMALL_EXTENT = 64
