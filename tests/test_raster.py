@@ -998,3 +998,38 @@ def test_work_is_dealt_out_over_the_whole_image():
             # quarter of the image, and its rows come in blocks of neighbours
             assert set(4 * first_half // H) == {0, 1, 2, 3}
             assert np.all(np.diff(bands[0])[: max(1, H // 256) - 1] == 1)
+
+
+# packed single-precision compares / selects / int32 max (SSE or AVX forms): a vectorised
+# depth-test loop has them, the scalar one only ucomiss and branches or cmov
+_PACKED = r"^\s+v?(cmp\w*ps|blendvps|pmaxsd|pcmpgtd)\s"
+
+
+@pytest.mark.skipif(__import__("platform").machine() not in ("x86_64", "AMD64"),
+                    reason="checks x86 vector instructions")
+@pytest.mark.parametrize("name", ["_lane_rows", "visibility_records"])
+def test_the_scan_row_loops_vectorise_when_first_compiled(name):
+    """The scan's row loops are vector code in the kernel's own compilation, not only in
+    the copies a caller's compilation optimises again: a process runs the first copy it
+    loads, which after a cache miss is the kernel's own (the scalar loops had made the
+    GL sphere's frame 2x as long there).  A fresh, uncached copy of the kernel is
+    compiled here and its machine code searched for packed compares or selects."""
+    import re
+
+    import numba
+
+    from speculum.raster import scan
+    fresh = numba.njit(error_model="numpy", nogil=True)(getattr(scan, name).py_func)
+    tz = np.ones(scan.TILE * scan.TILE + 64, np.float32)
+    tid = np.full(tz.shape, -1, np.int32)
+    one = np.int64(1)
+    if name == "_lane_rows":
+        fresh(one, 0, one, one, one, 0, 0, one, one, one, one, one, one, one, one, one,
+              0.5, 0.5, 0.5, np.int32(3), tz, tid, 0)
+    else:
+        fresh(np.zeros(2, np.int64), np.zeros((1, 8), np.int32), np.zeros((1, 3)),
+              np.zeros(4, np.int64), 0, 0, 0, tz, tid, 0)
+    asm = fresh.inspect_asm(fresh.signatures[0])
+    # the kernel itself: the functions before its Python wrapper
+    body = re.split(r"\n_ZN7cpython", asm)[0]
+    assert len(re.findall(_PACKED, body, re.M)) >= 4

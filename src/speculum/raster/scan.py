@@ -37,11 +37,12 @@ SELECT_MIN = 8
 # each, both with the edge functions and depths from the box's first column): the GL
 # sphere's 1080p faces, boxes of about 20 x 12 pixels, took 85 ns a row in the select
 # loop below, whose vector body covers 16 of the 20 pixels and leaves the rest to its
-# scalar remainder.  Replaying the frame's records through ``visibility_records`` on one
-# thread (AVX2), those faces took 10.8 -> 5.8 ms and all 13.6 -> 8.8 ms; but in
-# ``raster_gl_opaque`` itself, each version loaded from the cache in its own process,
-# three processes each, 18.4-19.2 -> 16.2-19.3 ms on one thread, within the spread
-# between processes, which on this machine reached 1.5x for the same code.)
+# scalar remainder.  (Replaying the frame's records through ``visibility_records`` on
+# one thread, those faces took 10.8 -> 5.8 ms and all 13.6 -> 8.8 ms, but that replay
+# ran the scan's own compiled copies, which were then scalar code: see
+# ``store_nearest``.  In ``raster_gl_opaque``, which ran vectorised copies, each
+# version loaded from the cache in its own process: 18.4-19.2 -> 16.2-19.3 ms on one
+# thread.)
 LANES = 16
 LANES_MIN = 3
 SMALL_EXTENT = 64
@@ -517,9 +518,21 @@ def store_nearest(zr, ir, i, z, f, hit, z_old, f_old):
     buffer holds (depths in [0, 1], ids >= -1) but keep the stores plain: the store of
     an unchanged value is otherwise dropped and the rest turned into a masked store,
     which AMD's Zen 2 and 3 run many times slower than a plain one (measured there: the
-    selecting row loop 1.7x as long)."""
-    zr[i] = min(z if hit else z_old, np.float32(1.0))
-    ir[i] = max(f if hit else f_old, np.int32(-1))
+    selecting row loop 1.7x as long).
+
+    The min and max are written out as the builtins evaluate them (NaN included): with
+    the builtins in this helper, the row loops of ``_lane_rows`` and
+    ``visibility_records`` did not vectorise when those kernels were compiled, only in
+    the copies that a calling kernel's compilation links in and optimises once more.  A
+    process runs the first copy of a kernel it loads: one that had just compiled the
+    scan ran the scalar loops (the GL sphere's raster_gl_opaque 2x as long on one thread
+    as in a process that loaded a caller from the cache), and which copy a process got
+    depended on the order in which it loaded kernels.  ``test_raster`` checks that the
+    first compilation vectorises."""
+    v = z if hit else z_old
+    w = f if hit else f_old
+    zr[i] = np.float32(1.0) if np.float32(1.0) < v else v
+    ir[i] = np.int32(-1) if np.int32(-1) > w else w
 
 
 @kernel
