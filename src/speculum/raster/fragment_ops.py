@@ -332,33 +332,62 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S):
          r2, g2, u2, a2) = face_run_data(binv, faces, vcol, f, side)
         dr1, dg1, du1, da1 = r1 - r0, g1 - g0, u1 - u0, a1 - a0
         dr2, dg2, du2, da2 = r2 - r0, g2 - g0, u2 - u0, a2 - a0
+        # eight pixels at a time, a fixed trip count the compiler turns into one vector
+        # iteration (runs are a few pixels: a variable-length loop would only ever run
+        # its scalar remainder).  The step past the run's end stores its eight words
+        # whole and the eight words after the run, this tile row's own pixels, are put
+        # back after the run: a masked store of the run's part instead, which AMD's Zen 2
+        # and 3 run many times slower than a plain one, was the GL sphere's hottest
+        # instruction (perf: 6 % of the frame's samples).  A run that ends within eight
+        # pixels of the tile row's end (the pixels after it may be another thread's)
+        # keeps the masked store.
+        tail = i_first + i_end
+        whole = i_end + 8 <= n
+        if whole:
+            k0, k1, k2, k3 = crow[tail], crow[tail + 1], crow[tail + 2], crow[tail + 3]
+            k4, k5, k6, k7 = crow[tail + 4], crow[tail + 5], crow[tail + 6], crow[tail + 7]
         for c0 in range(0, i_end - i, 8):
-            # eight pixels at a time, a fixed trip count the compiler turns into one
-            # vector iteration (runs are a few pixels: a variable-length loop would
-            # only ever run its scalar remainder)
-            # (the pixels of the step past the run are computed and not stored: a masked
-            # store, where staging the eight words in scratch and copying the run's part
-            # took 1.1x as long, measured on the GL sphere)
-            m = i_end - i - c0
-            dst = out[c0:]
-            for k in range(8):
-                # (the column through int32: the same float64, and a vector conversion
-                # on AVX2, which has none from int64)
-                xn = (np.float64(np.int32(x0 + c0 + k)) + 0.5 - vp0) * dxn - 1.0
-                b0 = m0 * xn + m1 * yn + m2
-                b1 = m3 * xn + m4 * yn + m5
-                b2 = m6 * xn + m7 * yn + m8
-                s = b0 + b1 + b2
-                inv = 1.0 / s if s != 0.0 else 1.0
-                b1 = b1 * inv
-                b2 = b2 * inv
-                word = _pixel32(min(r0 + b1 * dr1 + b2 * dr2 + 0.0, 1.0),
-                                min(g0 + b1 * dg1 + b2 * dg2 + 0.0, 1.0),
-                                min(u0 + b1 * du1 + b2 * du2 + 0.0, 1.0),
-                                a0 + b1 * da1 + b2 * da2)
-                if k < m:
-                    dst[k] = word
+            x = x0 + c0
+            dst = crow[x:x + 8]
+            if whole:
+                for k in range(8):
+                    dst[k] = _interpolated_word(x + k, yn, vp0, dxn, m0, m1, m2, m3, m4, m5, m6,
+                                                m7, m8, r0, g0, u0, a0, dr1, dg1, du1, da1,
+                                                dr2, dg2, du2, da2)
+            else:
+                m = i_end - i - c0
+                for k in range(8):
+                    word = _interpolated_word(x + k, yn, vp0, dxn, m0, m1, m2, m3, m4, m5, m6,
+                                              m7, m8, r0, g0, u0, a0, dr1, dg1, du1, da1,
+                                              dr2, dg2, du2, da2)
+                    if k < m:
+                        dst[k] = word
+        if whole:
+            crow[tail], crow[tail + 1], crow[tail + 2], crow[tail + 3] = k0, k1, k2, k3
+            crow[tail + 4], crow[tail + 5], crow[tail + 6], crow[tail + 7] = k4, k5, k6, k7
         i = i_end
+
+
+@inline_kernel
+def _interpolated_word(x, yn, vp0, dxn, m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, g0, u0, a0,
+                       dr1, dg1, du1, da1, dr2, dg2, du2, da2):
+    """``_opaque_row_interpolated``'s pixel word at column x: the barycentrics from
+    M^-1 (m0..m8) at the pixel centre, then the colour v0 + b1 (v1 - v0) + b2 (v2 - v0)
+    clamped and packed (``_pixel32``)."""
+    # (the column through int32: the same float64, and a vector conversion on AVX2,
+    # which has none from int64)
+    xn = (np.float64(np.int32(x)) + 0.5 - vp0) * dxn - 1.0
+    b0 = m0 * xn + m1 * yn + m2
+    b1 = m3 * xn + m4 * yn + m5
+    b2 = m6 * xn + m7 * yn + m8
+    s = b0 + b1 + b2
+    inv = 1.0 / s if s != 0.0 else 1.0
+    b1 = b1 * inv
+    b2 = b2 * inv
+    return _pixel32(min(r0 + b1 * dr1 + b2 * dr2 + 0.0, 1.0),
+                    min(g0 + b1 * dg1 + b2 * dg2 + 0.0, 1.0),
+                    min(u0 + b1 * du1 + b2 * du2 + 0.0, 1.0),
+                    a0 + b1 * da1 + b2 * da2)
 
 
 @parallel_kernel
