@@ -6,6 +6,7 @@ centre at (i + 0.5, j + 0.5); ``coverage`` returns rows bottom first.  ``Frame``
 are top row first.
 """
 import math
+import platform
 
 import numpy as np
 import pytest
@@ -1005,7 +1006,16 @@ def test_work_is_dealt_out_over_the_whole_image():
 _PACKED = r"^\s+v?(cmp\w*ps|blendvps|pmaxsd|pcmpgtd)\s"
 
 
-@pytest.mark.skipif(__import__("platform").machine() not in ("x86_64", "AMD64"),
+def _function_asm(asm, name):
+    """The machine code of the functions named ``name`` in an assembly listing: not the
+    Python wrapper, nor the copies of other kernels linked into the same library."""
+    import re
+    blocks = re.split(r"^(?=_Z\S+:)", asm, flags=re.M)
+    return "\n".join(b for b in blocks
+                     if re.match(rf"_Z\S*{len(name)}{name}\S*:", b) and "cpython" not in b[:200])
+
+
+@pytest.mark.skipif(platform.machine() not in ("x86_64", "AMD64"),
                     reason="checks x86 vector instructions")
 @pytest.mark.parametrize("name", ["_lane_rows", "visibility_records"])
 def test_the_scan_row_loops_vectorise_when_first_compiled(name):
@@ -1013,7 +1023,7 @@ def test_the_scan_row_loops_vectorise_when_first_compiled(name):
     the copies a caller's compilation optimises again: a process runs the first copy it
     loads, which after a cache miss is the kernel's own (the scalar loops had made the
     GL sphere's frame 2x as long there).  A fresh, uncached copy of the kernel is
-    compiled here and its machine code searched for packed compares or selects."""
+    compiled here and its own machine code searched for packed compares or selects."""
     import re
 
     import numba
@@ -1029,7 +1039,6 @@ def test_the_scan_row_loops_vectorise_when_first_compiled(name):
     else:
         fresh(np.zeros(2, np.int64), np.zeros((1, 8), np.int32), np.zeros((1, 3)),
               np.zeros(4, np.int64), 0, 0, 0, tz, tid, 0)
-    asm = fresh.inspect_asm(fresh.signatures[0])
-    # the kernel itself: the functions before its Python wrapper
-    body = re.split(r"\n_ZN7cpython", asm)[0]
+    body = _function_asm(fresh.inspect_asm(fresh.signatures[0]), name)
+    assert body, "the kernel's own function is in the listing"
     assert len(re.findall(_PACKED, body, re.M)) >= 4
