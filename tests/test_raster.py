@@ -909,7 +909,8 @@ def test_the_8bit_resolve_of_runs_that_end_the_row(W, monkeypatch):
     resolve steps its vector loop over a multiple of 8 pixels: past a run's end where the
     row has room (the next run writes those pixels again), else with a last step that
     overlaps the one before, or pixel by pixel for a run under 8 pixels at the row's
-    end.  Every pixel must still be to_u8 of the float colour."""
+    end.  Every pixel must still be to_u8 of the float colour.  (Orthographic: each face
+    is at one w, so the long runs take their 1 / s once, ``passes._constant_sum``.)"""
     scene = sp.Scene(background=(0.0, 0.0, 0.0, 1.0))
     scene.add(sp.shapes.plane(4, 4), sp.Material(diffuse=(0.8, 0.6, 0.3), specular=0.6,
                                                  shininess=20),
@@ -928,6 +929,27 @@ def test_the_8bit_resolve_of_runs_that_end_the_row(W, monkeypatch):
     lengths = {W - (e[-1] + 1 if len(e) else 0) for e in ends}
     assert len(lengths) > min(W, H) // 2               # rows end with runs of many lengths
     assert np.array_equal(direct.rgba, to_u8(ref.linear))
+
+
+def test_a_run_takes_its_reciprocal_once_only_where_every_pixel_has_the_same_sum():
+    """``_constant_sum(S0, Sn, n)``: true only where float32 S0 + Sn k is S0 for every
+    k < n, the condition under which the long-run loop divides once for the run."""
+    from speculum.raster.passes import _constant_sum
+    rng = np.random.default_rng(5)
+    f4 = np.float32
+    k = np.arange(512, dtype=np.float32)
+    taken = 0
+    for _ in range(400):
+        S0 = f4(rng.uniform(0.1, 3.0) * rng.choice([-1, 1]))
+        Sn = f4(S0 * rng.choice([1e-12, 1e-10, 5e-10, 1e-9, 1e-7]) * rng.uniform(-1, 1))
+        n = int(rng.integers(32, 513))
+        if _constant_sum(S0, Sn, n):
+            taken += 1
+            assert (S0 + Sn * k[:n] == S0).all(), (S0, Sn, n)
+    assert 50 < taken < 400                     # both answers occur
+    assert not _constant_sum(f4(0.0), f4(0.0), 64)
+    assert not _constant_sum(f4(1.0), f4(np.nan), 64)
+    assert not _constant_sum(f4(1.0), f4(1e-6), 64)      # a perspective face's change
 
 
 def test_a_frame_shades_its_float_colour_from_its_own_draw():

@@ -175,8 +175,17 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
             if i + n_vec > W:
                 n_vec = n & ~7
             out32 = px[base_px + i:base_px + i + max(n, n_vec)]
-            for k in range(n_vec):
-                out32[k] = _run_word(k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, same_alpha)
+            if n_vec >= 32 and _constant_sum(S0, Sn, n_vec):
+                # s is S0 at every pixel of a long run (a face at one depth, as an
+                # orthographic view draws every face): its reciprocal once, the same bits
+                inv0 = f4(1.0) / S0
+                for k in range(n_vec):
+                    out32[k] = _run_word_at(f4(np.int32(k)), inv0, RP, RQ, GP, GQ, UP, UQ, AP,
+                                            AQ, alpha, same_alpha)
+            else:
+                for k in range(n_vec):
+                    out32[k] = _run_word(k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha,
+                                         same_alpha)
             if n_vec < n:
                 if n >= 8:
                     tail = out32[n - 8:]
@@ -205,6 +214,20 @@ def _run_word(k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, same_alpha):
     each channel to [0, 1]); alpha: the alpha byte alone, used when same_alpha (one
     alpha at the three vertices, an opaque surface's: a channel less to compute)."""
     t, inv = _long_run_step(k, S0, Sn)
+    return _run_word_at(t, inv, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, same_alpha)
+
+
+@inline_kernel
+def _constant_sum(S0, Sn, n):
+    """Whether s = S0 + Sn k rounds to S0 for every k < n (float32): |Sn k| stays below a
+    quarter of S0's last place (2^-26 |S0|), so the sum is S0 exactly.  Then 1 / s is
+    one division for the whole run instead of one a pixel, with the same bits."""
+    return abs(np.float64(Sn)) * n < 2.0 ** -26 * abs(np.float64(S0))
+
+
+@inline_kernel
+def _run_word_at(t, inv, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, same_alpha):
+    """``_run_word`` of the pixel at offset t (float32) whose 1 / s is inv."""
     if same_alpha:
         return rgba8_word((RP + RQ * t) * inv, (GP + GQ * t) * inv, (UP + UQ * t) * inv,
                           np.float32(0.0)) | alpha
