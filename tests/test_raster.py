@@ -1039,7 +1039,7 @@ def _function_asm(asm, name):
 
 @pytest.mark.skipif(platform.machine() not in ("x86_64", "AMD64"),
                     reason="checks x86 vector instructions")
-@pytest.mark.parametrize("name", ["_lane_rows", "visibility_records"])
+@pytest.mark.parametrize("name", ["_lane_rows", "visibility_records", "_interval_row"])
 def test_the_scan_row_loops_vectorise_when_first_compiled(name):
     """The scan's row loops are vector code in the kernel's own compilation, not only in
     the copies a caller's compilation optimises again: a process runs the first copy it
@@ -1058,9 +1058,38 @@ def test_the_scan_row_loops_vectorise_when_first_compiled(name):
     if name == "_lane_rows":
         fresh(one, 0, one, one, one, 0, 0, one, one, one, one, one, one, one, one, one,
               0.5, 0.5, 0.5, np.int32(3), tz, tid, 0)
+    elif name == "_interval_row":
+        fresh(one, one, one, one, one, one, one, 0.5, 0.5, one, np.int32(3), tz, tid, 0)
     else:
         fresh(np.zeros(2, np.int64), np.zeros((1, 8), np.int32), np.zeros((1, 3)),
               np.zeros(4, np.int64), 0, 0, 0, tz, tid, 0)
     body = _function_asm(fresh.inspect_asm(fresh.signatures[0]), name)
     assert body, "the kernel's own function is in the listing"
     assert len(re.findall(_PACKED, body, re.M)) >= 4
+
+
+def test_a_crossed_row_covers_exactly_the_pixels_the_edge_tests_cover():
+    """``_edge_interval``, three times: the interval of a row where a face's three edge
+    functions e + step k are all >= 0 is the set the per-pixel test (e0 | e1 | e2) >= 0
+    accepts, for rising, falling and flat edges, zero crossings on a pixel, and edge
+    values of a 16384-pixel window's magnitude."""
+    from speculum.raster.scan import _edge_interval
+    rng = np.random.default_rng(11)
+    k = np.arange(64, dtype=np.int64)
+    for trial in range(3000):
+        n = int(rng.integers(16, 65))
+        big = 1 << int(rng.integers(4, 40))
+        e = rng.integers(-big, big, 3)
+        step = rng.integers(-big // 8 - 1, big // 8 + 2, 3)
+        if trial % 5 == 0:
+            step[rng.integers(0, 3)] = 0
+        if trial % 7 == 0:              # an edge through a pixel centre: e + step k = 0
+            c = int(rng.integers(0, n))
+            e[0] = -step[0] * c
+        lo, hi = 0, n
+        for t in range(3):
+            lo, hi = _edge_interval(np.int64(e[t]), np.int64(step[t]), lo, hi)
+        vals = e[:, None] + step[:, None] * k[None, :n]
+        want = np.nonzero((vals >= 0).all(axis=0))[0]
+        got = np.arange(lo, hi)
+        assert np.array_equal(got, want), (e, step, n, lo, hi)

@@ -603,6 +603,14 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
                     z = depth_at(zrow, i, zstep)
                     z_old, f_old = zr[i], ir[i]
                     store_nearest(zr, ir, i, z, f32, depth_passes(z, z_old, func), z_old, f_old)
+            elif n >= WIDE:
+                # a wide row that an edge crosses (a large triangle's tiles along its
+                # edges): the covered pixels are those of one interval, where each edge
+                # function, e + step k, is >= 0; found in integers from the edge
+                # functions (the per-pixel test's values), and the depth test alone
+                # there (a full-screen quad's diagonal tiles tested every pixel twice)
+                _interval_row(e0, e1, e2, step0, step1, step2, n, zrow, zstep, o, f32, tz,
+                              tid, func)
             elif n >= SELECT_MIN:
                 # a row of SELECT_MIN pixels or more: branch-free selects over a view
                 # indexed from 0 (vectorises).  The edge functions step by addition: as
@@ -629,6 +637,41 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
                     e0 += step0
                     e1 += step1
                     e2 += step2
+
+
+@inline_kernel
+def _edge_interval(e, step, lo, hi):
+    """[lo, hi) narrowed to the offsets k where the edge function e + step k (int64, its
+    value at offset 0 and its step per pixel) is >= 0: from k = ceil(-e / step) on for a
+    rising edge below zero at 0, up to floor(e / -step) for a falling one at or above it,
+    none where it stays below zero.  (An empty interval may come back with hi < lo.)"""
+    if step > 0:
+        if e < 0:
+            lo = max(lo, (-e + step - 1) // step)
+    elif step < 0:
+        hi = min(hi, e // -step + 1) if e >= 0 else lo
+    elif e < 0:
+        hi = lo
+    return lo, hi
+
+
+@kernel
+def _interval_row(e0, e1, e2, step0, step1, step2, n, zrow, zstep, o, f32, tz, tid, func):
+    """One row of n pixels from tile buffer offset o that a face's edges cross
+    (``visibility_records``): the depth test over the interval where its three edge
+    functions are >= 0 (``_edge_interval``).  Its own kernel: inlined, it changed the
+    compiled code of the caller's other loops (the overdraw scene's covered rows took
+    1.14x as long, measured)."""
+    lo, hi = _edge_interval(e0, step0, 0, n)
+    lo, hi = _edge_interval(e1, step1, lo, hi)
+    lo, hi = _edge_interval(e2, step2, lo, hi)
+    if hi > lo:
+        zr = tz[o + lo:o + hi]
+        ir = tid[o + lo:o + hi]
+        for i in range(hi - lo):
+            z = depth_at(zrow, lo + i, zstep)
+            z_old, f_old = zr[i], ir[i]
+            store_nearest(zr, ir, i, z, f32, depth_passes(z, z_old, func), z_old, f_old)
 
 
 @inline_kernel
