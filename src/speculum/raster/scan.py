@@ -16,10 +16,13 @@ from ..core.jit import dealt, inline_kernel, kernel, parallel_kernel, prange
 from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
 from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_small_box, edge_functions
 
-WIDE = 16      # boxes at least this wide are first classified against the tile
+WIDE = 16      # boxes at least this wide are first classified against the tile, and
+# their rows that an edge crosses are depth-tested over the covered interval alone
+# (``_interval_row``)
 # rows of a large face (one that ``_lane_rows`` does not take) of at least this many
-# pixels are tested with branch-free selects (a loop that vectorises), shorter ones (a
-# corner of the face in the tile) with branches, cheaper to enter
+# pixels, and narrower than WIDE, are tested with branch-free selects (a loop that
+# vectorises), shorter ones (a corner of the face in the tile) with branches, cheaper
+# to enter
 SELECT_MIN = 8
 # rows of LANES_MIN to LANES pixels of a face whose own box is under SMALL_EXTENT pixels
 # each way take one fixed LANES-wide step in int32 (``_lane_rows``), rows of up to
@@ -612,7 +615,7 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
                 _interval_row(e0, e1, e2, step0, step1, step2, n, zrow, zstep, o, f32, tz,
                               tid, func)
             elif n >= SELECT_MIN:
-                # a row of SELECT_MIN pixels or more: branch-free selects over a view
+                # a row of SELECT_MIN to WIDE - 1 pixels: branch-free selects over a view
                 # indexed from 0 (vectorises).  The edge functions step by addition: as
                 # e + i * step, the compiler multiplied int64 lanes, which AVX2 has no
                 # instruction for (the row loop 1.8x as long, measured)
