@@ -45,6 +45,61 @@ def test_render_a_mesh_file(tmp_path, capsys):
     assert main(["render", str(obj), "-o", str(out), "--samples", "3"]) == 2
 
 
+def test_the_command_exits_with_mains_code_and_everything_written(tmp_path):
+    # the `speculum` command ends the process with os._exit once main() returned: what it
+    # printed to a pipe, the image, and what the program's atexit handlers write must all
+    # be there, and the exit code must be main's
+    obj = tmp_path / "tet.obj"
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n")
+    out = tmp_path / "tet.png"
+    cmd = [sys.executable, "-m", "speculum", "render", str(obj), "-o", str(out), "--size", "32x24"]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert "32x24, 4 triangles" in r.stdout
+    assert Image.open(out).size == (32, 24)
+    r = subprocess.run(cmd[:4] + [str(tmp_path / "missing.obj")], capture_output=True, text=True,
+                       timeout=600)
+    assert r.returncode == 2 and "missing.obj" in r.stderr
+
+    marker, prog = tmp_path / "atexit.txt", tmp_path / "prog.py"
+    prog.write_text(
+        "import atexit, threading, time\n"
+        "from OpenGL.GL import *\nfrom OpenGL.GLUT import *\n"
+        f"atexit.register(lambda: open({str(marker)!r}, 'a').write('atexit '))\n"
+        "def display():\n    glClear(GL_COLOR_BUFFER_BIT)\n    glFlush()\n"
+        # a thread of the program still running when main() returns: the exit waits for it
+        f"    threading.Thread(target=lambda: (time.sleep(1.0), open({str(marker)!r}, 'a')"
+        ".write('thread '))).start()\n"
+        "glutInit([])\nglutInitWindowSize(8, 8)\nglutCreateWindow(b'x')\n"
+        "glutDisplayFunc(display)\nglutMainLoop()\n")
+    r = subprocess.run([sys.executable, "-m", "speculum", "run", str(prog), "-o",
+                        str(tmp_path / "p.png")], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert sorted(marker.read_text().split()) == ["atexit", "thread"]
+
+
+def test_the_blas_probe_runs_without_scipy_linalg_and_leaves_it_importable():
+    # the rendering commands import numba's NumPy overloads with scipy.linalg hidden (its
+    # BLAS probe costs a third of a warm demo); afterwards scipy.linalg imports as before
+    # and numba still compiles np.dot with it.  In a fresh process: here numba has long
+    # imported those overloads.
+    code = (
+        "import sys, numpy as np\n"
+        "import speculum.cli as c\n"
+        "assert 'numba.np.arraymath' not in sys.modules\n"
+        "c._hide_scipy_from_numbas_blas_probe()\n"
+        "assert 'numba.np.arraymath' in sys.modules\n"
+        "assert sys.modules.get('scipy.linalg', 0) is not None\n"
+        "try:\n    import scipy.linalg\nexcept ImportError:\n    print('no scipy'); sys.exit(0)\n"
+        "import numba\n"
+        "f = numba.njit(lambda a, b: np.dot(a, b))\n"
+        "assert f(np.ones(3), np.arange(3.0)) == 3.0\n"
+        "print('ok')\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() in ("ok", "no scipy")
+
+
 def test_help_explains_the_models():
     r = subprocess.run([sys.executable, "-m", "speculum", "--help"], capture_output=True, text=True)
     assert r.returncode == 0

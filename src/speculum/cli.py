@@ -1,8 +1,10 @@
 """The ``speculum`` command line: ``demo`` and ``render``."""
 import argparse
+import atexit
 import math
 import os
 import sys
+import threading
 import time
 
 import numpy as np
@@ -68,6 +70,28 @@ def demo_scene():
     return scene, cam
 
 
+def _hide_scipy_from_numbas_blas_probe():
+    """Import numba's NumPy overloads (``numba.np.arraymath``) with ``scipy.linalg`` hidden.
+
+    That module probes for a BLAS when it is imported, by importing ``scipy.linalg``: a
+    third to half a second on two cores, more than the rest of a warm demo's kernel
+    loading, for nothing that speculum uses (its kernels call no np.dot, np.linalg,
+    np.convolve).  numba imports it at the first kernel it loads or compiles; the
+    commands that only render import it first, with the probe failing fast, after which
+    numba's np.convolve / np.correlate use its own inner-product loop instead of BLAS
+    (nothing else depends on the probe: np.dot and np.linalg find SciPy when first
+    compiled).  ``import speculum`` does not do this: a library must not change numba
+    for its user's own kernels; nor does ``run``, which runs the user's program.
+    """
+    if "numba.np.arraymath" in sys.modules or "scipy.linalg" in sys.modules:
+        return
+    sys.modules["scipy.linalg"] = None      # `import scipy.linalg...` raises ImportError
+    try:
+        import numba.np.arraymath  # noqa: F401
+    finally:
+        del sys.modules["scipy.linalg"]
+
+
 def _label(img, text):
     from PIL import ImageDraw
     d = ImageDraw.Draw(img)
@@ -86,6 +110,7 @@ def cmd_demo(args):
     import speculum as sp
     from PIL import Image
 
+    _hide_scipy_from_numbas_blas_probe()
     _warn_first_run()
     W, H = args.size
     pw = max(1, W // 3)
@@ -132,6 +157,7 @@ def default_view(scene, fovy=40.0, yaw=25.0, pitch=15.0):
 def cmd_render(args):
     import speculum as sp
 
+    _hide_scipy_from_numbas_blas_probe()
     _warn_first_run()
     try:
         mesh = sp.Mesh.load(args.model)
@@ -292,5 +318,29 @@ def main(argv=None):
         return 2
 
 
+def console(argv=None):
+    """The ``speculum`` command: :func:`main`, then, when it returned, a quick exit.
+
+    The interpreter's teardown after a render frees every loaded kernel's machine code and
+    numba's type registries object by object: 0.3-0.5 s of a warm demo's 2 s on two cores,
+    for memory that the exit returns anyway.  So once the output is flushed and the atexit
+    handlers have run (as a normal exit runs them), the process ends with os._exit.  Not
+    while a thread of the user's program (``run``) is still running: a normal exit waits
+    for it.  An exception takes the normal path, traceback included.
+    """
+    rc = main(argv)
+    others = [t for t in threading.enumerate()
+              if t is not threading.main_thread() and not t.daemon]
+    if others:
+        return rc
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (OSError, ValueError):     # a closed or broken pipe: the normal exit's handling
+        return rc
+    atexit._run_exitfuncs()
+    os._exit(rc if isinstance(rc, int) else 1)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(console())
