@@ -381,7 +381,8 @@ def test_tiles_covered_by_one_triangle_match_the_tile_loop(W, H):
                  else np.zeros((0, 0), np.float32))
         ids = np.full((H, W), -7, np.int32)
         seen = np.zeros(F + 1, np.bool_)
-        raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, seen)
+        raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, seen,
+                          R[1].shape[0] == 0)
         return ids, depth, np.concatenate([seen[:4] | seen[4:F].reshape(-1, 4).any(axis=0)
                                            if F > 4 else seen[:4], seen[-1:]])
 
@@ -1039,13 +1040,15 @@ def _function_asm(asm, name):
 
 @pytest.mark.skipif(platform.machine() not in ("x86_64", "AMD64"),
                     reason="checks x86 vector instructions")
-@pytest.mark.parametrize("name", ["_lane_rows", "visibility_records", "_interval_row"])
-def test_the_scan_row_loops_vectorise_when_first_compiled(name):
+@pytest.mark.parametrize("name", ["_lane_rows", "_draw_records", "_interval_row"])
+@pytest.mark.parametrize("ranked", [None, 1])
+def test_the_scan_row_loops_vectorise_when_first_compiled(name, ranked):
     """The scan's row loops are vector code in the kernel's own compilation, not only in
     the copies a caller's compilation optimises again: a process runs the first copy it
     loads, which after a cache miss is the kernel's own (the scalar loops had made the
     GL sphere's frame 2x as long there).  A fresh, uncached copy of the kernel is
-    compiled here and its own machine code searched for packed compares or selects."""
+    compiled here and its own machine code searched for packed compares or selects; in
+    submission order (ranked None) and in the reordered pass (ranked 1)."""
     import re
 
     import numba
@@ -1057,12 +1060,12 @@ def test_the_scan_row_loops_vectorise_when_first_compiled(name):
     one = np.int64(1)
     if name == "_lane_rows":
         fresh(one, 0, one, one, one, 0, 0, one, one, one, one, one, one, one, one, one,
-              0.5, 0.5, 0.5, np.int32(3), tz, tid, 0)
+              0.5, 0.5, 0.5, np.int32(3), tz, tid, 0, ranked)
     elif name == "_interval_row":
-        fresh(one, one, one, one, one, one, one, 0.5, 0.5, one, np.int32(3), tz, tid, 0)
+        fresh(one, one, one, one, one, one, one, 0.5, 0.5, one, np.int32(3), tz, tid, 0, ranked)
     else:
-        fresh(np.zeros(2, np.int64), np.zeros((1, 8), np.int32), np.zeros((1, 3)),
-              np.zeros(4, np.int64), 0, 0, 0, tz, tid, 0)
+        fresh(0, 0, -1, np.zeros((1, scan.RECORD), np.int32), np.zeros((1, 3)),
+              np.zeros(4, np.int64), 0, 0, tz, tid, 0, ranked, np.ones(64, np.float32))
     body = _function_asm(fresh.inspect_asm(fresh.signatures[0]), name)
     assert body, "the kernel's own function is in the listing"
     assert len(re.findall(_PACKED, body, re.M)) >= 4
@@ -1093,3 +1096,132 @@ def test_a_crossed_row_covers_exactly_the_pixels_the_edge_tests_cover():
         want = np.nonzero((vals >= 0).all(axis=0))[0]
         got = np.arange(lo, hi)
         assert np.array_equal(got, want), (e, step, n, lo, hi)
+
+
+def _depth_triangles(tri, z, width, height):
+    """Window triangles (T, 3, 2) in pixels at depths z (T, 3) as a triangle source
+    (``scan._window_triangles`` with depths) and the tile grid."""
+    from speculum.raster import scan
+    R, ntx, nty = scan._window_triangles(tri, width, height)
+    win = R[5]
+    win[:, :2] = np.asarray(tri, np.float64).reshape(-1, 2)
+    win[:, 2] = np.asarray(z, np.float64).reshape(-1)
+    return R, ntx, nty
+
+
+@pytest.mark.parametrize("func_name", ["DEPTH_LESS", "DEPTH_LEQUAL"])
+def test_drawing_one_winding_last_leaves_every_pixel_as_submission_order_does(func_name):
+    """``visibility_records`` with reorder draws a tile's faces of one winding first and
+    skips those of the other that the stored depths hide: the ids and depth bits must be
+    those of the plain pass in submission order, ties included.  Scenes: a closed
+    shape's two layers (front faces of one winding over back faces of the other, in
+    random order, so that many are skipped), the same triangle submitted twice with
+    opposite windings (a tie at every pixel: LESS keeps the first, LEQUAL the second),
+    flat faces at three shared depths in random windings, and what the buffers held
+    before the draw at those depths too."""
+    from speculum.raster import scan
+    func = getattr(scan, func_name)
+    rng = np.random.default_rng(17)
+    W, H = 200, 140
+    tris, zs = [], []
+    # two layers: a grid of quads split in two, front counter-clockwise at 0.3-0.4, back
+    # clockwise at 0.6-0.7 (the shape seen from outside), and a second copy with the
+    # windings swapped (seen from inside)
+    for swap in (False, True):
+        for gy in range(0, H, 9):
+            for gx in range(0, W, 11):
+                a, b = (gx, gy), (gx + 11, gy)
+                c, d = (gx + 11, gy + 9), (gx, gy + 9)
+                for (p, q, r) in ((a, b, c), (a, c, d)):
+                    for back in (False, True):
+                        cw = back != swap
+                        t = [p, r, q] if cw else [p, q, r]
+                        base = 0.6 if back else 0.3
+                        tris.append(t)
+                        zs.append(base + rng.uniform(0, 0.1, 3))
+    order = rng.permutation(len(tris))
+    tris = [tris[i] for i in order]
+    zs = [zs[i] for i in order]
+    # exact ties: one triangle twice, opposite windings, flat
+    for _ in range(40):
+        t = rng.uniform(-10, [W + 10, H + 10], (3, 2))
+        zf = float(rng.choice([0.25, 0.5]))
+        tris += [t, t[[0, 2, 1]]]
+        zs += [[zf] * 3, [zf] * 3]
+    # flat faces of random windings at three shared depths, large and small
+    for _ in range(300):
+        c = rng.uniform(0, [W, H])
+        t = c + rng.uniform(-1, 1, (3, 2)) * rng.choice([2.0, 8.0, 40.0])
+        tris.append(t)
+        zs.append([float(rng.choice([0.25, 0.5, 0.75]))] * 3)
+    tri = np.array(tris, np.float64)
+    z = np.array(zs, np.float64)
+    R, ntx, nty = _depth_triangles(tri, z, W, H)
+    tile_start, rxy, rz = scan.bin_triangles(R, ntx, nty, records=True)
+    assert 0 < rxy[:, scan.CLOCKWISE].sum() < len(rxy)
+    skipped = 0
+    for k in range(ntx * nty):
+        ty0, tx0 = (k // ntx) * scan.TILE, (k % ntx) * scan.TILE
+        # what the buffers held before the draw: the far plane, or a shared depth
+        before = rng.choice(np.array([1.0, 0.75, 0.5], np.float32), scan.TILE_BUFFER)
+        got = []
+        for reorder in (False, True):
+            tz = before.copy()
+            tid = np.full(scan.TILE_BUFFER, -1, np.int32)
+            scan.visibility_records(tile_start, rxy, rz, R[10], k, tx0, ty0, tz, tid, func,
+                                    reorder)
+            got.append((tz, tid))
+        np.testing.assert_array_equal(got[0][1], got[1][1], err_msg=f"tile {k} ids")
+        np.testing.assert_array_equal(got[0][0].view(np.int32), got[1][0].view(np.int32),
+                                      err_msg=f"tile {k} depths")
+        # how many records the second winding's pass skips whole: the layers make many
+        tz = before.copy()
+        tid = np.full(scan.TILE_BUFFER, -1, np.int32)
+        q0, q1 = tile_start[k], tile_start[k + 1]
+        scan._draw_records(q0, q1, 0, rxy, rz, R[10], tx0, ty0, tz, tid, func, None, tz[:0])
+        zfar = np.empty((scan.TILE // scan.HIZ) ** 2, np.float32)
+        scan._farthest(tz, zfar)
+        for q in range(q0, q1):
+            if rxy[q, scan.CLOCKWISE] == 1:
+                x0, y0, x1, y1, x2, y2, i0, i1, j0, j1 = scan._tile_box(rxy, R[10], q, tx0, ty0)
+                if i0 <= i1 and j0 <= j1:
+                    skipped += bool(scan._hidden(rz[q, 0], rz[q, 1], rz[q, 2], i0, i1, j0, j1,
+                                                 tx0, ty0, zfar))
+    assert skipped > 100
+
+
+def test_a_face_is_hidden_only_where_every_fragment_fails():
+    """``_hidden``: for random planes and boxes against random block depths, whenever it
+    says hidden, every pixel centre's depth as the row loops compute it (``depth_at``) is
+    farther than the stored depth of its block; and it does say so for a face clearly
+    behind."""
+    from speculum.raster import scan
+    from speculum.raster.edges import SUBPIXEL
+    rng = np.random.default_rng(23)
+    nb = scan.TILE // scan.HIZ
+    said = 0
+    for trial in range(3000):
+        zfar = rng.uniform(0.2, 0.8, nb * nb).astype(np.float32)
+        tx0, ty0 = 64 * int(rng.integers(0, 4)), 64 * int(rng.integers(0, 4))
+        i0 = tx0 + int(rng.integers(0, 64))
+        j0 = ty0 + int(rng.integers(0, 64))
+        i1 = min(tx0 + 63, i0 + int(rng.integers(0, 20)))
+        j1 = min(ty0 + 63, j0 + int(rng.integers(0, 20)))
+        zx, zy = rng.normal(0, 1e-4, 2) * rng.choice([1e-3, 1.0, 10.0])
+        px0, py0 = i0 * SUBPIXEL + SUBPIXEL // 2, j0 * SUBPIXEL + SUBPIXEL // 2
+        # a plane through a depth near the blocks' at the box's corner
+        zc = float(zfar.max() + rng.normal(0, 0.02)) - zx * px0 - zy * py0
+        hid = scan._hidden(zx, zy, zc, i0, i1, j0, j1, tx0, ty0, zfar)
+        if not hid:
+            continue
+        said += 1
+        for j in range(j0, j1 + 1):
+            zrow = zx * px0 + zy * (j * SUBPIXEL + SUBPIXEL // 2) + zc
+            for i in range(i0, i1 + 1):
+                zp = scan.depth_at(zrow, i - i0, zx * SUBPIXEL)
+                stored = zfar[((j - ty0) // scan.HIZ) * nb + (i - tx0) // scan.HIZ]
+                assert zp > stored, (trial, i, j, zp, stored)
+    assert said > 100
+    zfar = np.full(nb * nb, 0.5, np.float32)
+    assert scan._hidden(0.0, 0.0, 0.6, 10, 20, 10, 20, 0, 0, zfar)
+    assert not scan._hidden(0.0, 0.0, 0.5, 10, 20, 10, 20, 0, 0, zfar)    # a tie: drawn

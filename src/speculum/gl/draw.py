@@ -591,8 +591,10 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
                 (params[P_SHADE] != SHADE_PHONG or not params[P_LIGHTING]) and texture is None
                 and params[P_FOG_MODE] == 0
                 and not (maybe_secondary and (fsec if params[P_SHADE] == SHADE_FLAT else vsec).any()))
+            # (a GL draw's face ids are the faces' positions in it, no ``fid``: the scan
+            # may draw one winding first)
             raster_gl_opaque(tile_start, rxy, rz, R[10], ntx, nty, vp, ctx.depth, ctx.color, S,
-                             interpolated_only, func, bool(ops[O_DEPTH_TEST]))
+                             interpolated_only, func, bool(ops[O_DEPTH_TEST]), R[1].shape[0] == 0)
         return
     tile_start, tile_tris = bin_triangles(R, ntx, nty)
     if len(tile_tris) == 0:

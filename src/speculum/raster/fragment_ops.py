@@ -392,7 +392,7 @@ def _interpolated_word(x, yn, vp0, dxn, m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, 
 
 @parallel_kernel
 def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
-                     interpolated_only, func, write_depth):
+                     interpolated_only, func, write_depth, reorder):
     """``raster_gl`` for the plain state of an opaque draw: depth test GL_LESS, GL_LEQUAL
     or GL_ALWAYS with the depth written, or no depth test (``func``: ``scan.DEPTH_*``;
     write_depth False for no test), all colour channels written, no alpha or stencil
@@ -405,7 +405,8 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
 
     depth: (H, W) float32; color: (H, W, 4) uint8; rows bottom first.
     interpolated_only: no per-pixel lighting, texture, fog or secondary colour in the draw
-    (``_opaque_row_interpolated``).
+    (``_opaque_row_interpolated``); reorder: the records' face ids increase with
+    submission order (``visibility_records``).
     """
     H, W = depth.shape
     pixels = color.reshape(-1).view(np.uint32)      # (H * W,): a pixel's 4 bytes per element
@@ -420,7 +421,7 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
             # thread's groups cover the whole image
             for k in range(dealt(g, n_groups), n_tiles, n_groups):
                 drawn, tx0, ty0, ni, nj = _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth,
-                                                     tz, tid, func)
+                                                     tz, tid, func, reorder)
                 if not drawn:
                     continue
                 for jj in range(nj):
@@ -440,7 +441,7 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
         out = scr[0]
         for k in range(dealt(g, n_groups), n_tiles, n_groups):
             drawn, tx0, ty0, ni, nj = _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth, tz,
-                                                 tid, func)
+                                                 tid, func, reorder)
             if not drawn:
                 continue
             for jj in range(nj):
@@ -462,7 +463,7 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
 
 
 @inline_kernel
-def _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth, tz, tid, func):
+def _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth, tz, tid, func, reorder):
     """Tile k's triangles into the tile buffers tz, tid, tz loaded from the depth buffer
     first (``visibility_records``; tid cleared).  Pixels of the tile outside the
     framebuffer are never covered (the triangles' boxes are cut to the raster
@@ -482,7 +483,7 @@ def _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth, tz, tid, func):
         zr = tz[jj * TILE:jj * TILE + ni]
         for i in range(ni):
             zr[i] = drow[i]
-    visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func)
+    visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func, reorder)
     return True, tx0, ty0, ni, nj
 
 

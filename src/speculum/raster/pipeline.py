@@ -400,7 +400,8 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             R, tile_start, (rxy, rz), ntx, nty = r
             # (its last entry: raster_visibility's spare)
             face_need = ws.zeros("draw.face_need", F + 1, np.bool_)
-            raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, face_need)
+            raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, face_need,
+                              R[1].shape[0] == 0)
             face_need = face_need[:F]
             vert_need = ws.zeros("draw.vert_need", V, np.bool_)
             # (no transparent faces: read-only zeros, not an (F,) array filled per frame)

@@ -51,6 +51,16 @@ LANES_MIN = 3
 SMALL_EXTENT = 64
 # the tile buffers' length: a LANES step from any pixel of the tile stays inside
 TILE_BUFFER = TILE * TILE + LANES
+# A record (``bin_triangles``) is a row of RECORD int32: the counter-clockwise snapped
+# vertices x0, y0, x1, y1, x2, y2, the face id (column FACE_ID), and (column CLOCKWISE) 1
+# when the face was clockwise in the window: a closed mesh's faces seen from outside
+# have one winding and its faces behind them the other, and ``visibility_records``
+# draws a tile's faces of the farther winding last, skipping those already hidden
+FACE_ID, CLOCKWISE, RECORD = 6, 7, 8
+# the blocks of a tile whose farthest depth that test reads: HIZ x HIZ pixels; the
+# records whose windings and depths choose the order: a tile's first SAMPLE
+HIZ = 8
+SAMPLE = 64
 
 
 @inline_kernel
@@ -155,11 +165,15 @@ def _bin_count(R, ntx, counts, ftile):
 @inline_kernel
 def _setup_record(R, t):
     """The set-up triangle of reference t: its snapped window vertices, counter-clockwise,
-    its face id and its depth plane, (x0, y0, x1, y1, x2, y2, face, zx, zy, zc)."""
+    its face id and its depth plane, (x0, y0, x1, y1, x2, y2, face, zx, zy, zc), and
+    whether it was clockwise (a clipped face's pieces, stored counter-clockwise, count
+    as not)."""
     faces, fid = R[0], R[1]
     K = faces.shape[0]
+    cw = np.int32(0)
     if t < K:
         x0, y0, x1, y1, x2, y2, area = _direct(R, t)
+        cw = np.int32(area < 0)
         x1, y1, x2, y2, zx, zy, zc = _direct_plane(R, t, x1, y1, x2, y2, area)
         pos = t
     else:
@@ -169,35 +183,38 @@ def _setup_record(R, t):
         zx, zy, zc = zp[u, 0], zp[u, 1], zp[u, 2]
         pos = R[9][u]
     face = fid[pos] if fid.shape[0] > 0 else pos
-    return x0, y0, x1, y1, x2, y2, face, zx, zy, zc
+    return x0, y0, x1, y1, x2, y2, face, zx, zy, zc, cw
 
 
 @inline_kernel
-def _store_record(slot, rxy, rz, x0, y0, x1, y1, x2, y2, face, zx, zy, zc):
-    """rxy[slot] = the vertices and the face id, rz[slot] = the depth plane."""
+def _store_record(slot, rxy, rz, x0, y0, x1, y1, x2, y2, face, zx, zy, zc, cw):
+    """rxy[slot] = the vertices, the face id and the clockwise flag, rz[slot] = the depth
+    plane."""
     rxy[slot, 0], rxy[slot, 1], rxy[slot, 2] = x0, y0, x1
     rxy[slot, 3], rxy[slot, 4], rxy[slot, 5] = y1, x2, y2
-    rxy[slot, 6] = face
+    rxy[slot, FACE_ID] = face
+    rxy[slot, CLOCKWISE] = cw
     rz[slot, 0], rz[slot, 1], rz[slot, 2] = zx, zy, zc
 
 
 @inline_kernel
 def _record(R, t, slot, rxy, rz):
     """The set-up triangle of reference t into record slot: rxy[slot] = its snapped
-    window vertices, counter-clockwise, and its face id; rz[slot] = its depth plane."""
-    x0, y0, x1, y1, x2, y2, face, zx, zy, zc = _setup_record(R, t)
-    _store_record(slot, rxy, rz, x0, y0, x1, y1, x2, y2, face, zx, zy, zc)
+    window vertices, counter-clockwise, its face id and clockwise flag; rz[slot] = its
+    depth plane."""
+    x0, y0, x1, y1, x2, y2, face, zx, zy, zc, cw = _setup_record(R, t)
+    _store_record(slot, rxy, rz, x0, y0, x1, y1, x2, y2, face, zx, zy, zc, cw)
 
 
 @kernel
 def _bin_ref_records(i0, j0, i1, j1, R, ref, c, ntx, fill, rxy, rz):
     """``_bin_ref`` writing records rather than references (set up once, stored in
     every tile)."""
-    x0, y0, x1, y1, x2, y2, face, zx, zy, zc = _setup_record(R, ref)
+    x0, y0, x1, y1, x2, y2, face, zx, zy, zc, cw = _setup_record(R, ref)
     for ty in range(j0 // TILE, j1 // TILE + 1):
         for tx in range(i0 // TILE, i1 // TILE + 1):
             k = ty * ntx + tx
-            _store_record(fill[c, k], rxy, rz, x0, y0, x1, y1, x2, y2, face, zx, zy, zc)
+            _store_record(fill[c, k], rxy, rz, x0, y0, x1, y1, x2, y2, face, zx, zy, zc, cw)
             fill[c, k] += 1
 
 
@@ -289,8 +306,9 @@ def bin_triangles(R, ntx, nty, records=False):
     that cover no pixel centre are left out.
     With records, each entry is the set-up triangle itself rather than a reference, so
     that the scan reads its tile's triangles in sequence instead of gathering their
-    vertices: returns (tile_start, rxy (N, 7) int32: the counter-clockwise snapped
-    vertices x0, y0, x1, y1, x2, y2 and the face id, rz (N, 3) float64: the depth plane).
+    vertices: returns (tile_start, rxy (N, RECORD) int32: the counter-clockwise snapped
+    vertices x0, y0, x1, y1, x2, y2, the face id and 1 for a face that was clockwise,
+    rz (N, 3) float64: the depth plane).
 
     Parallel in a fixed number of chunks of consecutive faces: each chunk counts its
     triangles per tile, a prefix sum gives every (chunk, tile) its place, and each chunk
@@ -314,12 +332,12 @@ def bin_triangles(R, ntx, nty, records=False):
     _tile_offsets(counts, tile_start, fill)
     N = int(tile_start[-1])
     if records:
-        rxy = ws.empty("bin.rxy", (N, 7), np.int32)
+        rxy = ws.empty("bin.rxy", (N, RECORD), np.int32)
         rz = ws.empty("bin.rz", (N, 3))
         _bin_fill(R, ntx, fill, np.zeros(0, np.int32), ftile, rxy, rz)
         return tile_start, rxy, rz
     tris = ws.empty("bin.tris", N, np.int32)
-    _bin_fill(R, ntx, fill, tris, ftile, np.zeros((0, 7), np.int32), np.zeros((0, 3)))
+    _bin_fill(R, ntx, fill, tris, ftile, np.zeros((0, RECORD), np.int32), np.zeros((0, 3)))
     return tile_start, tris
 
 
@@ -414,11 +432,11 @@ def _box_coverage(i0, i1, j0, j1, A, B, C):
 
 @inline_kernel
 def _small_box(i0, j0, wide, tall, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc,
-               f, tz, tid, func):
+               f, tz, tid, func, ranked):
     """Face f over the box of at most 2 x 2 pixels from (i0, j0) (wide: 2 columns, tall:
     2 rows) in the tile buffers tz, tid (from (tx0, ty0)).  A centre outside the box or
     the face gets a test that fails, at the box's first pixel (always in the tile), so
-    every index is valid and nothing branches on coverage."""
+    every index is valid and nothing branches on coverage.  (ranked: ``order_passes``.)"""
     px0 = i0 * SUBPIXEL + SUBPIXEL // 2
     zstep = zx * SUBPIXEL
     o00 = (j0 - ty0) * TILE + (i0 - tx0)
@@ -433,7 +451,7 @@ def _small_box(i0, j0, wide, tall, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2,
                        | (e2 + di * A2 * SUBPIXEL)) >= 0) & (di <= wide) & (dj <= tall)
             o = o00 + dj * TILE + di if inside else o00
             z = depth_at(zrow, di, zstep)
-            hit = inside & depth_passes(z, tz[o], func)
+            hit = inside & order_passes(z, tz[o], f, tid[o], func, ranked)
             tz[o] = z if hit else tz[o]
             tid[o] = f if hit else tid[o]
 
@@ -451,7 +469,7 @@ def _small_extent(x0, y0, x1, y1, x2, y2):
 
 @kernel
 def _lane_rows(i0, c0, j0, j1, n, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2, zx, zy, zc,
-               f, tz, tid, func):
+               f, tz, tid, func, ranked):
     """Rows j0..j1 of the face's box from column i0 + c0 (c0: 0, or LANES for a row's
     second step), n <= LANES pixels each, into the tile buffers (TILE_BUFFER long), each
     row one fixed step of LANES lanes: the edge functions in int32 (``_small_extent``
@@ -459,7 +477,8 @@ def _lane_rows(i0, c0, j0, j1, n, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2, 
     off and stored back unchanged.  A fixed trip count is one vector iteration where a
     loop of n would run its scalar remainder for the short rows of small faces; int32
     lanes are twice as many per vector as int64.  Edge functions and depths are taken
-    from the box's first column i0 (column offsets c0 + i), as in every other pass."""
+    from the box's first column i0 (column offsets c0 + i), as in every other pass.
+    (ranked: ``order_passes``.)"""
     px0 = i0 * SUBPIXEL + SUBPIXEL // 2
     zstep = zx * SUBPIXEL
     s0, s1, s2 = np.int32(A0 * SUBPIXEL), np.int32(A1 * SUBPIXEL), np.int32(A2 * SUBPIXEL)
@@ -481,7 +500,8 @@ def _lane_rows(i0, c0, j0, j1, n, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2, 
             z = depth_at(zrow, k, zstep)
             hit = (((e0 + k * s0) | (e1 + k * s1) | (e2 + k * s2)) >= 0) & (ii < nn)
             z_old, f_old = zr[i], ir[i]
-            store_nearest(zr, ir, i, z, f, hit & depth_passes(z, z_old, func), z_old, f_old)
+            store_nearest(zr, ir, i, z, f, hit & order_passes(z, z_old, f, f_old, func, ranked),
+                          z_old, f_old)
 
 
 @inline_kernel
@@ -515,6 +535,24 @@ def depth_passes(z, stored, func):
 
 
 @inline_kernel
+def order_passes(z, stored, f, f_stored, func, ranked):
+    """The depth test of face f's fragment at depth z against the tile buffer's (stored,
+    f_stored): ``depth_passes`` when the faces come in submission order (ranked None), and
+    when they do not (ranked an integer: ``visibility_records`` draws a tile's clockwise
+    faces after the others), the result that submission order gives, where face ids
+    increase with it: DEPTH_LESS keeps the first face drawn at the nearest depth, so a
+    tie goes to the lower id (and to what the buffer held before the draw, f_stored -1);
+    DEPTH_LEQUAL the last one, the higher id (and f over what was there before).  Each
+    pixel then ends with the same fragment in any order of the faces.  (ranked is a
+    type: None and an integer compile apart, and the plain test has no extra work.)"""
+    if ranked is None:
+        return depth_passes(z, stored, func)
+    tie = (((func == DEPTH_LESS) & (f_stored >= 0) & (f < f_stored))
+           | ((func == DEPTH_LEQUAL) & ((f_stored < 0) | (f > f_stored))))
+    return (z < stored) | ((z == stored) & tie)
+
+
+@inline_kernel
 def store_nearest(zr, ir, i, z, f, hit, z_old, f_old):
     """zr[i], ir[i] <- (z, f) where hit, else (z_old, f_old), the values they hold (a
     row loop's selects).  The min with 1 and the max with -1 change no value a tile
@@ -539,46 +577,151 @@ def store_nearest(zr, ir, i, z, f, hit, z_old, f_old):
 
 
 @kernel
-def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid):
-    """Tile k's triangles (records of ``bin_triangles``), in submission order, into the
-    tile's own depth tz and ids tid (TILE * TILE, row-major from (tx0, ty0)), cleared
-    here (``visibility_records`` draws them)."""
+def _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, reorder):
+    """Tile k's triangles (records of ``bin_triangles``) into the tile's own depth tz and
+    ids tid (TILE * TILE, row-major from (tx0, ty0)), cleared here, depth test LESS
+    (``visibility_records`` draws them; reorder: as there)."""
     tz[:] = np.float32(1.0)
     tid[:] = np.int32(-1)
-    visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, DEPTH_LESS)
+    visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, DEPTH_LESS, reorder)
 
 
 @kernel
-def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
-    """Tile k's triangles (records of ``bin_triangles``), in submission order, into the
-    tile's depth tz and ids tid (TILE * TILE, row-major from (tx0, ty0)) as they are:
-    depth test ``func`` (``depth_passes``), tz updated.
+def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func, reorder):
+    """Tile k's triangles (records of ``bin_triangles``) into the tile's depth tz and ids
+    tid (TILE * TILE, row-major from (tx0, ty0)) as they are: depth test ``func``
+    (``depth_passes``), tz updated.  Every pixel ends as submission order leaves it.
+
+    reorder (the records' face ids increase with submission order, and func is LESS or
+    LEQUAL): the tile's faces of one winding are drawn first, in order, and then those
+    of the other, in order, each skipped when the depths already stored over its box
+    are all nearer than its plane there (``_hidden``, from the farthest depth of each
+    HIZ x HIZ block).  The winding drawn last is the one whose faces lie farther on
+    average (their planes at their first vertex): an unculled closed mesh's back faces,
+    whichever winding its front faces have, most of which are then skipped whole
+    instead of depth-tested pixel by pixel (an unculled sphere's back half is half of
+    its scan).  Drawn after later faces, the second winding's ties in depth are broken
+    by face id (``order_passes``), which gives each pixel the fragment that submission
+    order gives it.
 
     A triangle is first classified against its box in the tile (llvmpipe's trivial
     accept and reject): one that misses every pixel centre of the box is skipped, one that
     covers them all takes a loop with no edge tests (a large triangle covers most of its
     tiles), and only the tiles along its edges are walked with the edge functions."""
-    for q in range(tile_start[k], tile_start[k + 1]):
+    q0, q1 = tile_start[k], tile_start[k + 1]
+    n_cw = 0
+    z_cw = 0.0
+    z_ccw = 0.0
+    # (the windings' depths from at most SAMPLE of the tile's records, spread over them:
+    # a dense mesh's tile has thousands, whose walk cost more than the split saved)
+    n_all = q1 - q0 if reorder and func != DEPTH_ALWAYS else 0
+    stride = max(1, n_all // SAMPLE)
+    n = 0
+    for q in range(q0, q0 + n_all, stride):
+        cw = rxy[q, CLOCKWISE]
+        z = rz[q, 0] * rxy[q, 0] + rz[q, 1] * rxy[q, 1] + rz[q, 2]
+        n += 1
+        n_cw += cw
+        z_cw += z if cw != 0 else 0.0
+        z_ccw += 0.0 if cw != 0 else z
+    if (n_cw == 0 or n_cw == n) and stride == 1:
+        # (one winding, or no reordering: one pass in submission order)
+        _draw_records(q0, q1, -1, rxy, rz, rect, tx0, ty0, tz, tid, func, None, tz[:0])
+        return
+    # the clockwise faces last when their mean depth is the larger (or when the sample
+    # has none: then they are few)
+    if n_cw == 0 or n_cw == n:
+        last = np.int32(n_cw == 0)
+    else:
+        last = np.int32(z_cw * (n - n_cw) > z_ccw * n_cw)
+    _draw_records(q0, q1, 1 - last, rxy, rz, rect, tx0, ty0, tz, tid, func, None, tz[:0])
+    zfar = np.empty((TILE // HIZ) ** 2, np.float32)
+    _farthest(tz, zfar)
+    _draw_records(q0, q1, last, rxy, rz, rect, tx0, ty0, tz, tid, func, 1, zfar)
+
+
+@inline_kernel
+def _farthest(tz, zfar):
+    """zfar ((TILE // HIZ)^2,) <- the largest depth in each HIZ x HIZ block of the tile
+    buffer tz, blocks row-major.  (Columns first: a vector max over each block row's
+    HIZ rows, then each block's HIZ columns.)"""
+    nb = TILE // HIZ
+    col = np.empty(TILE, np.float32)
+    for bj in range(nb):
+        top = tz[bj * HIZ * TILE:bj * HIZ * TILE + TILE]
+        for i in range(TILE):
+            col[i] = top[i]
+        for r in range(1, HIZ):
+            row = tz[(bj * HIZ + r) * TILE:(bj * HIZ + r) * TILE + TILE]
+            for i in range(TILE):
+                col[i] = row[i] if row[i] > col[i] else col[i]
+        for bi in range(nb):
+            m = col[bi * HIZ]
+            for t in range(1, HIZ):
+                v = col[bi * HIZ + t]
+                m = v if v > m else m
+            zfar[bj * nb + bi] = m
+
+
+@inline_kernel
+def _hidden(zx, zy, zc, i0, i1, j0, j1, tx0, ty0, zfar):
+    """Whether a face's depth plane z = zx x + zy y + zc is farther, at every pixel centre
+    of its box i0..i1, j0..j1 in the tile from (tx0, ty0), than every depth stored in the
+    HIZ blocks the box touches (zfar, ``_farthest``): its fragments there then all fail
+    DEPTH_LESS and DEPTH_LEQUAL, ties included.  The plane is linear: its least value
+    over the box is at a corner, lowered by far more than the rounding of any pass's
+    evaluation of it (zrow + k zstep: a few float64 roundings of terms of at most the
+    summed magnitudes), and ``window_depth`` is monotonic, so the float32 depth of every
+    fragment is at least the one tested here."""
+    px0 = i0 * SUBPIXEL + SUBPIXEL // 2
+    py0 = j0 * SUBPIXEL + SUBPIXEL // 2
+    a = zx * px0
+    b = zy * py0
+    dx = zx * ((i1 - i0) * SUBPIXEL)
+    dy = zy * ((j1 - j0) * SUBPIXEL)
+    least = a + b + zc + min(dx, 0.0) + min(dy, 0.0)
+    slack = 1e-12 * (abs(a) + abs(b) + abs(zc) + abs(dx) + abs(dy))
+    near = window_depth(least - slack)
+    nb = TILE // HIZ
+    far = np.float32(0.0)
+    for bj in range((j0 - ty0) // HIZ, (j1 - ty0) // HIZ + 1):
+        for bi in range((i0 - tx0) // HIZ, (i1 - tx0) // HIZ + 1):
+            v = zfar[bj * nb + bi]
+            far = v if v > far else far
+    return near > far
+
+
+@kernel
+def _draw_records(q0, q1, which, rxy, rz, rect, tx0, ty0, tz, tid, func, ranked, zfar):
+    """Records q0..q1 - 1 into the tile buffers in order (``visibility_records``): all of
+    them (which -1) or those whose CLOCKWISE flag is which; ranked None: the plain depth
+    test, in submission order; an integer: out of it, ties by face id (``order_passes``)
+    and faces ``_hidden`` behind zfar skipped."""
+    for q in range(q0, q1):
+        if which >= 0 and rxy[q, CLOCKWISE] != which:
+            continue
         x0, y0, x1, y1, x2, y2, i0, i1, j0, j1 = _tile_box(rxy, rect, q, tx0, ty0)
         if i0 > i1 or j0 > j1:
             continue
-        A0, B0, C0, A1, B1, C1, A2, B2, C2 = edge_functions(x0, y0, x1, y1, x2, y2)
         zx, zy, zc = rz[q, 0], rz[q, 1], rz[q, 2]
-        f32 = rxy[q, 6]
+        if ranked is not None and _hidden(zx, zy, zc, i0, i1, j0, j1, tx0, ty0, zfar):
+            continue
+        A0, B0, C0, A1, B1, C1, A2, B2, C2 = edge_functions(x0, y0, x1, y1, x2, y2)
+        f32 = rxy[q, FACE_ID]
         if i1 - i0 <= 1 and j1 - j0 <= 1:
             # a box of at most 2 x 2 pixels (a dense mesh's usual face): its centres tested
             # and depth-tested without branches (which of them a face covers is not
             # predictable); the same integers and depths as the row loops below
             _small_box(i0, j0, i1 > i0, j1 > j0, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2,
-                       zx, zy, zc, f32, tz, tid, func)
+                       zx, zy, zc, f32, tz, tid, func, ranked)
             continue
         n = i1 - i0 + 1
         if LANES_MIN <= n <= 2 * LANES and _small_extent(x0, y0, x1, y1, x2, y2):
             _lane_rows(i0, 0, j0, j1, min(n, LANES), tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2,
-                       C2, zx, zy, zc, f32, tz, tid, func)
+                       C2, zx, zy, zc, f32, tz, tid, func, ranked)
             if n > LANES:
                 _lane_rows(i0, LANES, j0, j1, n - LANES, tx0, ty0, A0, B0, C0, A1, B1, C1,
-                           A2, B2, C2, zx, zy, zc, f32, tz, tid, func)
+                           A2, B2, C2, zx, zy, zc, f32, tz, tid, func, ranked)
             continue
         full = False
         if n >= WIDE:
@@ -605,7 +748,8 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
                 for i in range(n):
                     z = depth_at(zrow, i, zstep)
                     z_old, f_old = zr[i], ir[i]
-                    store_nearest(zr, ir, i, z, f32, depth_passes(z, z_old, func), z_old, f_old)
+                    store_nearest(zr, ir, i, z, f32, order_passes(z, z_old, f32, f_old, func, ranked),
+                                  z_old, f_old)
             elif n >= WIDE:
                 # a wide row that an edge crosses (a large triangle's tiles along its
                 # edges): the covered pixels are those of one interval, where each edge
@@ -613,7 +757,7 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
                 # functions (the per-pixel test's values), and the depth test alone
                 # there (a full-screen quad's diagonal tiles tested every pixel twice)
                 _interval_row(e0, e1, e2, step0, step1, step2, n, zrow, zstep, o, f32, tz,
-                              tid, func)
+                              tid, func, ranked)
             elif n >= SELECT_MIN:
                 # a row of SELECT_MIN to WIDE - 1 pixels: branch-free selects over a view
                 # indexed from 0 (vectorises).  The edge functions step by addition: as
@@ -624,7 +768,7 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
                 for i in range(n):
                     z = depth_at(zrow, i, zstep)
                     z_old, f_old = zr[i], ir[i]
-                    hit = ((e0 | e1 | e2) >= 0) & depth_passes(z, z_old, func)
+                    hit = ((e0 | e1 | e2) >= 0) & order_passes(z, z_old, f32, f_old, func, ranked)
                     store_nearest(zr, ir, i, z, f32, hit, z_old, f_old)
                     e0 += step0
                     e1 += step1
@@ -634,7 +778,7 @@ def visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func):
                 for i in range(n):
                     if (e0 | e1 | e2) >= 0:
                         z = depth_at(zrow, i, zstep)
-                        if depth_passes(z, tz[o + i], func):
+                        if order_passes(z, tz[o + i], f32, tid[o + i], func, ranked):
                             tz[o + i] = z
                             tid[o + i] = f32
                     e0 += step0
@@ -659,7 +803,8 @@ def _edge_interval(e, step, lo, hi):
 
 
 @kernel
-def _interval_row(e0, e1, e2, step0, step1, step2, n, zrow, zstep, o, f32, tz, tid, func):
+def _interval_row(e0, e1, e2, step0, step1, step2, n, zrow, zstep, o, f32, tz, tid, func,
+                  ranked):
     """One row of n pixels from tile buffer offset o that a face's edges cross
     (``visibility_records``): the depth test over the interval where its three edge
     functions are >= 0 (``_edge_interval``).  Its own kernel: inlined, it changed the
@@ -674,7 +819,8 @@ def _interval_row(e0, e1, e2, step0, step1, step2, n, zrow, zstep, o, f32, tz, t
         for i in range(hi - lo):
             z = depth_at(zrow, lo + i, zstep)
             z_old, f_old = zr[i], ir[i]
-            store_nearest(zr, ir, i, z, f32, depth_passes(z, z_old, func), z_old, f_old)
+            store_nearest(zr, ir, i, z, f32, order_passes(z, z_old, f32, f_old, func, ranked),
+                          z_old, f_old)
 
 
 @inline_kernel
@@ -772,7 +918,7 @@ def _covered_tile(q0, rxy, rz, tx0, ty0, ni, nj, depth, ids, seen):
 
 
 @parallel_kernel
-def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
+def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen, reorder):
     """The visibility pass: nearest triangle per pixel (depth test LESS, depth written).
 
     tile_start, rxy, rz: ``bin_triangles(..., records=True)``; rect: R[10].
@@ -781,7 +927,9 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
     int32 face id, out (-1 = nothing), rows bottom first (GL window y); seen: (F + 1,)
     bool, cleared by the caller: set for every face left in ids (threads may store the
     same True to the same byte: the result does not depend on the order), and the spare
-    last entry for any background pixel.
+    last entry for any background pixel; reorder: the face ids increase with submission
+    order (no ``fid`` in the triangle source), so that ``visibility_records`` may draw
+    the clockwise faces last.
 
     Each tile is drawn into a tile-sized depth and id buffer (in cache, cleared there),
     then written out once, which also spares clearing the full-screen buffers.  Tiles are
@@ -815,7 +963,7 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen):
             if tz.shape[0] == 0:
                 tz = np.empty(TILE_BUFFER, np.float32)
                 tid = np.empty(TILE_BUFFER, np.int32)
-            _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid)
+            _visibility_tile(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, reorder)
             # write the tile out and mark the faces it shows
             last = -1
             for jj in range(nj):
@@ -890,7 +1038,7 @@ def first_cover(triangles, width, height):
     ids = np.full((height, width), -1, np.int32)
     seen = np.zeros(len(R[0]) + 1, np.bool_)
     raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, np.zeros((0, 0), np.float32), ids,
-                      seen)
+                      seen, True)
     return ids
 
 
