@@ -6,8 +6,9 @@ cover each pixel along it exactly once: no double hits (which would break blendi
 no gaps.
 
 Work is split over TILE x TILE screen tiles; each tile is owned by one thread, which
-walks the tile's triangles in submission order: the result does not depend on the
-number of threads.
+walks the tile's triangles in submission order (or one winding first, with ties broken
+as submission order breaks them: ``visibility_records``): the result does not depend on
+the number of threads.
 """
 import numpy as np
 
@@ -538,8 +539,8 @@ def depth_passes(z, stored, func):
 def order_passes(z, stored, f, f_stored, func, ranked):
     """The depth test of face f's fragment at depth z against the tile buffer's (stored,
     f_stored): ``depth_passes`` when the faces come in submission order (ranked None), and
-    when they do not (ranked an integer: ``visibility_records`` draws a tile's clockwise
-    faces after the others), the result that submission order gives, where face ids
+    when they do not (ranked an integer: ``visibility_records`` draws a tile's faces of
+    one winding after the others), the result that submission order gives, where face ids
     increase with it: DEPTH_LESS keeps the first face drawn at the nearest depth, so a
     tie goes to the lower id (and to what the buffer held before the draw, f_stored -1);
     DEPTH_LEQUAL the last one, the higher id (and f over what was there before).  Each
