@@ -490,3 +490,49 @@ def test_display_list_errors_still_come_at_the_call():
     with pytest.raises(gl.GLError) as e:
         gl.glCallList(lst)
     assert e.value.err == gl.GL_INVALID_ENUM
+
+
+def test_opaque_rows_keep_the_pixels_between_short_runs():
+    """Gouraud stripes 1 to 9 pixels wide with gaps of 1 to 3 pixels between them, over a
+    cleared colour, on a framebuffer 150 pixels wide (its last tile column partial): the
+    row pass writes runs in whole steps of four pixels into scratch, so a step past a
+    run's end must not reach a gap, the row's end or the next tile.  Both rasterizers give
+    the same bits, and the gaps keep the clear colour."""
+    w, h = 150, 20
+    results = []
+    for opaque in (True, False):
+        gl_draw.OPAQUE_PATH = opaque
+        try:
+            gl.create_context(w, h)
+            gl.glViewport(0, 0, w, h)
+            gl.glClearColor(0.2, 0.4, 0.6, 1.0)
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+            gl.glEnable(gl.GL_DEPTH_TEST)
+            gl.glShadeModel(gl.GL_SMOOTH)
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glLoadIdentity()
+            gl.glOrtho(0, w, 0, h, -1, 1)
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+            gl.glLoadIdentity()
+            x, k, gaps = 0, 0, []
+            gl.glBegin(gl.GL_QUADS)
+            while x < w:
+                width, gap = 1 + k % 9, 1 + k % 3
+                x1 = min(x + width, w)
+                for (vx, vy, c) in ((x, 0, (1, 0, 0)), (x1, 0, (0, 1, 0)),
+                                    (x1, h, (0, 0, 1)), (x, h, (1, 1, 0))):
+                    gl.glColor3f(*c)
+                    gl.glVertex3f(vx, vy, 0.25 * (k % 4) - 0.5)
+                gaps.extend(range(x1, min(x1 + gap, w)))
+                x, k = x1 + gap, k + 1
+            gl.glEnd()
+            results.append(_buffers())
+        finally:
+            gl_draw.OPAQUE_PATH = True
+    color = results[0][0]
+    np.testing.assert_array_equal(color, results[1][0])
+    np.testing.assert_array_equal(results[0][1], results[1][1])
+    clear = np.array([51, 102, 153, 255], np.uint8)
+    assert (color[:, gaps] == clear).all()
+    drawn = np.setdiff1d(np.arange(w), gaps)
+    assert (color[:, drawn] != clear).any(axis=2).all()

@@ -295,77 +295,69 @@ def _byte(v):
     return np.uint32(np.int32(min(max(v, 0.0), 1.0) * 255.0 + 0.5))
 
 
+_U1, _U4 = np.uint64(1), np.uint64(4)
+
+
 @inline_kernel
-def _opaque_row_interpolated(tid, i_first, j, vp, crow, S):
+def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
     """The visible fragments of one tile row whose colours are only interpolated
     (Gouraud) or copied (flat): no per-pixel lighting, texture, fog or colour sum in the
     draw.  tid: (n,) the row's face ids (-1: not drawn), from column i_first; crow: the
-    colour buffer's row j as (W,) uint32, a pixel's four bytes per element.
+    colour buffer's row j as (W,) uint32, a pixel's four bytes per element; words:
+    (>= n + 4,) uint32 scratch.
 
     The arithmetic is ``shade_span``'s, operation for operation (barycentric(), then
     v0 + b1 (v1 - v0) + b2 (v2 - v0), the colour sum with a zero secondary colour and the
     clamps), so the bits are raster_gl's; it only runs over a run of one face's pixels
-    with the face's data in locals, a loop the compiler vectorises."""
+    with the face's data in locals, four pixels a step, a loop the compiler vectorises.
+    The steps write whole into ``words`` (a step past a run's end is overwritten by the
+    next run), which goes into the row in one loop at the end, a select per pixel: the
+    pixels not drawn keep their colour, and the row's stores are plain ones (AMD's Zen 2
+    and 3 run masked stores many times slower).  Indices are unsigned where they can be:
+    Numba then adds no test for a negative index.  On the GL sphere (runs of five
+    pixels on average) this took 0.75x as long as steps of eight pixels stored straight
+    into the row, the pixels after a run put back (measured, one thread)."""
     faces, binv, fflags, vcol, fcol, params = S[0], S[1], S[2], S[9], S[11], S[15]
     dxn, vp0, yn, two_sided, flat, flat_vertex = interpolated_row_state(vp, j, params)
-    n = tid.shape[0]
-    i = 0
+    n = np.uint64(tid.shape[0])
+    base = np.uint64(i_first)
+    i = np.uint64(0)
+    drawn = False
     while i < n:
         f = tid[i]
-        i_end = i + 1
+        i_end = i + _U1
         while i_end < n and tid[i_end] == f:
-            i_end += 1
+            i_end += _U1
         if f < 0:
             i = i_end
             continue
-        side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
-        x0 = i_first + i
-        out = crow[x0:i_first + i_end]
+        fu = np.uint64(f)
+        side = np.uint64(0 if ((fflags[fu] & FACE_FRONT) != 0 or not two_sided) else 1)
         if flat:
-            src = faces[f, 2] if flat_vertex else f
-            word = _pixel32(min(fcol[src, side, 0] + 0.0, 1.0), min(fcol[src, side, 1] + 0.0, 1.0),
-                            min(fcol[src, side, 2] + 0.0, 1.0), fcol[src, side, 3])
-            out[:] = word
+            src = np.uint64(faces[fu, 2]) if flat_vertex else fu
+            crow[np.int64(base + i):np.int64(base + i_end)] = _pixel32(
+                min(fcol[src, side, 0] + 0.0, 1.0), min(fcol[src, side, 1] + 0.0, 1.0),
+                min(fcol[src, side, 2] + 0.0, 1.0), fcol[src, side, 3])
             i = i_end
             continue
+        drawn = True
         (m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, g0, u0, a0, r1, g1, u1, a1,
-         r2, g2, u2, a2) = face_run_data(binv, faces, vcol, f, side)
+         r2, g2, u2, a2) = face_run_data(binv, faces, vcol, fu, side)
         dr1, dg1, du1, da1 = r1 - r0, g1 - g0, u1 - u0, a1 - a0
         dr2, dg2, du2, da2 = r2 - r0, g2 - g0, u2 - u0, a2 - a0
-        # eight pixels at a time, a fixed trip count the compiler turns into one vector
-        # iteration (runs are a few pixels: a variable-length loop would only ever run
-        # its scalar remainder).  The step past the run's end stores its eight words
-        # whole and the eight words after the run, this tile row's own pixels, are put
-        # back after the run: a masked store of the run's part instead, which AMD's Zen 2
-        # and 3 run many times slower than a plain one, was the GL sphere's hottest
-        # instruction (perf: 6 % of the frame's samples).  A run that ends within eight
-        # pixels of the tile row's end (the pixels after it may be another thread's)
-        # keeps the masked store.
-        tail = i_first + i_end
-        whole = i_end + 8 <= n
-        if whole:
-            k0, k1, k2, k3 = crow[tail], crow[tail + 1], crow[tail + 2], crow[tail + 3]
-            k4, k5, k6, k7 = crow[tail + 4], crow[tail + 5], crow[tail + 6], crow[tail + 7]
-        for c0 in range(0, i_end - i, 8):
-            x = x0 + c0
-            dst = crow[x:x + 8]
-            if whole:
-                for k in range(8):
-                    dst[k] = _interpolated_word(x + k, yn, vp0, dxn, m0, m1, m2, m3, m4, m5, m6,
-                                                m7, m8, r0, g0, u0, a0, dr1, dg1, du1, da1,
-                                                dr2, dg2, du2, da2)
-            else:
-                m = i_end - i - c0
-                for k in range(8):
-                    word = _interpolated_word(x + k, yn, vp0, dxn, m0, m1, m2, m3, m4, m5, m6,
-                                              m7, m8, r0, g0, u0, a0, dr1, dg1, du1, da1,
-                                              dr2, dg2, du2, da2)
-                    if k < m:
-                        dst[k] = word
-        if whole:
-            crow[tail], crow[tail + 1], crow[tail + 2], crow[tail + 3] = k0, k1, k2, k3
-            crow[tail + 4], crow[tail + 5], crow[tail + 6], crow[tail + 7] = k4, k5, k6, k7
+        c = i
+        while c < i_end:
+            x = np.int64(base + c)
+            for k in range(4):
+                words[c + np.uint64(k)] = _interpolated_word(
+                    x + k, yn, vp0, dxn, m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, g0, u0, a0,
+                    dr1, dg1, du1, da1, dr2, dg2, du2, da2)
+            c += _U4
         i = i_end
+    if drawn:
+        out = crow[i_first:i_first + tid.shape[0]]
+        for q in range(tid.shape[0]):
+            out[q] = words[q] if tid[q] >= 0 else out[q]
 
 
 @inline_kernel
@@ -417,6 +409,7 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
         tid = np.empty(TILE_BUFFER, np.int32)
         if interpolated_only:
             # (no span scratch: 18 arrays a group, for nothing)
+            words = np.empty(TILE + 4, np.uint32)
             # every n_groups-th tile from the group's first (in ``dealt`` order): each
             # thread's groups cover the whole image
             for k in range(dealt(g, n_groups), n_tiles, n_groups):
@@ -433,7 +426,7 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
                         for i in range(ni):
                             drow[i] = zr[i]
                     _opaque_row_interpolated(tid[jj * TILE:jj * TILE + ni], tx0, j, vp,
-                                             pixels[j * W:(j + 1) * W], S)
+                                             pixels[j * W:(j + 1) * W], S, words)
             continue
         fids = np.empty(TILE, np.int32)
         xs = np.empty(TILE, np.int64)

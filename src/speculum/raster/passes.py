@@ -29,8 +29,9 @@ SHORT_RUN = 2
 @inline_kernel
 def face_run_data(binv, faces, vcol, f, side):
     """What an interpolated run of face f reads once: M^-1 (m0..m8) and the colours of its
-    three vertices on ``side`` (r0, g0, u0, a0, r1, .., a2)."""
-    i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+    three vertices on ``side`` (r0, g0, u0, a0, r1, .., a2).  (The vertex indices are
+    read as unsigned: Numba then adds no test for a negative index.)"""
+    i0, i1, i2 = np.uint64(faces[f, 0]), np.uint64(faces[f, 1]), np.uint64(faces[f, 2])
     return (binv[f, 0], binv[f, 1], binv[f, 2], binv[f, 3], binv[f, 4], binv[f, 5],
             binv[f, 6], binv[f, 7], binv[f, 8],
             vcol[i0, side, 0], vcol[i0, side, 1], vcol[i0, side, 2], vcol[i0, side, 3],
