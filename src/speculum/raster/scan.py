@@ -59,7 +59,8 @@ TILE_BUFFER = TILE * TILE + LANES
 # draws a tile's faces of the farther winding last, skipping those already hidden
 FACE_ID, CLOCKWISE, RECORD = 6, 7, 8
 # the blocks of a tile whose farthest depth that test reads: HIZ x HIZ pixels; the
-# records whose windings and depths choose the order: a tile's first SAMPLE
+# records whose windings and depths choose the order: at most SAMPLE of a tile's,
+# spread evenly over them
 HIZ = 8
 SAMPLE = 64
 
