@@ -228,6 +228,25 @@ def test_fast_entry_points_follow_the_current_context():
     assert color[4, 4].any() and not color[SIZE - 4, SIZE - 4].any()
 
 
+@pytest.mark.parametrize("n", [0, 1, 4095, 4096, 4097, 3 * 4096 + 5])
+def test_a_record_becomes_the_same_float64_array(n):
+    """``float_array`` (struct-packed chunks) gives the bits np.array gives a record of
+    Python floats, int stamps and NumPy scalars, at every length around its chunk size:
+    signed zeros, infinities, NaN and subnormals included."""
+    from speculum.gl.immediate import float_array
+    rng = np.random.default_rng(n)
+    values = [float(v) for v in rng.normal(size=n) * 10.0 ** rng.integers(-300, 300, n)]
+    specials = [-0.0, float("inf"), -float("inf"), float("nan"), 5e-324, 7,
+                np.float64(0.25), np.float32(1.5), True]
+    for k, v in enumerate(specials):
+        if k * 7 < n:
+            values[k * 7] = v
+    out = float_array(values)
+    assert out.dtype == np.float64 and out.shape == (n,) and out.flags.writeable
+    expected = np.array(values, dtype=np.float64).reshape(n)
+    assert np.array_equal(out.view(np.uint64), expected.view(np.uint64))
+
+
 def test_erroneous_primitive_is_dropped_alone():
     """A primitive whose glEnd raises is not drawn; those batched before it are."""
     _lit_scene()
