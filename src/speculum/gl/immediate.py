@@ -80,17 +80,17 @@ class Batch:
 
     def begin(self, mode, normal, color, secondary, texcoord, edge_flag):
         """glBegin(mode) with these current values (3-, 4-, 4-, 4-tuples and a bool)."""
-        self._mark = (mode, tuple(len(log) for log in self._logs()))
+        # (spelled out, not loops over the logs: a course program's frame has hundreds
+        # of glBegin calls, and the loops took half of a glBegin/glEnd pair's time)
+        self._mark = (mode, (len(self.positions), len(self.normals), len(self.colors),
+                             len(self.secondaries), len(self.texcoords), len(self.edge_flags),
+                             len(self.material_changes)))
         at = len(self.positions)
-        for log, value in ((self.normals, normal), (self.colors, color),
-                           (self.secondaries, secondary), (self.texcoords, texcoord),
-                           (self.edge_flags, (float(bool(edge_flag)),))):
-            value = [float(v) for v in value]
-            # a value that has not changed since the last record needs none (an attribute
-            # constant over the batch is then one record: no search per vertex)
-            if not log or log[-len(value):] != value:
-                log.append(at)
-                log.extend(value)
+        _record_current(self.normals, at, normal)
+        _record_current(self.colors, at, color)
+        _record_current(self.secondaries, at, secondary)
+        _record_current(self.texcoords, at, texcoord)
+        _record_current(self.edge_flags, at, (1.0 if edge_flag else 0.0,))
 
     def open_vertices(self):
         """Vertices of the primitive begun last, so far."""
@@ -159,6 +159,16 @@ class Batch:
         edge = _per_vertex(self.edge_flags, 1, stamps)[:, 0] != 0.0
         mat = _per_vertex(self.material_changes, 1, stamps)[:, 0].astype(np.int32)
         return pos, nrm, col, sec, tex, edge, mat
+
+
+def _record_current(log, at, value):
+    """glBegin's record of a current value (a tuple) in its change log, stamped at: none
+    when it is the value recorded last (an attribute constant over the batch is then one
+    record, and needs no search per vertex)."""
+    value = list(map(float, value))
+    if not log or log[-len(value):] != value:
+        log.append(at)
+        log.extend(value)
 
 
 def _change_rows(changes, k):
