@@ -27,17 +27,18 @@ MAX_PER_KEY = 2          # buffers kept per call site: the frame being drawn and
 MIN_BYTES = 1 << 16      # smaller arrays come from NumPy directly
 
 _lock = threading.Lock()
-_pool = {}               # key -> list of 1-D uint8 buffers
+_pool = {}               # key -> list of (1-D uint8 buffer, offset of its first cache line)
 _zeros = np.zeros(0, np.uint8)   # the read-only zeros behind ``shared_zeros``
 _zero_views = {}                 # (shape, dtype) -> a view of _zeros given out before
 
 
 def _baseline():
     """The reference count that sys.getrefcount reports, inside a loop over a pool
-    list, for a buffer that only the list holds (the list, the loop variable and
+    list, for a buffer that only its entry holds (the entry, the loop's local name and
     getrefcount's argument)."""
-    bufs = [np.empty(1, np.uint8)]
-    for buf in bufs:
+    bufs = [(np.empty(1, np.uint8), 0)]
+    for entry in bufs:
+        buf = entry[0]
         return sys.getrefcount(buf)
 
 
@@ -77,26 +78,33 @@ def empty(key, shape, dtype=np.float64):
     dtype, shape, n = _layout(shape, dtype)
     if n < MIN_BYTES:
         return np.empty(shape, dtype)
+    # (a frame asks for ~20 arrays: the offset is kept with its buffer, since reading
+    # an address through ``ndarray.ctypes`` took 3.3 us, and the view is one constructor
+    # call, not a slice, a view and a reshape: 7.6 us a call before, measured)
     with _lock:
-        bufs = _pool.setdefault(key, [])
+        bufs = _pool.get(key)
+        if bufs is None:
+            bufs = _pool[key] = []
         pick = None
-        for buf in bufs:
+        for entry in bufs:
+            buf = entry[0]
             if (sys.getrefcount(buf) <= _BASE and buf.size >= n
-                    and (pick is None or buf.size < pick.size)):
-                pick = buf
+                    and (pick is None or buf.size < pick[0].size)):
+                pick = entry
         if pick is None:
-            pick = np.empty(n + 64, np.uint8)
+            buf = np.empty(n + 64, np.uint8)
+            pick = (buf, (-buf.ctypes.data) % 64)    # rows start on cache lines
             # replace a free buffer that is too small, else grow the entry up to its limit
             for k in range(len(bufs)):
-                buf = bufs[k]
+                buf = bufs[k][0]
                 if sys.getrefcount(buf) <= _BASE:
                     bufs[k] = pick
                     break
             else:
                 if len(bufs) < MAX_PER_KEY:
                     bufs.append(pick)
-        skip = (-pick.ctypes.data) % 64          # rows start on cache lines
-        view = pick[skip:skip + n].view(dtype).reshape(shape)
+            buf = None
+        view = np.ndarray(shape, dtype, pick[0], pick[1])
     return view
 
 
@@ -140,7 +148,7 @@ def shared_zeros(shape, dtype=np.float64):
 def held_bytes():
     """Bytes the pool holds (in use or free)."""
     with _lock:
-        return sum(buf.size for bufs in _pool.values() for buf in bufs)
+        return sum(entry[0].size for bufs in _pool.values() for entry in bufs)
 
 
 def release():
