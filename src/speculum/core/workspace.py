@@ -103,7 +103,6 @@ def empty(key, shape, dtype=np.float64):
             else:
                 if len(bufs) < MAX_PER_KEY:
                     bufs.append(pick)
-            buf = None
         view = np.ndarray(shape, dtype, pick[0], pick[1])
     return view
 
