@@ -555,3 +555,54 @@ def test_opaque_rows_keep_the_pixels_between_short_runs():
     assert (color[:, gaps] == clear).all()
     drawn = np.setdiff1d(np.arange(w), gaps)
     assert (color[:, drawn] != clear).any(axis=2).all()
+
+
+def _gouraud_quad_rows(w, h, x0, x1, left, right, opaque):
+    """A smooth-shaded quad from column x0 to x1 (window units, orthographic, over the
+    framebuffer's full height), colour ``left`` at x0 and ``right`` at x1: the colour
+    buffer through one rasterizer."""
+    gl_draw.OPAQUE_PATH = opaque
+    try:
+        gl.create_context(w, h)
+        gl.glViewport(0, 0, w, h)
+        gl.glClearColor(0, 0, 0, 0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glShadeModel(gl.GL_SMOOTH)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0, w, 0, h, -1, 1)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glBegin(gl.GL_QUADS)
+        for (vx, vy, c) in ((x0, 0, left), (x1, 0, right), (x1, h, right), (x0, h, left)):
+            gl.glColor4f(*c)
+            gl.glVertex2f(vx, vy)
+        gl.glEnd()
+        return _buffers()[0]
+    finally:
+        gl_draw.OPAQUE_PATH = True
+
+
+@pytest.mark.parametrize("opaque", [True, False])
+def test_gouraud_colours_are_the_closed_form_at_every_pixel(opaque):
+    """Colours interpolated along rows (both rasterizers: the same float32 form, from the
+    first column of each 64-pixel tile) against the closed form: red rising linearly from
+    0 at x = 0 to 1 at x = 150 is (i + 0.5) / 150 at column i, whose byte
+    floor(255 v + 0.5) is never within 0.05 of a rounding tie, so every pixel must be
+    exact; a constant channel (green 0.3, alpha 0.6) stays exactly its byte.  A narrow
+    quad far from its tile's first column (columns 121-127: 57-63 columns from the
+    anchor at 64) checks the cancellation of the form's terms there."""
+    w, h = 150, 9
+    color = _gouraud_quad_rows(w, h, 0, w, (0.0, 0.3, 1.0, 0.6), (1.0, 0.3, 0.0, 0.6), opaque)
+    i = np.arange(w)
+    red = np.floor(255 * (i + 0.5) / w + 0.5).astype(np.uint8)
+    np.testing.assert_array_equal(color[:, :, 0], np.broadcast_to(red, (h, w)))
+    np.testing.assert_array_equal(color[:, :, 2], np.broadcast_to(255 - red, (h, w)))
+    assert (color[:, :, 1] == 77).all() and (color[:, :, 3] == 153).all()   # 0.3, 0.6
+    narrow = _gouraud_quad_rows(w, h, 121, 128, (0.0, 0.0, 0.0, 1.0), (1.0, 1.0, 1.0, 1.0),
+                                opaque)
+    cols = np.arange(121, 128)
+    exact = 255 * (cols + 0.5 - 121) / 7
+    assert (np.abs(narrow[:, 121:128, 0].astype(float) - exact) <= 0.5 + 1e-3).all()
+    assert (narrow[:, :121] == 0).all() and (narrow[:, 128:] == 0).all()

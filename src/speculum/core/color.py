@@ -28,7 +28,7 @@ def to_u8(x):
 
 
 @inline_kernel
-def _u8_of_f32(c):
+def u8_of_f32(c):
     """``to_u8`` of one float32 channel, in float32 arithmetic as NumPy does it for a
     float32 array (no fused multiply-add: the compiler does not contract without
     fastmath).  The conversion truncates, which for 255 c + 0.5 >= 0.5 is the floor:
@@ -45,8 +45,8 @@ def rgba8_word(r, g, b, a):
     would hold them, converted as ``to_u8`` converts that buffer and packed in one uint32
     whose bytes in memory are r, g, b, a: a resolve that writes the 8-bit image directly
     gives the bytes of ``to_u8(linear)``, with a quarter of the memory traffic."""
-    return ((_u8_of_f32(r) << _SR) | (_u8_of_f32(g) << _SG) | (_u8_of_f32(b) << _SB)
-            | (_u8_of_f32(a) << _SA))
+    return ((u8_of_f32(r) << _SR) | (u8_of_f32(g) << _SG) | (u8_of_f32(b) << _SB)
+            | (u8_of_f32(a) << _SA))
 
 
 def rgb(value, name="colour", n=3):

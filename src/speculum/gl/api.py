@@ -12,6 +12,7 @@ import re
 import numpy as np
 
 from . import constants as C
+from ..core.color import to_u8
 from ..raster.fragment_ops import fill_rows
 from .draw import BLEND_FACTORS, PRIMITIVES, draw
 from .errors import GLError, GLNotSupported
@@ -348,7 +349,8 @@ def glClear(ctx, mask):
     if x1 <= x0 or y1 <= y0:
         return
     if mask & C.GL_COLOR_BUFFER_BIT:
-        c = np.floor(ctx.clear_color * 255.0 + 0.5).astype(np.uint8)
+        # (in float32, as every colour write of the GL path: ``fragment_ops.gl_byte``)
+        c = to_u8(np.asarray(ctx.clear_color, dtype=np.float32))
         region = ctx.color[y0:y1, x0:x1]
         if all(ctx.color_mask):
             # one pass, a pixel's 4 bytes at a time

@@ -578,19 +578,20 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
               if ctx.enabled[C.GL_CLIP_PLANE0 + i]]
     planes = np.array(planes, dtype=np.float64).reshape(-1, 4)
     func = _opaque_depth_func(ops)
+    # colours only interpolated or copied: the secondary colour is then zero everywhere.
+    # Only separate specular and glSecondaryColor with GL_COLOR_SUM can make it non-zero:
+    # in other states the test over the array (a megabyte for a 20k-vertex draw) is
+    # skipped.  Both rasterizers then interpolate Gouraud colours the same way
+    # (``fragment_ops.anchored_colour``)
+    maybe_secondary = bool(params[P_LIGHTING] and params[P_SEPARATE_SPECULAR]) or \
+        ctx.enabled[C.GL_COLOR_SUM]
+    interpolated_only = bool(
+        (params[P_SHADE] != SHADE_PHONG or not params[P_LIGHTING]) and texture is None
+        and params[P_FOG_MODE] == 0
+        and not (maybe_secondary and (fsec if params[P_SHADE] == SHADE_FLAT else vsec).any()))
     if OPAQUE_PATH and stipple is None and not offset.any() and len(planes) == 0 and func is not None:
         tile_start, rxy, rz = bin_triangles(R, ntx, nty, records=True)
         if len(rxy):
-            # colours only interpolated or copied: the secondary colour is then zero
-            # everywhere.  Only separate specular and glSecondaryColor with GL_COLOR_SUM
-            # can make it non-zero: in other states the test over the array (a megabyte
-            # for a 20k-vertex draw) is skipped
-            maybe_secondary = bool(params[P_LIGHTING] and params[P_SEPARATE_SPECULAR]) or \
-                ctx.enabled[C.GL_COLOR_SUM]
-            interpolated_only = bool(
-                (params[P_SHADE] != SHADE_PHONG or not params[P_LIGHTING]) and texture is None
-                and params[P_FOG_MODE] == 0
-                and not (maybe_secondary and (fsec if params[P_SHADE] == SHADE_FLAT else vsec).any()))
             # (a GL draw's face ids are the faces' positions in it, no ``fid``: the scan
             # may draw one winding first)
             raster_gl_opaque(tile_start, rxy, rz, R[10], ntx, nty, vp, ctx.depth, ctx.color, S,
@@ -605,7 +606,7 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
         ops[O_STIPPLE_FACTOR] = ctx.line_stipple[0]
         ops[O_STIPPLE_PATTERN] = ctx.line_stipple[1]
     raster_gl(R, tile_start, tile_tris, TILE, ntx, nty, vp, ops, opsf, offset, planes, stipple,
-              ctx.depth, ctx.color, ctx.stencil, S)
+              ctx.depth, ctx.color, ctx.stencil, S, interpolated_only)
 
 
 def _quads_from_offsets(clip_a, clip_b, oxa, oya, oxb, oyb):

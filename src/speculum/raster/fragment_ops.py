@@ -9,11 +9,12 @@ on the thread count.
 """
 import numpy as np
 
-from ..core.color import RGBA_SHIFTS
+from ..core.color import rgba8_word, u8_of_f32
 from ..core.jit import dealt, inline_kernel, kernel, parallel_kernel, prange, spread
-from ..shading.fragment import FACE_FRONT, barycentric, shade_span, span_scratch
+from ..shading.fragment import (FACE_FRONT, P_SHADE, P_TWO_SIDED, SHADE_FLAT, barycentric,
+                                shade_span, span_scratch)
 from .edges import SUBPIXEL
-from .passes import face_run_data, interpolated_row_state
+from .passes import interpolated_row_state
 from .scan import TILE, TILE_BUFFER, fetch_triangle, visibility_records, window_depth
 
 # ops: (OPS_SIZE,) int64
@@ -128,14 +129,27 @@ def _stencil_op(op, value, ref, write_mask):
     return (value & ~write_mask & 255) | (v & write_mask)
 
 
+@inline_kernel
+def gl_byte(v):
+    """A colour channel (float64) as the 8-bit framebuffer stores it: floor(255 c + 0.5) of
+    c clamped to [0, 1], taken in float32 (``core.color.u8_of_f32``, the conversion of the
+    scene API's 8-bit image) -> uint32.  Every colour write of the GL path goes through it
+    (``write_fragment``, the opaque path's rows, glClear's colour) and so does the alpha
+    test's quantisation: one colour value is one byte whichever path drew it.  (In
+    float32 the opaque path's rows convert eight pixels a vector step.  Measured on the
+    GL sphere's frame, one thread: that path took 0.82x the time of its float64
+    interpolation with the float32 interpolation and this conversion, and 0.95-0.97x
+    with the float32 interpolation and the conversion in float64.)"""
+    return u8_of_f32(np.float32(v))
+
+
 @kernel
 def write_fragment(j, i, z, src, dst, ops, opsf, depth, color, stencil):
     """Alpha test, stencil test, depth test, blend, mask and store one shaded fragment."""
     # the alpha test compares at the framebuffer's 8-bit precision, as llvmpipe does (a
     # constant alpha interpolated with round-off must still pass GL_EQUAL)
-    if ops[O_ALPHA_TEST] != 0 and not compare(ops[O_ALPHA_FUNC],
-                                              np.floor(min(max(src[3], 0.0), 1.0) * 255.0 + 0.5),
-                                              np.floor(opsf[F_ALPHA_REF] * 255.0 + 0.5)):
+    if ops[O_ALPHA_TEST] != 0 and not compare(ops[O_ALPHA_FUNC], gl_byte(src[3]),
+                                              gl_byte(opsf[F_ALPHA_REF])):
         return
     use_stencil = ops[O_STENCIL_TEST] != 0
     if use_stencil:
@@ -165,8 +179,7 @@ def write_fragment(j, i, z, src, dst, ops, opsf, depth, color, stencil):
             src[c] = src[c] * fs + dst[c] * fd
     for c in range(4):
         if ops[O_MASK_R + c] != 0:
-            v = min(max(src[c], 0.0), 1.0)
-            color[j, i, c] = np.uint8(np.floor(v * 255.0 + 0.5))
+            color[j, i, c] = np.uint8(gl_byte(src[c]))
 
 
 @kernel
@@ -184,7 +197,7 @@ def _inside_planes(planes, f, xn, yn, faces, binv, p_eye):
 
 @parallel_kernel
 def raster_gl(R, tile_start, tile_tris, tile, ntx, nty, vp, ops, opsf, offset, planes,
-              stipple, depth, color, stencil, S):
+              stipple, depth, color, stencil, S, interpolated_only):
     """Scan-convert, shade and apply the per-fragment operations to every fragment.
 
     vp: (4,) viewport; offset: (2,) glPolygonOffset (factor, units) added to window z
@@ -199,13 +212,18 @@ def raster_gl(R, tile_start, tile_tris, tile, ntx, nty, vp, ops, opsf, offset, p
     keeps exactly the part of the (planar) primitive where plane . p_eye >= 0, as
     clipping the geometry would.  A triangle's fragments in one row are shaded as a span,
     then tested and written one by one.
+    interpolated_only: no per-pixel lighting, texture, fog or secondary colour in the draw;
+    its Gouraud colours are then ``anchored_colour``'s (from the tile's first column, tile
+    = TILE), as ``raster_gl_opaque`` computes them.
     """
     dxn = 2.0 / vp[2]
     dyn = 2.0 / vp[3]
     # early depth rejection is exact only when nothing between shading and the depth test
     # can discard or count the fragment (alpha test, stencil)
     early_z = ops[O_ALPHA_TEST] == 0 and ops[O_DEPTH_TEST] != 0 and ops[O_STENCIL_TEST] == 0
-    faces, binv, p_eye = S[0], S[1], S[5]
+    faces, binv, fflags, p_eye, vcol, params = S[0], S[1], S[2], S[5], S[9], S[15]
+    anchored = interpolated_only and int(params[P_SHADE]) != SHADE_FLAT
+    two_sided = params[P_TWO_SIDED] != 0.0
     for kk in prange(ntx * nty):
         k = spread(kk, ntx * nty)   # each thread's tiles from the whole image
         if tile_start[k] == tile_start[k + 1]:
@@ -260,7 +278,16 @@ def raster_gl(R, tile_start, tile_tris, tile, ntx, nty, vp, ops, opsf, offset, p
                     e0 += A0 * SUBPIXEL
                     e1 += A1 * SUBPIXEL
                     e2 += A2 * SUBPIXEL
-                if n:
+                if n and anchored:
+                    side = 0 if ((fflags[f] & FACE_FRONT) != 0 or not two_sided) else 1
+                    (S0, Sn, r0, RP, RQ, g0, GP, GQ, u0, UP, UQ, a0, AP, AQ) = anchored_run_data(
+                        binv, faces, vcol, f, side, tx0, yn, vp[0], dxn)
+                    for q2 in range(n):
+                        src[0], src[1], src[2], src[3] = anchored_colour(
+                            np.float32(np.int32(xs[q2] - tx0)), S0, Sn, r0, RP, RQ, g0, GP, GQ,
+                            u0, UP, UQ, a0, AP, AQ)
+                        write_fragment(j, xs[q2], zs[q2], src, dst, ops, opsf, depth, color, stencil)
+                elif n:
                     shade_span(n, fids, xs, j, vp, scr, S)
                     for q2 in range(n):
                         for c in range(4):
@@ -270,53 +297,82 @@ def raster_gl(R, tile_start, tile_tris, tile, ntx, nty, vp, ops, opsf, offset, p
 
 @inline_kernel
 def _rgba8(v):
-    """A colour channel as the framebuffer stores it: clamped to [0, 1], then
-    floor(255 v + 0.5) (``write_fragment``'s conversion)."""
-    return np.uint8(np.floor(min(max(v, 0.0), 1.0) * 255.0 + 0.5))
-
-
-_SR, _SG, _SB, _SA = RGBA_SHIFTS     # the channels' places in a pixel's uint32
+    """A colour channel as the framebuffer stores it (``gl_byte``), as a uint8."""
+    return np.uint8(gl_byte(v))
 
 
 @inline_kernel
 def _pixel32(r, g, b, a):
-    """The four channels (``_rgba8``'s conversion each) packed as the pixel's uint32: one
-    store a pixel instead of four byte stores, which lets the row loops vectorise.  The
-    conversion to an integer truncates, the floor of 255 v + 0.5 >= 0.5: the same bits
-    as ``_rgba8`` without a rounding instruction per channel.  Through int32 (the value
-    is in [0.5, 255.5]: the same integer): AVX2 converts float64 lanes to int32 in one
-    instruction and to uint32 in none (the compiler then converts lane by lane)."""
-    return ((_byte(r) << _SR) | (_byte(g) << _SG) | (_byte(b) << _SB) | (_byte(a) << _SA))
+    """The four channels (float64 or float32) as the pixel's uint32, each converted as
+    ``gl_byte`` does: one store a pixel instead of four byte stores, which lets the row
+    loops vectorise."""
+    return rgba8_word(np.float32(r), np.float32(g), np.float32(b), np.float32(a))
+
+
+_U1, _U8 = np.uint64(1), np.uint64(8)
 
 
 @inline_kernel
-def _byte(v):
-    """``_rgba8`` of one channel as a uint32 (``_pixel32``)."""
-    return np.uint32(np.int32(min(max(v, 0.0), 1.0) * 255.0 + 0.5))
+def anchored_run_data(binv, faces, vcol, f, side, x_anchor, yn, vp0, dxn):
+    """What the Gouraud colours of face f's fragments along one row read, in the form
+    ``anchored_colour`` evaluates: from column x_anchor, the first column of the tile the
+    fragments lie in (``TILE``), the barycentric numerators are linear in the column
+    offset t, b_i = c_i + n_i t (M^-1 times the pixel centre's NDC x and y; yn: the row's
+    NDC y, vp0: the viewport's x0, dxn: 2 / its width), so are their sum s = S0 + Sn t,
+    and each channel is v0 + ((v1 - v0) b1 + (v2 - v0) b2) / s = v0 + (P + Q t) / s.
+    -> (S0, Sn, r0, RP, RQ, g0, GP, GQ, u0, UP, UQ, a0, AP, AQ) float32, set up in
+    float64.  The form from v0 keeps a constant colour exact (P = Q = 0: every pixel is
+    v0, as GL_EQUAL alpha tests need); the anchor is a column both GL rasterizers know
+    for any fragment, so raster_gl and raster_gl_opaque give each fragment the same bits
+    however its row is split into runs, and t < TILE keeps the terms' cancellation small
+    (a pixel lies at most TILE - 1 columns from the anchor)."""
+    i0, i1, i2 = np.uint64(faces[f, 0]), np.uint64(faces[f, 1]), np.uint64(faces[f, 2])
+    xa = (np.float64(np.int32(x_anchor)) + 0.5 - vp0) * dxn - 1.0
+    c0 = binv[f, 0] * xa + binv[f, 1] * yn + binv[f, 2]
+    c1 = binv[f, 3] * xa + binv[f, 4] * yn + binv[f, 5]
+    c2 = binv[f, 6] * xa + binv[f, 7] * yn + binv[f, 8]
+    n0, n1, n2 = binv[f, 0] * dxn, binv[f, 3] * dxn, binv[f, 6] * dxn
+    f4 = np.float32
+    out = (f4(c0 + c1 + c2), f4(n0 + n1 + n2))
+    r0, g0, u0, a0 = vcol[i0, side, 0], vcol[i0, side, 1], vcol[i0, side, 2], vcol[i0, side, 3]
+    dr1, dg1 = vcol[i1, side, 0] - r0, vcol[i1, side, 1] - g0
+    du1, da1 = vcol[i1, side, 2] - u0, vcol[i1, side, 3] - a0
+    dr2, dg2 = vcol[i2, side, 0] - r0, vcol[i2, side, 1] - g0
+    du2, da2 = vcol[i2, side, 2] - u0, vcol[i2, side, 3] - a0
+    return out + (f4(r0), f4(dr1 * c1 + dr2 * c2), f4(dr1 * n1 + dr2 * n2),
+                  f4(g0), f4(dg1 * c1 + dg2 * c2), f4(dg1 * n1 + dg2 * n2),
+                  f4(u0), f4(du1 * c1 + du2 * c2), f4(du1 * n1 + du2 * n2),
+                  f4(a0), f4(da1 * c1 + da2 * c2), f4(da1 * n1 + da2 * n2))
 
 
-_U1, _U4 = np.uint64(1), np.uint64(4)
+@inline_kernel
+def anchored_colour(t, S0, Sn, r0, RP, RQ, g0, GP, GQ, u0, UP, UQ, a0, AP, AQ):
+    """The Gouraud colour at column offset t (float32) from the anchor of
+    ``anchored_run_data`` -> (r, g, b, a) float32, r, g, b at most 1 (the colour sum
+    with no secondary colour, as ``shade_span`` clamps it); 1 / s is 1 where s is 0."""
+    one = np.float32(1.0)
+    s = S0 + Sn * t
+    inv = one / s if s != np.float32(0.0) else one
+    return (min(r0 + (RP + RQ * t) * inv, one), min(g0 + (GP + GQ * t) * inv, one),
+            min(u0 + (UP + UQ * t) * inv, one), a0 + (AP + AQ * t) * inv)
 
 
 @inline_kernel
 def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
     """The visible fragments of one tile row whose colours are only interpolated
     (Gouraud) or copied (flat): no per-pixel lighting, texture, fog or colour sum in the
-    draw.  tid: (n,) the row's face ids (-1: not drawn), from column i_first; crow: the
-    colour buffer's row j as (W,) uint32, a pixel's four bytes per element; words:
-    (>= n + 4,) uint32 scratch.
+    draw.  tid: (n,) the row's face ids (-1: not drawn), from column i_first (the tile's
+    first column); crow: the colour buffer's row j as (W,) uint32, a pixel's four bytes
+    per element; words: (>= n + 8,) uint32 scratch.
 
-    The arithmetic is ``shade_span``'s, operation for operation (barycentric(), then
-    v0 + b1 (v1 - v0) + b2 (v2 - v0), the colour sum with a zero secondary colour and the
-    clamps), so the bits are raster_gl's; it only runs over a run of one face's pixels
-    with the face's data in locals, four pixels a step, a loop the compiler vectorises.
-    The steps write whole into ``words`` (a step past a run's end is overwritten by the
-    next run), which goes into the row in one loop at the end, a select per pixel: the
-    pixels not drawn keep their colour, and the row's stores are plain ones (AMD's Zen 2
-    and 3 run masked stores many times slower).  Indices are unsigned where they can be:
-    Numba then adds no test for a negative index.  On the GL sphere (runs of five
-    pixels on average) this took 0.75x as long as steps of eight pixels stored straight
-    into the row, the pixels after a run put back (measured, one thread)."""
+    The arithmetic is raster_gl's for the same draw (``anchored_colour``, or the flat
+    colour copied), so are the bits; it only runs over a run of one face's pixels with
+    the face's data in locals, eight float32 pixels a step, a loop the compiler
+    vectorises.  The steps write whole into ``words`` (a step past a run's end is
+    overwritten by the next run), which goes into the row in one loop at the end, a
+    select per pixel: the pixels not drawn keep their colour, and the row's stores are
+    plain ones (AMD's Zen 2 and 3 run masked stores many times slower).  Indices are
+    unsigned where they can be: Numba then adds no test for a negative index."""
     faces, binv, fflags, vcol, fcol, params = S[0], S[1], S[2], S[9], S[11], S[15]
     dxn, vp0, yn, two_sided, flat, flat_vertex = interpolated_row_state(vp, j, params)
     n = np.uint64(tid.shape[0])
@@ -341,45 +397,23 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
             i = i_end
             continue
         drawn = True
-        (m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, g0, u0, a0, r1, g1, u1, a1,
-         r2, g2, u2, a2) = face_run_data(binv, faces, vcol, fu, side)
-        dr1, dg1, du1, da1 = r1 - r0, g1 - g0, u1 - u0, a1 - a0
-        dr2, dg2, du2, da2 = r2 - r0, g2 - g0, u2 - u0, a2 - a0
+        (S0, Sn, r0, RP, RQ, g0, GP, GQ, u0, UP, UQ, a0, AP, AQ) = anchored_run_data(
+            binv, faces, vcol, fu, side, i_first, yn, vp0, dxn)
         c = i
         while c < i_end:
-            x = np.int64(base + c)
-            for k in range(4):
-                words[c + np.uint64(k)] = _interpolated_word(
-                    x + k, yn, vp0, dxn, m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, g0, u0, a0,
-                    dr1, dg1, du1, da1, dr2, dg2, du2, da2)
-            c += _U4
+            for k in range(8):
+                # (the offset through int32: AVX2 converts int32 lanes to float32 in one
+                # instruction and has none for int64)
+                t = np.float32(np.int32(c + np.uint64(k)))
+                r, g, b, a = anchored_colour(t, S0, Sn, r0, RP, RQ, g0, GP, GQ, u0, UP, UQ,
+                                             a0, AP, AQ)
+                words[c + np.uint64(k)] = rgba8_word(r, g, b, a)
+            c += _U8
         i = i_end
     if drawn:
         out = crow[i_first:i_first + tid.shape[0]]
         for q in range(tid.shape[0]):
             out[q] = words[q] if tid[q] >= 0 else out[q]
-
-
-@inline_kernel
-def _interpolated_word(x, yn, vp0, dxn, m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, g0, u0, a0,
-                       dr1, dg1, du1, da1, dr2, dg2, du2, da2):
-    """``_opaque_row_interpolated``'s pixel word at column x: the barycentrics from
-    M^-1 (m0..m8) at the pixel centre, then the colour v0 + b1 (v1 - v0) + b2 (v2 - v0)
-    clamped and packed (``_pixel32``)."""
-    # (the column through int32: the same float64, and a vector conversion on AVX2,
-    # which has none from int64)
-    xn = (np.float64(np.int32(x)) + 0.5 - vp0) * dxn - 1.0
-    b0 = m0 * xn + m1 * yn + m2
-    b1 = m3 * xn + m4 * yn + m5
-    b2 = m6 * xn + m7 * yn + m8
-    s = b0 + b1 + b2
-    inv = 1.0 / s if s != 0.0 else 1.0
-    b1 = b1 * inv
-    b2 = b2 * inv
-    return _pixel32(min(r0 + b1 * dr1 + b2 * dr2 + 0.0, 1.0),
-                    min(g0 + b1 * dg1 + b2 * dg2 + 0.0, 1.0),
-                    min(u0 + b1 * du1 + b2 * du2 + 0.0, 1.0),
-                    a0 + b1 * da1 + b2 * da2)
 
 
 @parallel_kernel
@@ -409,7 +443,7 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
         tid = np.empty(TILE_BUFFER, np.int32)
         if interpolated_only:
             # (no span scratch: 18 arrays a group, for nothing)
-            words = np.empty(TILE + 4, np.uint32)
+            words = np.empty(TILE + 8, np.uint32)
             # every n_groups-th tile from the group's first (in ``dealt`` order): each
             # thread's groups cover the whole image
             for k in range(dealt(g, n_groups), n_tiles, n_groups):
