@@ -474,13 +474,14 @@ def _lane_rows(i0, c0, j0, j1, n, tx0, ty0, A0, B0, C0, A1, B1, C1, A2, B2, C2, 
                f, tz, tid, func, ranked):
     """Rows j0..j1 of the face's box from column i0 + c0 (c0: 0, or LANES for a row's
     second step), n <= LANES pixels each, into the tile buffers (TILE_BUFFER long), each
-    row one fixed step of LANES lanes: the edge functions in int32 (``_small_extent``
-    faces only), the lanes past the row (the next row's pixels, or the padding) masked
+    row one fixed step of LANES lanes (``_small_extent`` faces only: their edge functions
+    fit in int32), the lanes past the row (the next row's pixels, or the padding) masked
     off and stored back unchanged.  A fixed trip count is one vector iteration where a
-    loop of n would run its scalar remainder for the short rows of small faces; int32
-    lanes are twice as many per vector as int64.  Edge functions and depths are taken
-    from the box's first column i0 (column offsets c0 + i), as in every other pass.
-    (ranked: ``order_passes``.)"""
+    loop of n would run its scalar remainder for the short rows of small faces.  (Numba
+    widens the int32 products and sums to int64, the lanes the compiled loop has; a copy
+    that kept every operation in int32 took as long over the GL sphere's records,
+    measured: 1.03x.)  Edge functions and depths are taken from the box's first column
+    i0 (column offsets c0 + i), as in every other pass.  (ranked: ``order_passes``.)"""
     px0 = i0 * SUBPIXEL + SUBPIXEL // 2
     zstep = zx * SUBPIXEL
     s0, s1, s2 = np.int32(A0 * SUBPIXEL), np.int32(A1 * SUBPIXEL), np.int32(A2 * SUBPIXEL)
