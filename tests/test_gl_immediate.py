@@ -511,10 +511,26 @@ def test_display_list_errors_still_come_at_the_call():
     assert e.value.err == gl.GL_INVALID_ENUM
 
 
+def _smooth_window_context(w, h, clear):
+    """A new w x h context cleared to ``clear`` (RGBA), depth test on, smooth shading,
+    one GL unit per pixel from the window's lower left corner (glOrtho 0..w, 0..h)."""
+    gl.create_context(w, h)
+    gl.glViewport(0, 0, w, h)
+    gl.glClearColor(*clear)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, w, 0, h, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+
+
 def test_opaque_rows_keep_the_pixels_between_short_runs():
     """Gouraud stripes 1 to 9 pixels wide with gaps of 1 to 3 pixels between them, over a
     cleared colour, on a framebuffer 150 pixels wide (its last tile column partial): the
-    row pass writes runs in whole steps of four pixels into scratch, so a step past a
+    row pass writes runs in whole steps of eight pixels into scratch, so a step past a
     run's end must not reach a gap, the row's end or the next tile.  Both rasterizers give
     the same bits, and the gaps keep the clear colour."""
     w, h = 150, 20
@@ -522,17 +538,7 @@ def test_opaque_rows_keep_the_pixels_between_short_runs():
     for opaque in (True, False):
         gl_draw.OPAQUE_PATH = opaque
         try:
-            gl.create_context(w, h)
-            gl.glViewport(0, 0, w, h)
-            gl.glClearColor(0.2, 0.4, 0.6, 1.0)
-            gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-            gl.glEnable(gl.GL_DEPTH_TEST)
-            gl.glShadeModel(gl.GL_SMOOTH)
-            gl.glMatrixMode(gl.GL_PROJECTION)
-            gl.glLoadIdentity()
-            gl.glOrtho(0, w, 0, h, -1, 1)
-            gl.glMatrixMode(gl.GL_MODELVIEW)
-            gl.glLoadIdentity()
+            _smooth_window_context(w, h, (0.2, 0.4, 0.6, 1.0))
             x, k, gaps = 0, 0, []
             gl.glBegin(gl.GL_QUADS)
             while x < w:
@@ -563,17 +569,7 @@ def _gouraud_quad_rows(w, h, x0, x1, left, right, opaque):
     buffer through one rasterizer."""
     gl_draw.OPAQUE_PATH = opaque
     try:
-        gl.create_context(w, h)
-        gl.glViewport(0, 0, w, h)
-        gl.glClearColor(0, 0, 0, 0)
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-        gl.glEnable(gl.GL_DEPTH_TEST)
-        gl.glShadeModel(gl.GL_SMOOTH)
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glOrtho(0, w, 0, h, -1, 1)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
+        _smooth_window_context(w, h, (0, 0, 0, 0))
         gl.glBegin(gl.GL_QUADS)
         for (vx, vy, c) in ((x0, 0, left), (x1, 0, right), (x1, h, right), (x0, h, left)):
             gl.glColor4f(*c)
