@@ -14,7 +14,7 @@ from ..core.jit import dealt, inline_kernel, kernel, parallel_kernel, prange, sp
 from ..shading.fragment import (FACE_FRONT, P_SHADE, P_TWO_SIDED, SHADE_FLAT, barycentric,
                                 shade_span, span_scratch)
 from .edges import SUBPIXEL
-from .passes import interpolated_row_state
+from .passes import face_run_data, interpolated_row_state
 from .scan import TILE, TILE_BUFFER, fetch_triangle, visibility_records, window_depth
 
 # ops: (OPS_SIZE,) int64
@@ -326,19 +326,17 @@ def anchored_run_data(binv, faces, vcol, f, side, x_anchor, yn, vp0, dxn):
     for any fragment, so raster_gl and raster_gl_opaque give each fragment the same bits
     however its row is split into runs, and t < TILE keeps the terms' cancellation small
     (a pixel lies at most TILE - 1 columns from the anchor)."""
-    i0, i1, i2 = np.uint64(faces[f, 0]), np.uint64(faces[f, 1]), np.uint64(faces[f, 2])
+    (m0, m1, m2, m3, m4, m5, m6, m7, m8, r0, g0, u0, a0, r1, g1, u1, a1,
+     r2, g2, u2, a2) = face_run_data(binv, faces, vcol, f, side)
     xa = (np.float64(np.int32(x_anchor)) + 0.5 - vp0) * dxn - 1.0
-    c0 = binv[f, 0] * xa + binv[f, 1] * yn + binv[f, 2]
-    c1 = binv[f, 3] * xa + binv[f, 4] * yn + binv[f, 5]
-    c2 = binv[f, 6] * xa + binv[f, 7] * yn + binv[f, 8]
-    n0, n1, n2 = binv[f, 0] * dxn, binv[f, 3] * dxn, binv[f, 6] * dxn
+    c0 = m0 * xa + m1 * yn + m2
+    c1 = m3 * xa + m4 * yn + m5
+    c2 = m6 * xa + m7 * yn + m8
+    n0, n1, n2 = m0 * dxn, m3 * dxn, m6 * dxn
     f4 = np.float32
     out = (f4(c0 + c1 + c2), f4(n0 + n1 + n2))
-    r0, g0, u0, a0 = vcol[i0, side, 0], vcol[i0, side, 1], vcol[i0, side, 2], vcol[i0, side, 3]
-    dr1, dg1 = vcol[i1, side, 0] - r0, vcol[i1, side, 1] - g0
-    du1, da1 = vcol[i1, side, 2] - u0, vcol[i1, side, 3] - a0
-    dr2, dg2 = vcol[i2, side, 0] - r0, vcol[i2, side, 1] - g0
-    du2, da2 = vcol[i2, side, 2] - u0, vcol[i2, side, 3] - a0
+    dr1, dg1, du1, da1 = r1 - r0, g1 - g0, u1 - u0, a1 - a0
+    dr2, dg2, du2, da2 = r2 - r0, g2 - g0, u2 - u0, a2 - a0
     return out + (f4(r0), f4(dr1 * c1 + dr2 * c2), f4(dr1 * n1 + dr2 * n2),
                   f4(g0), f4(dg1 * c1 + dg2 * c2), f4(dg1 * n1 + dg2 * n2),
                   f4(u0), f4(du1 * c1 + du2 * c2), f4(du1 * n1 + du2 * n2),
