@@ -602,3 +602,127 @@ def test_gouraud_colours_are_the_closed_form_at_every_pixel(opaque):
     exact = 255 * (cols + 0.5 - 121) / 7
     assert (np.abs(narrow[:, 121:128, 0].astype(float) - exact) <= 0.5 + 1e-3).all()
     assert (narrow[:, :121] == 0).all() and (narrow[:, 128:] == 0).all()
+
+
+def _objects(flush_each, normal_mode):
+    """A dozen small lit objects, each drawn between glPushMatrix and glPopMatrix with
+    its own translation, rotation and scale (one mirrored, one non-uniform, one flat to
+    a plane: a singular matrix) and its own glMaterial: triangle strips, quads (one,
+    object 3, past the viewport's side: llvmpipe splits the quads of its vertex batch,
+    which a matrix change ends, along v1-v3, and object 1's along v0-v2), and lines and
+    points among them.  flush_each: glFlush after every object."""
+    _lit_scene()
+    gl.glDisable(gl.GL_COLOR_MATERIAL)
+    if normal_mode is not None:
+        gl.glEnable(normal_mode)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-1.0, 1.0, -1.0, 1.0, -2.0, 2.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glRotatef(12.0, 0.3, 1.0, 0.0)
+    F = gl.GL_FRONT_AND_BACK
+    for k in range(12):
+        gl.glPushMatrix()
+        gl.glTranslatef(-0.82 + 0.15 * k, 0.6 - 0.11 * k, 0.05 * (k % 3))
+        gl.glRotatef(17.0 * k, 0.2, 0.5, 1.0)
+        scale = [(1.0, 1.0, 1.0), (-0.8, 0.8, 0.8), (1.6, 0.5, 1.0), (1.0, 1.0, 0.0)][k % 4]
+        gl.glScalef(*scale)
+        gl.glMaterialfv(F, gl.GL_DIFFUSE, [0.1 + 0.07 * k, 0.9 - 0.06 * k, 0.4, 1.0])
+        gl.glMaterialfv(F, gl.GL_SPECULAR, [0.5, 0.5, 0.5, 1.0])
+        gl.glMaterialf(F, gl.GL_SHININESS, 5.0 + 3.0 * k)
+        if k % 5 == 4:
+            gl.glBegin(gl.GL_LINES if k % 2 else gl.GL_POINTS)
+            for x in (-0.1, 0.1, 0.05, -0.07):
+                gl.glNormal3f(x, 0.3, 1.0)
+                gl.glVertex3f(x, 0.13 * x + 0.01, 0.0)
+            gl.glEnd()
+        elif k % 3 == 1 or k == 3:
+            # an emission per vertex, bright on one diagonal: the quad's colours are far
+            # from affine, so the diagonal it is split along shows
+            gl.glBegin(gl.GL_QUADS)
+            for (x, y), c in zip([(-0.23, -0.21), (0.22, -0.2), (0.24, 0.23), (-0.2, 0.22)],
+                                 [0.9, 0.0, 0.7, 0.1]):
+                gl.glMaterialfv(F, gl.GL_EMISSION, [c, c, c, 1.0])
+                gl.glNormal3f(c - 0.5, 0.5 - c, 1.0)
+                gl.glVertex3f(x + (1.0 if k == 3 else 0.0), y, 0.1 * c)
+            gl.glEnd()
+            gl.glMaterialfv(F, gl.GL_EMISSION, [0.0, 0.0, 0.0, 1.0])
+        else:
+            gl.glBegin(gl.GL_TRIANGLE_STRIP)
+            for i in range(6):
+                gl.glNormal3f(0.2 * (i - 2.5), 0.3, 1.0)
+                gl.glVertex3f(-0.15 + 0.06 * i, 0.1 if i % 2 else -0.1, 0.02 * i)
+            gl.glEnd()
+        gl.glPopMatrix()
+        if flush_each:
+            gl.glFlush()
+    return _buffers()
+
+
+@pytest.mark.parametrize("normal_mode", [None, gl.GL_NORMALIZE, gl.GL_RESCALE_NORMAL],
+                         ids=["plain", "normalize", "rescale"])
+def test_batch_across_matrix_and_material_changes(normal_mode, monkeypatch):
+    """glPushMatrix / glTranslate / glRotate / glScale / glPopMatrix and glMaterial between
+    primitives no longer flush the batch: each primitive is transformed by the modelview
+    current at its glBegin and lit with the material current at its vertices.  The image
+    and depth must be those of the same program drawn object by object (glFlush after
+    each), bit for bit, and the batched program must reach the pipeline as one draw per
+    class run, not one per object."""
+    import speculum.gl.api as api
+    calls = []
+    real = api.draw
+
+    def counted(*args, **kwargs):
+        calls.append(args[1])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(api, "draw", counted)
+    one_by_one = _objects(True, normal_mode)
+    draws_one_by_one = len(calls)
+    calls.clear()
+    gl.create_context(SIZE, SIZE)
+    batched = _objects(False, normal_mode)
+    assert draws_one_by_one == 12
+    # objects 4 and 9 (points, lines) break the triangle runs: 5 draws
+    assert len(calls) == 5, calls
+    assert (batched[0][..., :3] > 0).any(axis=2).sum() > 100       # the objects show
+    np.testing.assert_array_equal(batched[0], one_by_one[0])
+    np.testing.assert_array_equal(batched[1], one_by_one[1])
+
+
+def test_matrix_calls_flush_outside_the_modelview():
+    """A projection or texture matrix applies to the whole batch: changing one draws what
+    was queued first (the queued quad keeps the projection it was issued under)."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glColor3f(1.0, 0.0, 0.0)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in [(-0.5, -0.5), (0.0, -0.5), (0.0, 0.0), (-0.5, 0.0)]:
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glTranslatef(0.6, 0.6, 0.0)         # must not move the quad above
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    img, _ = _buffers()
+    # the quad covers window x, y in [12, 24): the lower-left quarter's upper half
+    assert img[18, 18, 0] == 255
+    assert img[18 + 14, 18 + 14, 0] == 0
+
+
+def test_load_matrix_takes_the_values_at_the_call():
+    """glLoadMatrixd copies its argument (GL takes the values at the call): changing the
+    caller's array afterwards moves nothing, batched or not."""
+    m = np.eye(4)
+    gl.glLoadMatrixd(m)
+    m[3, 0] = 0.5               # (column-major: a translation by 0.5 in x, if it leaked)
+    gl.glColor3f(0.0, 1.0, 0.0)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for x, y in [(-0.2, -0.2), (0.2, -0.2), (0.0, 0.2)]:
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    img, _ = _buffers()
+    assert img[SIZE // 2, SIZE // 2, 1] == 255
+    assert img[SIZE // 2, SIZE // 2 + 12, 1] == 0
+    np.testing.assert_array_equal(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX), np.eye(4))

@@ -95,7 +95,16 @@ _IN_BEGIN = {
 # calls that leave the queued primitives' state alone: immediate-mode primitives drawn
 # between two state changes are batched into one pass of the pipeline
 _NO_FLUSH = re.compile(r"gl(Vertex|Color|SecondaryColor|Normal|TexCoord)[1-4](b|s|i|f|d|ub|us|ui)v?"
-                       r"|glEdgeFlagv?|glBegin|glEnd|glArrayElement|glGet\w*|glIs\w*")
+                       r"|glEdgeFlagv?|glBegin|glEnd|glArrayElement|glGet\w*|glIs\w*"
+                       # the batch records these itself (``immediate.Batch``): the matrix
+                       # mode changes nothing drawn, a new modelview is taken at the next
+                       # glBegin, glMaterial becomes a per-vertex material
+                       r"|glMatrixMode|glMaterial[fi]v?")
+# calls that change the current matrix: they leave the batch alone while that matrix is
+# the modelview (which glBegin records); the projection and texture matrices apply to the
+# whole batch, so a change of them flushes it first
+_MATRIX_CALL = re.compile(r"gl(PushMatrix|PopMatrix|LoadIdentity|(Load|Mult)(Transpose)?Matrix[fd]"
+                          r"|Translate[fd]|Rotate[fd]|Scale[fd]|Frustum|Ortho)")
 
 
 def _flush(ctx):
@@ -109,11 +118,15 @@ def _flush(ctx):
         return
     pos, nrm, col, sec, tex, edge, mat = batch.arrays()
     states = batch.material_states
-    if len(states) > 1:                # glMaterial between glBegin and glEnd: per vertex
+    # (the modelviews recorded at the glBegin calls: the current one may have changed
+    # since, by calls that leave the batch queued)
+    modelviews = batch.modelviews
+    if len(states) > 1:                # glMaterial in the batch: a material per vertex
         draw(ctx, batch.parts[0][0], pos, nrm, col, sec, tex, mat, states, parts=batch.parts,
-             edge_flags=edge)
+             edge_flags=edge, modelviews=modelviews, mesa_starts=batch.mesa_starts)
     else:
-        draw(ctx, batch.parts[0][0], pos, nrm, col, sec, tex, parts=batch.parts, edge_flags=edge)
+        draw(ctx, batch.parts[0][0], pos, nrm, col, sec, tex, parts=batch.parts, edge_flags=edge,
+             modelviews=modelviews, mesa_starts=batch.mesa_starts)
 
 
 _CLASS = {C.GL_POINTS: 0, C.GL_LINES: 1, C.GL_LINE_STRIP: 1, C.GL_LINE_LOOP: 1}
@@ -135,11 +148,13 @@ def entry(fn=None, *, name=None):
     compiled = gl_name not in _NOT_COMPILED
 
     flushes = _NO_FLUSH.fullmatch(gl_name) is None
+    matrix_call = _MATRIX_CALL.fullmatch(gl_name) is not None
 
     @functools.wraps(fn)
     def call(*args):
         ctx = _ctx()
-        if ctx.batch is not None and flushes and ctx.begin_mode is None:
+        if ctx.batch is not None and flushes and ctx.begin_mode is None and not (
+                matrix_call and ctx.matrix_mode == C.GL_MODELVIEW):
             _flush(ctx)
         if ctx.compiling is not None and compiled:
             ctx.compiling[2].append((call, _snapshot(args)))
@@ -547,7 +562,9 @@ def glLoadIdentity(ctx):
 
 
 def _matrix16(m):
-    a = np.asarray(m, dtype=np.float64).reshape(-1)
+    # (a copy: GL takes the values at the call, and a view of the caller's array would
+    # change with it)
+    a = np.array(m, dtype=np.float64).reshape(-1)
     if a.size != 16:
         raise TypeError(f"a matrix needs 16 values, got {a.size}")
     return a.reshape(4, 4).T        # GL column-major -> row-major
@@ -645,8 +662,11 @@ def glBegin(ctx, mode):
     klass = _CLASS.get(mode, 2)
     if ctx.batch is not None and ctx.batch.klass != klass:
         _flush(ctx)
+    mv = ctx.stacks[C.GL_MODELVIEW][-1]
     if ctx.batch is None:
-        ctx.batch = Batch(klass, (ctx.front, ctx.back))
+        ctx.batch = Batch(klass, (ctx.front, ctx.back), mv)
+    elif mv is not ctx.batch._mv:
+        ctx.batch.modelview(mv)
     ctx.begin_mode = mode
     ctx.batch.begin(mode, ctx.current_normal, ctx.current_color, ctx.current_secondary,
                     ctx.current_texcoord, ctx.current_edge_flag)
@@ -1411,10 +1431,14 @@ def _set_material(ctx, face, pname, v, ints):
     pname = _enum(pname, _MATERIAL_PNAMES)
     if pname == C.GL_SHININESS and not 0.0 <= v[0] <= 128.0:
         _fail(C.GL_INVALID_VALUE)
-    if ctx.begin_mode is not None:
-        # inside glBegin/glEnd the following vertices get the new material: copy on write
+    rec = ctx.primitive if ctx.begin_mode is not None else ctx.batch
+    if rec is not None and not rec.fresh_material(ctx.front, ctx.back):
+        # with primitives queued (or inside glBegin/glEnd) the following vertices get the
+        # new material and those before keep theirs: copy on write
         ctx.front, ctx.back = ctx.front.copy(), ctx.back.copy()
-        ctx.primitive.material(ctx.front, ctx.back)
+        rec.material(ctx.front, ctx.back)
+    if rec is not None and ctx.begin_mode is None:
+        rec.new_mesa_batch = True       # (Mesa flushes its vertices here)
     targets = [m for f, m in ((C.GL_FRONT, ctx.front), (C.GL_BACK, ctx.back))
                if face in (f, C.GL_FRONT_AND_BACK)]
     tracked, tracked_faces = set(), []

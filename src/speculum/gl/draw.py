@@ -332,10 +332,41 @@ def _raster_rect(ctx):
 
 
 # --------------------------------------------------------------------------- the draw
+def _quads_13(ctx, parts, pos, clip, modelviews, starts):
+    """Whether the quads of each part split along v1-v3: llvmpipe does so for all quads
+    of a vertex batch (the glBegin/glEnd pairs between two of its flushes) in which some
+    vertex needs clipping (near / far, the viewport's sides or an enabled user clip
+    plane).  starts: the first vertex of each of Mesa's vertex batches (a matrix change
+    starts one, so each lies under one of ``modelviews``).  -> a bool for all parts, or
+    a tuple of one per part."""
+    n = len(pos)
+    mv_starts = np.array([s for s, _ in modelviews])
+    need = []
+    for b, s in enumerate(starts):
+        e = starts[b + 1] if b + 1 < len(starts) else n
+        wc = clip[s:e, 3:4]
+        q = bool((np.abs(clip[s:e, :3]) > wc).any() or (wc <= 0).any())
+        M = np.asarray(modelviews[int(np.searchsorted(mv_starts, s, side="right")) - 1][1])
+        for i in range(len(ctx.clip_planes)):
+            if not q and ctx.enabled[C.GL_CLIP_PLANE0 + i]:
+                q = bool(((pos[s:e] @ M.T @ ctx.clip_planes[i]) < 0).any())
+        need.append(q)
+    if len(need) == 1:
+        return need[0]
+    first = np.concatenate([[0], np.cumsum([k for _, k in parts])[:-1]])
+    which = np.searchsorted(np.array(starts), first, side="right") - 1
+    return tuple(need[b] for b in which)
+
+
+def _per_part(quads_13, parts):
+    """``_quads_13``'s answer as one bool per part."""
+    return quads_13 if isinstance(quads_13, tuple) else (bool(quads_13),) * len(parts)
+
+
 def _batched_triangles(parts, quads_13=False):
     """Triangles and provoking vertices of consecutive primitives [(mode, n), ...]
     (read-only arrays: a program that draws the same primitives every frame gets them
-    from a cache)."""
+    from a cache); quads_13: a bool for every part, or a tuple of one per part."""
     parts = tuple(parts)
     if sum(n for _, n in parts) <= _CACHED_VERTICES:
         return _assembled_cached(parts, quads_13)
@@ -347,8 +378,8 @@ _CACHED_VERTICES = 1 << 16      # a cache entry is then at most ~2 MB
 
 def _assembled(parts, quads_13):
     faces, prov, off = [np.zeros((0, 3), np.int64)], [np.zeros(0, np.int64)], 0
-    for mode, n in parts:
-        f, p = assemble_triangles(mode, n, quads_13)
+    for (mode, n), q in zip(parts, _per_part(quads_13, parts)):
+        f, p = assemble_triangles(mode, n, q)
         faces.append(f + off)
         prov.append(p + off)
         off += n
@@ -379,13 +410,17 @@ def _batched_lines(parts):
 
 
 def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, parts=None,
-         indexed=False, edge_flags=None):
+         indexed=False, edge_flags=None, modelviews=None, mesa_starts=None):
     """pos (N, 4), nrm (N, 3), col (N, 4), sec (N, 4), tex (N, 4) float64 object-space
     vertex arrays of one primitive of ``mode`` or, with ``parts`` = [(mode, n), ...], of
     consecutive primitives of one class (triangles, lines or points) drawn with the same
     state, batched into one pass.  vmat (N,) int32 and material_states (a list of (front,
-    back) MaterialState) give per-vertex materials when glMaterial was called between
-    glBegin and glEnd; by default every vertex has the current material."""
+    back) MaterialState) give per-vertex materials when glMaterial was called in the
+    batch; by default every vertex has the current material.  modelviews: [(first vertex,
+    (4, 4) matrix), ...] in vertex order, the modelview of each run of vertices (the
+    batch's primitives between glPushMatrix, glTranslate, ...); by default the current
+    one for all.  mesa_starts: the first vertex of each vertex batch Mesa would have made
+    of these (``immediate.Batch``; by default one)."""
     if parts is None:
         parts = [(mode, len(pos))]
     n = len(pos)
@@ -394,27 +429,44 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     rect = _raster_rect(ctx)
     if rect[2] <= rect[0] or rect[3] <= rect[1]:
         return
-    MV = np.ascontiguousarray(ctx.modelview, dtype=np.float64)
     P = np.ascontiguousarray(ctx.projection, dtype=np.float64)
-    Minv = _linear_inverse(MV)
-    normal_mode, rescale = 0, 1.0
-    if ctx.enabled[C.GL_NORMALIZE]:
-        normal_mode = 1
-    elif ctx.enabled[C.GL_RESCALE_NORMAL]:
-        s = np.sqrt(Minv[2, 0] ** 2 + Minv[2, 1] ** 2 + Minv[2, 2] ** 2)
-        if s > 0:
-            normal_mode, rescale = 2, float(s)
+    T = np.ascontiguousarray(ctx.stacks[C.GL_TEXTURE][-1], dtype=np.float64)
+    if modelviews is None:
+        modelviews = [(0, ctx.modelview)]
+    pos = np.ascontiguousarray(pos, dtype=np.float64)
+    nrm = np.ascontiguousarray(nrm, dtype=np.float64)
+    tex = np.ascontiguousarray(tex, dtype=np.float64)
     # per-draw arrays from the frame pool (``core.workspace``): memory of earlier draws,
     # not fresh pages to fault in
     p_eye = ws.empty("gl.p_eye", (n, 3))
     n_eye = ws.empty("gl.n_eye", (n, 3))
     clip = ws.empty("gl.clip", (n, 4))
     uv = ws.empty("gl.uv", (n, 2))
-    transform_homogeneous(np.ascontiguousarray(pos, dtype=np.float64),
-                          np.ascontiguousarray(nrm, dtype=np.float64),
-                          np.ascontiguousarray(tex, dtype=np.float64), MV, Minv, P,
-                          np.ascontiguousarray(ctx.stacks[C.GL_TEXTURE][-1], dtype=np.float64),
-                          normal_mode, rescale, p_eye, n_eye, clip, uv)
+    # each run of vertices transformed by its own modelview, in one pass
+    G = len(modelviews)
+    MVs = np.empty((G, 4, 4))
+    Minvs = np.empty((G, 3, 3))
+    modes = np.empty(G, np.int64)
+    scales = np.empty(G)
+    for g, (_, M) in enumerate(modelviews):
+        MVs[g] = M
+    if G == 1:
+        Minvs[0] = _linear_inverse(MVs[0])
+    else:
+        try:
+            # one LAPACK call for the stack (the same routine, and bits, per matrix)
+            Minvs[:] = np.linalg.inv(MVs[:, :3, :3])
+        except np.linalg.LinAlgError:
+            for g in range(G):
+                Minvs[g] = _linear_inverse(MVs[g])
+    for g in range(G):
+        modes[g], scales[g] = _normal_mode(ctx, Minvs[g])
+    run = np.zeros(0, np.int32)
+    if G > 1:
+        starts = np.array([s for s, _ in modelviews], np.int64)
+        run = (np.searchsorted(starts, np.arange(n), side="right") - 1).astype(np.int32)
+    transform_homogeneous(pos, nrm, tex, MVs, Minvs, P, T, modes, scales, run,
+                          p_eye, n_eye, clip, uv)
 
     lighting = ctx.enabled[C.GL_LIGHTING]
     lights, n_lights = packed_lights(ctx)
@@ -456,15 +508,12 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     if mode in TRIANGLE_MODES:
         quads_13 = indexed
         if not quads_13 and any(m == C.GL_QUADS for m, _ in parts):
-            wc = clip[:, 3:4]
-            quads_13 = bool((np.abs(clip[:, :3]) > wc).any() or (wc <= 0).any())
-            for i in range(len(ctx.clip_planes)):
-                if not quads_13 and ctx.enabled[C.GL_CLIP_PLANE0 + i]:
-                    quads_13 = bool(((pos @ MV.T @ ctx.clip_planes[i]) < 0).any())
+            quads_13 = _quads_13(ctx, parts, pos, clip, modelviews, mesa_starts or [0])
         faces, prov = _batched_triangles(parts, quads_13)
         fill_front, fill_back = ctx.polygon_mode
         if fill_front != C.GL_FILL or fill_back != C.GL_FILL:
-            edges = np.concatenate([polygon_edges(m, k, quads_13) for m, k in parts])
+            edges = np.concatenate([polygon_edges(m, k, q)
+                                    for (m, k), q in zip(parts, _per_part(quads_13, parts))])
             point_ok = np.ones(n, bool)
             if edge_flags is not None and not edge_flags.all():
                 # an edge is drawn when the flag of its first vertex is set (independent
@@ -491,6 +540,19 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     else:
         _points(ctx, np.arange(n), clip, p_eye, n_eye, uv, col, vcol, vsec, materials, lights,
                 params, texture, rect)
+
+
+def _normal_mode(ctx, Minv):
+    """(normal_mode, rescale) of the vertex stage for a modelview whose upper 3x3 has
+    inverse Minv: 1 GL_NORMALIZE, 2 GL_RESCALE_NORMAL (by the factor GL derives from the
+    matrix), 0 neither."""
+    if ctx.enabled[C.GL_NORMALIZE]:
+        return 1, 1.0
+    if ctx.enabled[C.GL_RESCALE_NORMAL]:
+        s = np.sqrt(Minv[2, 0] ** 2 + Minv[2, 1] ** 2 + Minv[2, 2] ** 2)
+        if s > 0:
+            return 2, float(s)
+    return 0, 1.0
 
 
 _INVERSES = {}          # the upper 3x3 of a modelview (bytes) -> its inverse

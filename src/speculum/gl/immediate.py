@@ -55,13 +55,22 @@ class Batch:
     """Consecutive immediate-mode primitives of one class, with their attributes.
 
     klass: 0 points, 1 lines, 2 triangles (``api._CLASS``); material: the (front, back)
-    material states current when the batch starts (a state change flushes the batch, so
-    they stay current, except for glMaterial between glBegin and glEnd: ``material``).
+    material states current when the batch starts; modelview: the modelview matrix then
+    (4, 4), or None (a display list's record, drawn with the modelview of its call).
+
+    A state change flushes the batch, except for the two that a course program makes
+    between its objects: glMaterial (``material``: the following vertices take the new
+    states, an index per vertex) and the modelview matrix (``modelview``: glBegin
+    records it when it differs from the one recorded last, and the draw transforms each
+    primitive's vertices by the matrix current at its glBegin).  A scene of a hundred
+    small objects, each with its own glPushMatrix / glTranslate / glMaterial, is then
+    one draw instead of a hundred, each of which cost a whole pass of the pipeline.
     """
     __slots__ = ("klass", "positions", "normals", "colors", "secondaries", "texcoords",
-                 "edge_flags", "material_changes", "material_states", "parts", "_mark")
+                 "edge_flags", "material_changes", "material_states", "modelviews", "_mv",
+                 "mesa_starts", "new_mesa_batch", "parts", "_mark")
 
-    def __init__(self, klass, material):
+    def __init__(self, klass, material, modelview=None):
         self.klass = klass
         self.positions = []
         self.normals = []
@@ -71,6 +80,17 @@ class Batch:
         self.edge_flags = []
         self.material_changes = [0.0, 0.0]
         self.material_states = [material]
+        # [(first vertex, modelview (4, 4) copy)], in vertex order; _mv: the context's
+        # matrix object recorded last (the API replaces its matrices, never writes them
+        # in place, so the same object is the same matrix)
+        self.modelviews = [] if modelview is None else [(0, modelview.copy())]
+        self._mv = modelview
+        # the first vertex of each of the vertex batches Mesa would have made of this one
+        # (it ends one at a matrix change and at a glMaterial outside glBegin / glEnd):
+        # llvmpipe decides per vertex batch how it splits quads (``draw._quads_13``);
+        # new_mesa_batch: the next glBegin starts one
+        self.mesa_starts = [0]
+        self.new_mesa_batch = False
         self.parts = []
         self._mark = None
 
@@ -86,6 +106,9 @@ class Batch:
                              len(self.secondaries), len(self.texcoords), len(self.edge_flags),
                              len(self.material_changes)))
         at = len(self.positions)
+        if self.new_mesa_batch:
+            self.mesa_starts.append(at // 4)
+            self.new_mesa_batch = False
         _record_current(self.normals, at, normal)
         _record_current(self.colors, at, color)
         _record_current(self.secondaries, at, secondary)
@@ -131,9 +154,26 @@ class Batch:
         self.edge_flags.extend((len(self.positions), float(bool(flag))))
 
     def material(self, front, back):
-        """glMaterial between glBegin and glEnd: the following vertices use (front, back)."""
+        """glMaterial (between glBegin and glEnd, or between primitives of the batch): the
+        following vertices use (front, back)."""
         self.material_states.append((front, back))
         self.material_changes.extend((len(self.positions), float(len(self.material_states) - 1)))
+
+    def fresh_material(self, front, back):
+        """Whether (front, back) are the states recorded last and no vertex has been
+        emitted since (a run of glMaterial calls between two primitives: the states it
+        already copied are this batch's own, and may be written again)."""
+        last = self.material_states[-1]
+        return (last[0] is front and last[1] is back
+                and self.material_changes[-2] == len(self.positions))
+
+    def modelview(self, mv):
+        """glBegin with modelview mv (4, 4) current: recorded when it is another matrix
+        than the last one recorded (the primitives from here on are transformed by it)."""
+        self._mv = mv
+        if not np.array_equal(mv, self.modelviews[-1][1]):
+            self.modelviews.append((len(self.positions) // 4, mv.copy()))
+            self.new_mesa_batch = True
 
     def sync(self, ctx):
         """Bring ctx's current normal, colour and texture coordinates up to date with the

@@ -164,7 +164,7 @@ def transform_vertices(positions, normals, eye_from_object, normal_matrix, clip_
 
 
 @parallel_kernel
-def transform_homogeneous(pos, nrm, tex, MV, Minv, P, T, normal_mode, rescale,
+def transform_homogeneous(pos, nrm, tex, MV, Minv, P, T, normal_mode, rescale, run,
                           p_eye, n_eye, clip, uv):
     """The GL vertex stage's transforms, for homogeneous object-space positions:
     p4 = MV pos, p_eye = p4.xyz / p4.w (0 where w = 0), clip = P p4; n_eye = n^T Minv
@@ -172,15 +172,23 @@ def transform_homogeneous(pos, nrm, tex, MV, Minv, P, T, normal_mode, rescale,
     zero stays zero) or divided by rescale (2: GL_RESCALE_NORMAL); texture coordinates
     (T tex).st / q (as they are where q = 0).
 
-    pos, tex: (N, 4); nrm: (N, 3); MV, P, T: (4, 4); Minv: (3, 3); out: p_eye, n_eye
+    The modelview may differ from run to run of the vertices (a batch of primitives
+    drawn between glPushMatrix / glTranslate / ...): vertex v takes run[v]'s MV, Minv,
+    normal_mode and rescale (run empty: run 0 for every vertex), the arithmetic a draw of
+    its run alone would do.
+
+    pos, tex: (N, 4); nrm: (N, 3); MV: (G, 4, 4); Minv: (G, 3, 3); normal_mode: (G,)
+    int64; rescale: (G,); run: (N,) int32 or (0,); P, T: (4, 4); out: p_eye, n_eye
     (N, 3), clip (N, 4), uv (N, 2), float64.
     """
+    runs = run.shape[0] > 0
     for v in prange(pos.shape[0]):
+        g = run[v] if runs else 0
         x, y, z, w = pos[v, 0], pos[v, 1], pos[v, 2], pos[v, 3]
-        ex = MV[0, 0] * x + MV[0, 1] * y + MV[0, 2] * z + MV[0, 3] * w
-        ey = MV[1, 0] * x + MV[1, 1] * y + MV[1, 2] * z + MV[1, 3] * w
-        ez = MV[2, 0] * x + MV[2, 1] * y + MV[2, 2] * z + MV[2, 3] * w
-        ew = MV[3, 0] * x + MV[3, 1] * y + MV[3, 2] * z + MV[3, 3] * w
+        ex = MV[g, 0, 0] * x + MV[g, 0, 1] * y + MV[g, 0, 2] * z + MV[g, 0, 3] * w
+        ey = MV[g, 1, 0] * x + MV[g, 1, 1] * y + MV[g, 1, 2] * z + MV[g, 1, 3] * w
+        ez = MV[g, 2, 0] * x + MV[g, 2, 1] * y + MV[g, 2, 2] * z + MV[g, 2, 3] * w
+        ew = MV[g, 3, 0] * x + MV[g, 3, 1] * y + MV[g, 3, 2] * z + MV[g, 3, 3] * w
         if ew != 0.0:
             p_eye[v, 0], p_eye[v, 1], p_eye[v, 2] = ex / ew, ey / ew, ez / ew
         else:
@@ -188,17 +196,19 @@ def transform_homogeneous(pos, nrm, tex, MV, Minv, P, T, normal_mode, rescale,
         for r in range(4):
             clip[v, r] = P[r, 0] * ex + P[r, 1] * ey + P[r, 2] * ez + P[r, 3] * ew
         a, b, c = nrm[v, 0], nrm[v, 1], nrm[v, 2]
-        nx = a * Minv[0, 0] + b * Minv[1, 0] + c * Minv[2, 0]
-        ny = a * Minv[0, 1] + b * Minv[1, 1] + c * Minv[2, 1]
-        nz = a * Minv[0, 2] + b * Minv[1, 2] + c * Minv[2, 2]
-        if normal_mode == 1:
+        nx = a * Minv[g, 0, 0] + b * Minv[g, 1, 0] + c * Minv[g, 2, 0]
+        ny = a * Minv[g, 0, 1] + b * Minv[g, 1, 1] + c * Minv[g, 2, 1]
+        nz = a * Minv[g, 0, 2] + b * Minv[g, 1, 2] + c * Minv[g, 2, 2]
+        mode = normal_mode[g]
+        if mode == 1:
             ln = math.sqrt(nx * nx + ny * ny + nz * nz)
             if ln > 0.0:
                 nx, ny, nz = nx / ln, ny / ln, nz / ln
             else:
                 nx, ny, nz = 0.0, 0.0, 0.0
-        elif normal_mode == 2:
-            nx, ny, nz = nx / rescale, ny / rescale, nz / rescale
+        elif mode == 2:
+            k = rescale[g]
+            nx, ny, nz = nx / k, ny / k, nz / k
         n_eye[v, 0], n_eye[v, 1], n_eye[v, 2] = nx, ny, nz
         s0, t0, r0, q0 = tex[v, 0], tex[v, 1], tex[v, 2], tex[v, 3]
         ts = T[0, 0] * s0 + T[0, 1] * t0 + T[0, 2] * r0 + T[0, 3] * q0
