@@ -22,6 +22,10 @@ The ``sphere_immediate`` row is the GL immediate-mode path: the same program
 and glVertex3f per vertex, every frame) through speculum.gl and through PyOpenGL on Mesa;
 ``sphere_list`` draws the same sphere from a display list compiled once (glCallList per
 frame), which the issue's list does not name but a course program often does.
+``objects_immediate`` is a course program's scene of many small objects: 100 small
+spheres (64 triangles each, glBegin/glEnd strips), each drawn between glPushMatrix and
+glPopMatrix with its own glTranslatef, glRotatef, glScalef and glMaterialfv -- the cost
+of a draw and of the calls around it, not of the pixels.
 """
 import argparse
 import gc
@@ -137,6 +141,9 @@ def eye_lights(mode, name):
 # program on both sides: speculum.gl, and PyOpenGL on Mesa.
 IMMEDIATE = "sphere_immediate"
 DISPLAY_LIST = "sphere_list"        # the same sphere compiled once into a display list
+OBJECTS = "objects_immediate"       # 100 small spheres, a matrix and a material each
+GL_ROWS = (IMMEDIATE, DISPLAY_LIST, OBJECTS)
+OBJECT_STACKS, OBJECT_SLICES, OBJECT_GRID = 4, 8, 10
 IMMEDIATE_STACKS = IMMEDIATE_SLICES = 100       # 2 * 100 * 100 triangles
 
 
@@ -193,6 +200,56 @@ def _sphere_strips(gl, rings):
         gl.glEnd()
 
 
+def object_rings():
+    """The small sphere of ``objects_frame``: (OBJECT_STACKS + 1) rings of unit vectors."""
+    return [[(math.sin(math.pi * i / OBJECT_STACKS) * math.cos(2 * math.pi * j / OBJECT_SLICES),
+              math.cos(math.pi * i / OBJECT_STACKS),
+              math.sin(math.pi * i / OBJECT_STACKS) * math.sin(2 * math.pi * j / OBJECT_SLICES))
+             for j in range(OBJECT_SLICES + 1)] for i in range(OBJECT_STACKS + 1)]
+
+
+def objects_frame(gl, rings):
+    """One frame of the many-objects row: clear, OBJECT_GRID^2 small spheres on a grid,
+    each with its own transform and diffuse colour, glFinish."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    n = OBJECT_GRID
+    for k in range(n * n):
+        gl.glPushMatrix()
+        gl.glTranslatef(-0.81 + 1.8 * (k % n) / (n - 1), -0.79 + 1.8 * (k // n) / (n - 1), 0.0)
+        gl.glRotatef(7.0 * k, 0.3, 1.0, 0.1)
+        gl.glScalef(0.085, 0.085, 0.085)
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE,
+                        [0.2 + 0.6 * (k % n) / n, 0.8 - 0.6 * (k // n) / n, 0.4, 1.0])
+        for i in range(OBJECT_STACKS):
+            a, b = rings[i], rings[i + 1]
+            gl.glBegin(gl.GL_TRIANGLE_STRIP)
+            for j in range(OBJECT_SLICES + 1):
+                x, y, z = a[j]
+                gl.glNormal3f(x, y, z)
+                gl.glVertex3f(x, y, z)
+                x, y, z = b[j]
+                gl.glNormal3f(x, y, z)
+                gl.glVertex3f(x, y, z)
+            gl.glEnd()
+        gl.glPopMatrix()
+    gl.glFinish()
+
+
+def gl_row_frame(gl, name, w, h):
+    """The set-up of a GL row (``immediate_setup``, and the row's own: the display list,
+    GL_NORMALIZE for the scaled objects) -> its frame function."""
+    immediate_setup(gl, w, h)
+    if name == OBJECTS:
+        gl.glEnable(gl.GL_NORMALIZE)
+        rings = object_rings()
+        return lambda: objects_frame(gl, rings)
+    rings = immediate_rings()
+    if name == DISPLAY_LIST:
+        lst = immediate_list(gl, rings)
+        return lambda: list_frame(gl, lst)
+    return lambda: immediate_frame(gl, rings)
+
+
 def immediate_frame(gl, rings):
     """One frame: clear, the sphere in immediate mode, glFinish."""
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
@@ -225,21 +282,19 @@ class _GLFrame:
         return sgl.read_image()
 
 
-def speculum_immediate_fn(w, h, threads=None, display_list=False):
+def speculum_immediate_fn(w, h, threads=None, display_list=False, name=None):
+    """A frame function of a GL row (name one of GL_ROWS; by default the immediate-mode
+    sphere, or with display_list its display list)."""
     import speculum.gl as sgl
     from speculum.core.jit import threads as jit_threads
+    name = name or (DISPLAY_LIST if display_list else IMMEDIATE)
     ctx = sgl.create_context(w, h)
-    immediate_setup(sgl, w, h)
-    rings = immediate_rings()
-    lst = immediate_list(sgl, rings) if display_list else None
+    draw = gl_row_frame(sgl, name, w, h)
 
     def frame():
         sgl.make_current(ctx)
         with jit_threads(threads):
-            if display_list:
-                list_frame(sgl, lst)
-            else:
-                immediate_frame(sgl, rings)
+            draw()
         return _GLFrame()
     return frame
 
@@ -320,14 +375,8 @@ ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 0, 0, None)
 buf = np.zeros((h, w, 4), np.uint8)
 osmesa.OSMesaMakeCurrent(ctx, buf, gl.GL_UNSIGNED_BYTE, w, h)
 gl.glViewport(0, 0, w, h)
-if name in (bench.IMMEDIATE, bench.DISPLAY_LIST):
-    bench.immediate_setup(gl, w, h)
-    rings = bench.immediate_rings()
-    if name == bench.DISPLAY_LIST:
-        lst = bench.immediate_list(gl, rings)
-        frame = lambda: bench.list_frame(gl, lst)
-    else:
-        frame = lambda: bench.immediate_frame(gl, rings)
+if name in bench.GL_ROWS:
+    frame = bench.gl_row_frame(gl, name, w, h)
     results = {}
     for mode in modes:
         results[mode] = bench.timed_frames(frame, repeats)
@@ -476,9 +525,9 @@ def bench_rows(scenes, resolutions, modes, repeats, threads=None):
                 release_memory()
                 gc.collect()
                 row_modes = {"overdraw": ["glsl_pt8"], IMMEDIATE: ["ff_dir1"],
-                             DISPLAY_LIST: ["ff_dir1"]}.get(name, modes)
-                if name in (IMMEDIATE, DISPLAY_LIST):
-                    fns = {m: speculum_immediate_fn(w, h, threads, name == DISPLAY_LIST)
+                             DISPLAY_LIST: ["ff_dir1"], OBJECTS: ["ff_dir1"]}.get(name, modes)
+                if name in GL_ROWS:
+                    fns = {m: speculum_immediate_fn(w, h, threads, name=name)
                            for m in row_modes}
                 else:
                     fns = {m: speculum_frame_fn(name, m, w, h, threads) for m in row_modes}
@@ -540,7 +589,7 @@ def startup_times():
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--scenes", default=f"bunny,dragon1p6m,quad,overdraw,{IMMEDIATE},{DISPLAY_LIST}")
+    ap.add_argument("--scenes", default=f"bunny,dragon1p6m,quad,overdraw,{IMMEDIATE},{DISPLAY_LIST},{OBJECTS}")
     ap.add_argument("--res", default="512x512,1920x1080")
     ap.add_argument("--modes", default=",".join(MODES))
     ap.add_argument("--repeats", type=int, default=3)
@@ -552,7 +601,7 @@ def main(argv=None):
     if a.quick:
         a.scenes, a.res, a.repeats = "bunny,quad", "512x512", 2
     scenes, modes = a.scenes.split(","), a.modes.split(",")
-    known_scenes = ("bunny", "dragon1p6m", "quad", "overdraw", IMMEDIATE, DISPLAY_LIST)
+    known_scenes = ("bunny", "dragon1p6m", "quad", "overdraw") + GL_ROWS
     for kind, given, known in (("scene", scenes, known_scenes), ("mode", modes, MODES)):
         unknown = [x for x in given if x not in known]
         if unknown:     # an unknown mode would silently render something else on each side

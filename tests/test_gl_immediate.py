@@ -726,3 +726,91 @@ def test_load_matrix_takes_the_values_at_the_call():
     assert img[SIZE // 2, SIZE // 2, 1] == 255
     assert img[SIZE // 2, SIZE // 2 + 12, 1] == 0
     np.testing.assert_array_equal(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX), np.eye(4))
+
+
+def _queued_objects(flush_each):
+    """Objects drawn by a display list (compiled immediate mode), glDrawArrays and
+    glDrawElements (quads: llvmpipe splits an indexed draw's along v1-v3) and glBegin /
+    glEnd in turn, each with its own matrix and material (the list is called by several
+    objects; one glDrawArrays reaches past the viewport's side).  The quads' colours are
+    red, black, green, black at their corners (colour material), so the diagonal they are
+    split along shows."""
+    _lit_scene()
+    gl.glEnable(gl.GL_NORMALIZE)
+    RKGK = np.array([(1.0, 0, 0, 1), (0, 0, 0, 1), (0, 1.0, 0, 1), (0, 0, 0, 1)])
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_TRIANGLE_STRIP)
+    for i in range(6):
+        gl.glNormal3f(0.2 * (i - 2.5), 0.3, 1.0)
+        gl.glVertex3f(-0.15 + 0.06 * i, 0.1 if i % 2 else -0.1, 0.02 * i)
+    gl.glEnd()
+    gl.glEndList()
+    quad = np.array([(-0.2, -0.19, 0.0), (0.21, -0.2, 0.05), (0.19, 0.2, 0.1), (-0.2, 0.21, 0.0)])
+    qn = np.array([(0.4, -0.4, 1.0), (-0.5, 0.1, 1.0), (0.0, 0.6, 1.0), (0.3, 0.3, 1.0)])
+    tri = np.array([(-0.2, -0.15, 0.0), (0.2, -0.17, 0.0), (0.01, 0.2, 0.1)])
+    F = gl.GL_FRONT_AND_BACK
+    for k in range(10):
+        gl.glPushMatrix()
+        gl.glTranslatef(-0.8 + 0.17 * k, 0.7 - 0.15 * k, 0.0)
+        gl.glRotatef(23.0 * k, 0.3, 0.4, 1.0)
+        gl.glMaterialfv(F, gl.GL_SPECULAR, [0.1 * k, 0.1 * k, 0.1 * k, 1.0])
+        gl.glMaterialf(F, gl.GL_SHININESS, 3.0 + 2.0 * k)
+        gl.glColor3f(0.2 + 0.07 * k, 0.8 - 0.05 * k, 0.3)
+        kind = k % 4
+        if kind == 0:
+            gl.glCallList(lst)
+        elif kind == 1:
+            gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+            gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+            gl.glVertexPointer(3, gl.GL_DOUBLE, 0, tri + (1.0 if k == 5 else 0.0))
+            gl.glNormalPointer(gl.GL_DOUBLE, 0, np.array([(0, 0, 1.0)] * 3))
+            gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+            gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+            gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+        elif kind == 2:
+            gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+            gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+            gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+            gl.glVertexPointer(3, gl.GL_DOUBLE, 0, quad)
+            gl.glNormalPointer(gl.GL_DOUBLE, 0, qn)
+            gl.glColorPointer(4, gl.GL_DOUBLE, 0, RKGK)
+            gl.glDrawElements(gl.GL_QUADS, 4, gl.GL_UNSIGNED_INT, np.arange(4, dtype=np.uint32))
+            gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+            gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+            gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+        else:
+            gl.glBegin(gl.GL_QUADS)
+            for p, nv, c in zip(quad, qn, RKGK):
+                gl.glColor4f(*c)
+                gl.glNormal3f(*nv)
+                gl.glVertex3f(*p)
+            gl.glEnd()
+        gl.glPopMatrix()
+        if flush_each:
+            gl.glFlush()
+    return _buffers()
+
+
+def test_lists_and_vertex_arrays_join_the_queued_draw(monkeypatch):
+    """glCallList and glDrawArrays / glDrawElements per object queue their arrays behind
+    the objects before them (and the immediate-mode batch closes into the queue): the
+    scene is one draw, with the bits of drawing each object alone."""
+    import speculum.gl.api as api
+    calls = []
+    real = api.draw
+
+    def counted(*args, **kwargs):
+        calls.append(args[1])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(api, "draw", counted)
+    one_by_one = _queued_objects(True)
+    assert len(calls) == 10
+    calls.clear()
+    gl.create_context(SIZE, SIZE)
+    queued = _queued_objects(False)
+    assert len(calls) == 1, calls
+    assert (queued[0][..., :3] > 0).any(axis=2).sum() > 100
+    np.testing.assert_array_equal(queued[0], one_by_one[0])
+    np.testing.assert_array_equal(queued[1], one_by_one[1])

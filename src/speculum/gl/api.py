@@ -7,6 +7,7 @@ raising off), refuses to run between glBegin and glEnd unless the spec allows it
 recorded instead of (or as well as) executed while a display list is being compiled.
 """
 import functools
+import math
 import re
 
 import numpy as np
@@ -16,7 +17,8 @@ from ..core.color import to_u8
 from ..raster.fragment_ops import fill_rows
 from .draw import BLEND_FACTORS, PRIMITIVES, draw
 from .errors import GLError, GLNotSupported
-from .immediate import LIVE, Batch, CompiledBatch, fast_color, fast_normal, fast_texcoord, fast_vertex
+from .immediate import (LIVE, Batch, Chunk, CompiledBatch, fast_color, fast_normal, fast_texcoord,
+                        fast_vertex, merge_chunks)
 from .state import (CAPABILITIES, CLIENT_ARRAYS, MAX_ATTRIB_STACK_DEPTH, MAX_CLIP_PLANES,
                     MAX_LIGHTS, MAX_LIST_NESTING, MAX_MODELVIEW_STACK_DEPTH,
                     MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_SIZE, MAX_TEXTURE_STACK_DEPTH,
@@ -99,7 +101,11 @@ _NO_FLUSH = re.compile(r"gl(Vertex|Color|SecondaryColor|Normal|TexCoord)[1-4](b|
                        # the batch records these itself (``immediate.Batch``): the matrix
                        # mode changes nothing drawn, a new modelview is taken at the next
                        # glBegin, glMaterial becomes a per-vertex material
-                       r"|glMatrixMode|glMaterial[fi]v?")
+                       r"|glMatrixMode|glMaterial[fi]v?"
+                       # the client's vertex arrays: a queued draw has copied what it read
+                       # of them; a list's calls flush by their own entry points
+                       r"|gl(Enable|Disable)ClientState|gl\w*Pointer|glInterleavedArrays"
+                       r"|glCallLists?")
 # calls that change the current matrix: they leave the batch alone while that matrix is
 # the modelview (which glBegin records); the projection and texture matrices apply to the
 # whole batch, so a change of them flushes it first
@@ -108,29 +114,51 @@ _MATRIX_CALL = re.compile(r"gl(PushMatrix|PopMatrix|LoadIdentity|(Load|Mult)(Tra
 
 
 def _flush(ctx):
-    """Draw the batch of immediate-mode primitives (one pipeline pass); a primitive still
-    open (glBegin without glEnd) stays for its glEnd."""
+    """Draw what is queued: the array draws (``ctx.queued``) and the batch of
+    immediate-mode primitives after them, in order, in one pipeline pass; a primitive
+    still open (glBegin without glEnd) stays for its glEnd."""
+    if ctx.begin_mode is not None:
+        return
+    chunks = ctx.queued
     batch = ctx.batch
-    if batch is None or ctx.begin_mode is not None:
+    if batch is None and not chunks:
         return
+    ctx.queued = []
     ctx.batch = None
-    if not batch.parts:
+    if batch is not None and batch.parts:
+        chunks.append(batch.chunk())
+    if not chunks:
         return
-    pos, nrm, col, sec, tex, edge, mat = batch.arrays()
-    states = batch.material_states
-    # (the modelviews recorded at the glBegin calls: the current one may have changed
-    # since, by calls that leave the batch queued)
-    modelviews = batch.modelviews
-    if len(states) > 1:                # glMaterial in the batch: a material per vertex
-        draw(ctx, batch.parts[0][0], pos, nrm, col, sec, tex, mat, states, parts=batch.parts,
-             edge_flags=edge, modelviews=modelviews, mesa_starts=batch.mesa_starts)
-    else:
-        draw(ctx, batch.parts[0][0], pos, nrm, col, sec, tex, parts=batch.parts, edge_flags=edge,
-             modelviews=modelviews, mesa_starts=batch.mesa_starts)
+    c = merge_chunks(chunks)
+    # (the modelviews recorded with the primitives: the current one may have changed
+    # since, by calls that leave them queued)
+    many = len(c.material_states) > 1          # glMaterial in the queue: one per vertex
+    draw(ctx, c.parts[0][0], c.pos, c.nrm, c.col, c.sec, c.tex, c.mat if many else None,
+         c.material_states, parts=c.parts, edge_flags=c.edge, modelviews=c.modelviews,
+         mesa_starts=c.mesa_starts, mesa_indexed=c.mesa_indexed)
+
+
+def _queue(ctx, chunk):
+    """Queue an array draw (``immediate.Chunk``) behind what is queued: the batch of
+    immediate-mode primitives closes into a chunk before it, and a draw of another class
+    (points, lines, triangles) flushes the queue first."""
+    klass = (ctx.batch.klass if ctx.batch is not None
+             else ctx.queued[0].klass if ctx.queued else chunk.klass)
+    if klass != chunk.klass:
+        _flush(ctx)
+    elif ctx.batch is not None:
+        if ctx.batch.parts:
+            ctx.queued.append(ctx.batch.chunk())
+        ctx.batch = None
+    ctx.queued.append(chunk)
+    ctx.queued_vertices = (ctx.queued_vertices if len(ctx.queued) > 1 else 0) + len(chunk)
+    if ctx.queued_vertices > MAX_BATCH_VERTICES or len(ctx.queued) >= MAX_QUEUED:
+        _flush(ctx)
 
 
 _CLASS = {C.GL_POINTS: 0, C.GL_LINES: 1, C.GL_LINE_STRIP: 1, C.GL_LINE_LOOP: 1}
 MAX_BATCH_VERTICES = 1 << 20
+MAX_QUEUED = 4096                   # array draws queued at most (merging them is linear)
 
 
 def flush():
@@ -153,7 +181,7 @@ def entry(fn=None, *, name=None):
     @functools.wraps(fn)
     def call(*args):
         ctx = _ctx()
-        if ctx.batch is not None and flushes and ctx.begin_mode is None and not (
+        if (ctx.batch is not None or ctx.queued) and flushes and ctx.begin_mode is None and not (
                 matrix_call and ctx.matrix_mode == C.GL_MODELVIEW):
             _flush(ctx)
         if ctx.compiling is not None and compiled:
@@ -612,26 +640,46 @@ def glPopMatrix(ctx):
     stack.pop()
 
 
+# The matrix calls run between the objects of a scene, a few per object: each builds its
+# matrix from Python floats (NumPy scalars and np.eye cost more than the product) and
+# multiplies as GL does, C = C M.
 @entry
 def glTranslatef(ctx, x, y, z):
-    m = np.eye(4)
-    m[:3, 3] = (x, y, z)
-    ctx.matrix = ctx.matrix @ m
+    ctx.matrix = ctx.matrix @ np.array([[1.0, 0.0, 0.0, float(x)], [0.0, 1.0, 0.0, float(y)],
+                                        [0.0, 0.0, 1.0, float(z)], [0.0, 0.0, 0.0, 1.0]])
 
 
 @entry
 def glScalef(ctx, x, y, z):
-    ctx.matrix = ctx.matrix @ np.diag([float(x), float(y), float(z), 1.0])
+    ctx.matrix = ctx.matrix @ np.array([[float(x), 0.0, 0.0, 0.0], [0.0, float(y), 0.0, 0.0],
+                                        [0.0, 0.0, float(z), 0.0], [0.0, 0.0, 0.0, 1.0]])
 
 
 @entry
 def glRotatef(ctx, angle, x, y, z):
-    axis = np.array([x, y, z], dtype=np.float64)
-    n = np.linalg.norm(axis)
+    angle, x, y, z = float(angle), float(x), float(y), float(z)
+    if not (math.isfinite(angle) and math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
+        raise ValueError(f"glRotate: the angle and axis must be finite, got {angle!r}, "
+                         f"{[x, y, z]}")
+    n = math.sqrt(x * x + y * y + z * z)
     if n == 0:
         return      # GL: a zero axis leaves the matrix unchanged (Mesa)
-    from ..core.transforms import rotate
-    ctx.matrix = ctx.matrix @ rotate(angle, axis / n)
+    ctx.matrix = ctx.matrix @ _rotation(angle, x / n, y / n, z / n)
+
+
+def _rotation(angle_deg, x, y, z):
+    """The rotation matrix (4, 4) of ``core.transforms.rotate(angle_deg, (x, y, z))`` for
+    a unit axis, computed in Python floats (NumPy scalars cost more than the product):
+    the axis normalised again as rotate does, then its formula."""
+    n = math.sqrt(x * x + y * y + z * z)
+    x, y, z = x / n, y / n, z / n
+    t = math.radians(float(angle_deg))
+    c, s = math.cos(t), math.sin(t)
+    C = 1.0 - c
+    return np.array([[x * x * C + c, x * y * C - z * s, x * z * C + y * s, 0.0],
+                     [y * x * C + z * s, y * y * C + c, y * z * C - x * s, 0.0],
+                     [x * z * C - y * s, y * z * C + x * s, z * z * C + c, 0.0],
+                     [0.0, 0.0, 0.0, 1.0]])
 
 
 @entry
@@ -660,7 +708,8 @@ for _n, _f in (("glTranslated", glTranslatef), ("glScaled", glScalef), ("glRotat
 def glBegin(ctx, mode):
     mode = _enum(mode, PRIMITIVES)
     klass = _CLASS.get(mode, 2)
-    if ctx.batch is not None and ctx.batch.klass != klass:
+    if (ctx.batch is not None and ctx.batch.klass != klass) or (
+            ctx.queued and ctx.queued[0].klass != klass):
         _flush(ctx)
     mv = ctx.stacks[C.GL_MODELVIEW][-1]
     if ctx.batch is None:
@@ -992,15 +1041,22 @@ def _array_attributes(ctx, idx):
     return pos, nrm, col, sec, tex
 
 
+def _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, indexed):
+    """A vertex-array draw of the whole arrays, queued (``_queue``)."""
+    if len(pos) == 0:
+        return
+    _queue(ctx, Chunk.of_arrays(_CLASS.get(mode, 2), [(mode, len(pos))], pos, nrm, col, sec,
+                                tex, None, ctx.front, ctx.back, ctx.modelview, indexed))
+
+
 def _draw_indices(ctx, mode, idx, indexed=False):
-    _flush(ctx)
     if not ctx.client_enabled[C.GL_VERTEX_ARRAY] or C.GL_VERTEX_ARRAY not in ctx.pointers:
         return      # GL: nothing is drawn without a vertex array
     _check_supported(ctx)
     pos, nrm, col, sec, tex = _array_attributes(ctx, idx)
     if ctx.client_enabled[C.GL_COLOR_ARRAY] and len(idx):
         ctx.current_color = tuple(col[-1])      # GL: the current colour becomes the last one
-    draw(ctx, mode, pos, nrm, col, sec, tex, indexed=indexed)
+    _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, indexed)
 
 
 def _compiled_draw(mode, pos, nrm, col, sec, tex, indexed=False):
@@ -1012,9 +1068,8 @@ def _compiled_draw(mode, pos, nrm, col, sec, tex, indexed=False):
             ctx.compiling[2].append((replay, ()))
             if ctx.compiling[1] == C.GL_COMPILE:
                 return
-        _flush(ctx)
         _check_supported(ctx)
-        draw(ctx, mode, pos, nrm, col, sec, tex, indexed=indexed)
+        _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, indexed)
     return replay
 
 
@@ -1036,9 +1091,8 @@ def _array_draw(name, mode, idx, indexed=False):
         ctx.compiling[2].append((replay, ()))
         if ctx.compiling[1] == C.GL_COMPILE:
             return
-        _flush(ctx)
         _check_supported(ctx)
-        draw(ctx, mode, *data, indexed=indexed)
+        _queue_arrays(ctx, mode, *data, indexed)
         return
     _draw_indices(ctx, mode, idx, indexed)
 
@@ -1251,13 +1305,15 @@ def _run_compiled(ctx, cb):
         for fn, args in cb.calls:
             fn(*args)
         return
-    _flush(ctx)
     if cb.parts:
         _check_supported(ctx)
         initial = (ctx.current_normal, ctx.current_color, ctx.current_secondary,
                    ctx.current_texcoord, (float(ctx.current_edge_flag),))
         pos, nrm, col, sec, tex, edge = cb.arrays(initial)
-        draw(ctx, cb.parts[0][0], pos, nrm, col, sec, tex, parts=cb.parts, edge_flags=edge)
+        # queued: a list called per object, between matrix and material changes, joins
+        # the objects' one draw
+        _queue(ctx, Chunk.of_arrays(cb.klass, cb.parts, pos, nrm, col, sec, tex, edge,
+                                    ctx.front, ctx.back, ctx.modelview, False))
     for attr, value in cb.finals.items():
         setattr(ctx, attr, value)
     _track_color_material(ctx)
@@ -1435,8 +1491,11 @@ def _set_material(ctx, face, pname, v, ints):
     if rec is not None and not rec.fresh_material(ctx.front, ctx.back):
         # with primitives queued (or inside glBegin/glEnd) the following vertices get the
         # new material and those before keep theirs: copy on write
-        ctx.front, ctx.back = ctx.front.copy(), ctx.back.copy()
+        ctx.front, ctx.back = ctx.front.shallow_copy(), ctx.back.shallow_copy()
         rec.material(ctx.front, ctx.back)
+    elif rec is None and ctx.queued:
+        # (the queued array draws hold the states current at their calls)
+        ctx.front, ctx.back = ctx.front.shallow_copy(), ctx.back.shallow_copy()
     if rec is not None and ctx.begin_mode is None:
         rec.new_mesa_batch = True       # (Mesa flushes its vertices here)
     targets = [m for f, m in ((C.GL_FRONT, ctx.front), (C.GL_BACK, ctx.back))

@@ -332,25 +332,39 @@ def _raster_rect(ctx):
 
 
 # --------------------------------------------------------------------------- the draw
-def _quads_13(ctx, parts, pos, clip, modelviews, starts):
+def _quads_13(ctx, parts, pos, clip, modelviews, starts, indexed=None):
     """Whether the quads of each part split along v1-v3: llvmpipe does so for all quads
     of a vertex batch (the glBegin/glEnd pairs between two of its flushes) in which some
     vertex needs clipping (near / far, the viewport's sides or an enabled user clip
-    plane).  starts: the first vertex of each of Mesa's vertex batches (a matrix change
-    starts one, so each lies under one of ``modelviews``).  -> a bool for all parts, or
-    a tuple of one per part."""
+    plane), and for those of a glDrawElements.  starts: the first vertex of each of
+    Mesa's vertex batches (a matrix change starts one, so each lies under one of
+    ``modelviews``); indexed: per batch, whether it is a glDrawElements (None: none is).
+    -> a bool for all parts, or a tuple of one per part."""
     n = len(pos)
-    mv_starts = np.array([s for s, _ in modelviews])
-    need = []
-    for b, s in enumerate(starts):
-        e = starts[b + 1] if b + 1 < len(starts) else n
-        wc = clip[s:e, 3:4]
-        q = bool((np.abs(clip[s:e, :3]) > wc).any() or (wc <= 0).any())
-        M = np.asarray(modelviews[int(np.searchsorted(mv_starts, s, side="right")) - 1][1])
-        for i in range(len(ctx.clip_planes)):
-            if not q and ctx.enabled[C.GL_CLIP_PLANE0 + i]:
-                q = bool(((pos[s:e] @ M.T @ ctx.clip_planes[i]) < 0).any())
-        need.append(q)
+    wc = clip[:, 3:4]
+    # per vertex whether it needs clipping, then per batch (its range of vertices)
+    v_need = (np.abs(clip[:, :3]) > wc).any(axis=1) | (wc[:, 0] <= 0)
+    s_arr = np.array(starts)
+    nonempty = s_arr < n
+    need = np.zeros(len(starts), bool)
+    if nonempty.any():
+        # (reduceat over the batches that have vertices; an empty one needs nothing)
+        need[nonempty] = np.logical_or.reduceat(v_need, s_arr[nonempty])
+        ends = np.append(s_arr[1:], n)
+        need &= ends > s_arr
+    planes = [ctx.clip_planes[i] for i in range(len(ctx.clip_planes))
+              if ctx.enabled[C.GL_CLIP_PLANE0 + i]]
+    if planes:
+        mv_starts = np.array([s for s, _ in modelviews])
+        for b, s in enumerate(starts):
+            e = starts[b + 1] if b + 1 < len(starts) else n
+            M = np.asarray(modelviews[int(np.searchsorted(mv_starts, s, side="right")) - 1][1])
+            for plane in planes:
+                if not need[b] and e > s:
+                    need[b] = bool(((pos[s:e] @ M.T @ plane) < 0).any())
+    if indexed is not None:
+        need |= np.array(indexed, bool)
+    need = need.tolist()
     if len(need) == 1:
         return need[0]
     first = np.concatenate([[0], np.cumsum([k for _, k in parts])[:-1]])
@@ -410,7 +424,7 @@ def _batched_lines(parts):
 
 
 def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, parts=None,
-         indexed=False, edge_flags=None, modelviews=None, mesa_starts=None):
+         indexed=False, edge_flags=None, modelviews=None, mesa_starts=None, mesa_indexed=None):
     """pos (N, 4), nrm (N, 3), col (N, 4), sec (N, 4), tex (N, 4) float64 object-space
     vertex arrays of one primitive of ``mode`` or, with ``parts`` = [(mode, n), ...], of
     consecutive primitives of one class (triangles, lines or points) drawn with the same
@@ -420,7 +434,8 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     (4, 4) matrix), ...] in vertex order, the modelview of each run of vertices (the
     batch's primitives between glPushMatrix, glTranslate, ...); by default the current
     one for all.  mesa_starts: the first vertex of each vertex batch Mesa would have made
-    of these (``immediate.Batch``; by default one)."""
+    of these (``immediate.Batch``; by default one), and mesa_indexed whether each is a
+    glDrawElements (by default ``indexed`` for all)."""
     if parts is None:
         parts = [(mode, len(pos))]
     n = len(pos)
@@ -508,7 +523,8 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     if mode in TRIANGLE_MODES:
         quads_13 = indexed
         if not quads_13 and any(m == C.GL_QUADS for m, _ in parts):
-            quads_13 = _quads_13(ctx, parts, pos, clip, modelviews, mesa_starts or [0])
+            quads_13 = _quads_13(ctx, parts, pos, clip, modelviews, mesa_starts or [0],
+                                 mesa_indexed)
         faces, prov = _batched_triangles(parts, quads_13)
         fill_front, fill_back = ctx.polygon_mode
         if fill_front != C.GL_FILL or fill_back != C.GL_FILL:

@@ -201,6 +201,75 @@ class Batch:
         return pos, nrm, col, sec, tex, edge, mat
 
 
+    def chunk(self):
+        """The batch's primitives as a ``Chunk``.  (Its material states are not copied:
+        while anything is queued, glMaterial copies the current states before it writes
+        them, ``api._set_material``.)"""
+        pos, nrm, col, sec, tex, edge, mat = self.arrays()
+        return Chunk(self.klass, pos, nrm, col, sec, tex, edge, mat, self.material_states,
+                     self.modelviews, self.mesa_starts, [False] * len(self.mesa_starts),
+                     self.parts)
+
+
+class Chunk:
+    """Primitives of one class queued as arrays for a draw that several such chunks may
+    share: a closed immediate-mode batch, a display list's compiled run or a vertex-array
+    draw (glDrawArrays, glDrawElements).  A course program calls a display list or
+    glDrawElements per object between matrix and material changes: queued, a hundred
+    objects are one pass of the pipeline instead of a hundred.
+
+    pos (N, 4), nrm (N, 3), col, sec, tex (N, 4) float64 and edge (N,) bool as
+    ``Batch.arrays``; mat (N,) int32 indices into material_states [(front, back)];
+    modelviews [(first vertex, (4, 4))]; mesa_starts: the first vertex of each vertex
+    batch Mesa makes of them, and mesa_indexed, per such batch, whether it is a
+    glDrawElements (llvmpipe splits its quads along v1-v3); parts [(mode, n)].
+    """
+    __slots__ = ("klass", "pos", "nrm", "col", "sec", "tex", "edge", "mat", "material_states",
+                 "modelviews", "mesa_starts", "mesa_indexed", "parts")
+
+    def __init__(self, klass, pos, nrm, col, sec, tex, edge, mat, material_states, modelviews,
+                 mesa_starts, mesa_indexed, parts):
+        self.klass, self.pos, self.nrm, self.col, self.sec, self.tex = klass, pos, nrm, col, sec, tex
+        self.edge, self.mat, self.material_states = edge, mat, material_states
+        self.modelviews, self.mesa_starts, self.mesa_indexed = modelviews, mesa_starts, mesa_indexed
+        self.parts = parts
+
+    @classmethod
+    def of_arrays(cls, klass, parts, pos, nrm, col, sec, tex, edge, front, back, modelview,
+                  indexed):
+        """A draw of whole arrays under the current state: one Mesa vertex batch, with
+        the material states (front, back) current now (glMaterial copies them before it
+        writes them while anything is queued) and the modelview (4, 4), copied."""
+        n = len(pos)
+        return cls(klass, pos, nrm, col, sec, tex,
+                   np.ones(n, bool) if edge is None else edge, np.zeros(n, np.int32),
+                   [(front, back)], [(0, np.array(modelview, dtype=np.float64))],
+                   [0], [bool(indexed)], list(parts))
+
+    def __len__(self):
+        return len(self.pos)
+
+
+def merge_chunks(chunks):
+    """One Chunk of consecutive chunks of one class, vertices in order (indices into the
+    material states and the vertex offsets of modelviews and Mesa's batches shifted)."""
+    if len(chunks) == 1:
+        return chunks[0]
+    mats, states, modelviews, starts, indexed, parts = [], [], [], [], [], []
+    off = 0
+    for c in chunks:
+        mats.append(c.mat + np.int32(len(states)))
+        states.extend(c.material_states)
+        modelviews.extend((s + off, M) for s, M in c.modelviews)
+        starts.extend(s + off for s in c.mesa_starts)
+        indexed.extend(c.mesa_indexed)
+        parts.extend(c.parts)
+        off += len(c)
+    cat = lambda name: np.concatenate([getattr(c, name) for c in chunks])
+    return Chunk(chunks[0].klass, cat("pos"), cat("nrm"), cat("col"), cat("sec"), cat("tex"),
+                 cat("edge"), np.concatenate(mats), states, modelviews, starts, indexed, parts)
+
+
 def _record_current(log, at, value):
     """glBegin's record of a current value (a tuple) in its change log, stamped at: none
     when it is the value recorded last (an attribute constant over the batch is then one

@@ -56,6 +56,14 @@ class MaterialState:
         other.__dict__ = {k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in self.__dict__.items()}
         return other
 
+    def shallow_copy(self):
+        """A new state with the same values, sharing their arrays: for copy on write
+        (glMaterial and colour-material tracking assign new arrays to the fields, and
+        nothing writes into them)."""
+        other = MaterialState.__new__(MaterialState)
+        other.__dict__.update(self.__dict__)
+        return other
+
 
 class TextureObject:
     """A texture name's state: levels uploaded by glTexImage2D and its parameters."""
@@ -195,6 +203,8 @@ class Context:
         # glBegin/glEnd
         self.begin_mode = None
         self.batch = None                # immediate.Batch: primitives queued for one draw
+        self.queued = []                 # immediate.Chunk: array draws queued before it
+        self.queued_vertices = 0         # their vertices
         self.primitive = None            # the batch, between glBegin and glEnd
         self.recording = None            # the same while the fast entry points may fill it
         # attribute stacks
