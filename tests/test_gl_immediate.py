@@ -814,3 +814,32 @@ def test_lists_and_vertex_arrays_join_the_queued_draw(monkeypatch):
     assert (queued[0][..., :3] > 0).any(axis=2).sum() > 100
     np.testing.assert_array_equal(queued[0], one_by_one[0])
     np.testing.assert_array_equal(queued[1], one_by_one[1])
+
+
+def test_material_table_follows_glMaterial_between_frames():
+    """The pipeline's material row is kept on the material state until a field of it is
+    set: a glMaterial between two frames (nothing queued, the state written in place)
+    must reach the next draw, and glPushAttrib / glPopAttrib's copies must keep theirs."""
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [0.0, 0.0, 1.0, 0.0])
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, [0.0, 0.0, 0.0, 1.0])
+
+    def frame(diffuse):
+        if diffuse is not None:
+            gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, diffuse)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glNormal3f(0.0, 0.0, 1.0)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in [(-0.6, -0.6), (0.6, -0.6), (0.0, 0.6)]:
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        img, _ = _buffers()
+        return img[SIZE // 2, SIZE // 2, :3].tolist()
+
+    assert frame([1.0, 0.0, 0.0, 1.0]) == [255, 0, 0]
+    assert frame([0.0, 1.0, 0.0, 1.0]) == [0, 255, 0]
+    gl.glPushAttrib(gl.GL_LIGHTING_BIT)
+    assert frame([0.0, 0.0, 1.0, 1.0]) == [0, 0, 255]
+    gl.glPopAttrib()
+    assert frame(None) == [0, 255, 0]

@@ -199,16 +199,22 @@ def packed_lights(ctx):
     return np.array(rows, dtype=np.float64), len(rows)
 
 
-def _material_row(m, texture_index):
-    r = [0.0] * MATERIAL_SIZE
-    r[M_EMISSION:M_EMISSION + 3] = m.emission[:3].tolist()
-    r[M_AMBIENT:M_AMBIENT + 3] = m.ambient[:3].tolist()
-    r[M_DIFFUSE:M_DIFFUSE + 3] = m.diffuse[:3].tolist()
-    r[M_ALPHA] = float(m.diffuse[3])
-    r[M_SPECULAR:M_SPECULAR + 3] = m.specular[:3].tolist()
-    r[M_SHININESS] = float(m.shininess)
-    r[M_TEXTURE] = float(texture_index)
-    return r
+def _material_row(m):
+    """The material table's row (MATERIAL_SIZE,) of MaterialState m, as a tuple, its
+    texture index 0 (the draw sets it).  Kept on the state until a field of it is set
+    (``MaterialState.__setattr__``): a queue of objects has a state per object, most of
+    them drawn again next frame."""
+    row = m.__dict__.get("_row")
+    if row is None:
+        r = [0.0] * MATERIAL_SIZE
+        r[M_EMISSION:M_EMISSION + 3] = m.emission[:3].tolist()
+        r[M_AMBIENT:M_AMBIENT + 3] = m.ambient[:3].tolist()
+        r[M_DIFFUSE:M_DIFFUSE + 3] = m.diffuse[:3].tolist()
+        r[M_ALPHA] = float(m.diffuse[3])
+        r[M_SPECULAR:M_SPECULAR + 3] = m.specular[:3].tolist()
+        r[M_SHININESS] = float(m.shininess)
+        row = m.__dict__["_row"] = tuple(r)
+    return row
 
 
 def bound_texture(ctx):
@@ -489,10 +495,9 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     t_index = 0 if texture is not None else -1
     if material_states is None:
         material_states = [(ctx.front, ctx.back)]
-    materials = np.zeros((len(material_states), 2, MATERIAL_SIZE))
-    for k, (front, back) in enumerate(material_states):
-        materials[k, 0] = _material_row(front, t_index)
-        materials[k, 1] = _material_row(back, t_index)
+    materials = np.array([(_material_row(front), _material_row(back))
+                          for front, back in material_states], dtype=np.float64)
+    materials[:, :, M_TEXTURE] = t_index
     if lighting and ctx.enabled[C.GL_COLOR_MATERIAL]:
         cm = _CM_MODES[ctx.color_material_mode] | _CM_FACES[ctx.color_material_face]
     elif lighting:

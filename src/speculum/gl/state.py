@@ -53,8 +53,16 @@ class MaterialState:
 
     def copy(self):
         other = MaterialState.__new__(MaterialState)
-        other.__dict__ = {k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in self.__dict__.items()}
+        other.__dict__.update({k: (v.copy() if isinstance(v, np.ndarray) else v)
+                               for k, v in self.__dict__.items()})
         return other
+
+    def __setattr__(self, name, value):
+        # a field set drops the cached row of the pipeline's material table
+        # (``gl.draw._material_row``)
+        d = self.__dict__
+        d[name] = value
+        d.pop("_row", None)
 
     def shallow_copy(self):
         """A new state with the same values, sharing their arrays: for copy on write
