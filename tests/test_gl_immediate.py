@@ -843,3 +843,32 @@ def test_material_table_follows_glMaterial_between_frames():
     assert frame([0.0, 0.0, 1.0, 1.0]) == [0, 0, 255]
     gl.glPopAttrib()
     assert frame(None) == [0, 255, 0]
+
+
+def test_queued_draws_keep_their_material():
+    """A draw queued by glCallList shares the material state current at its call; a
+    glMaterial after it, inside the next glBegin before any vertex (which writes the
+    batch's own copy when it has one), must not reach the queued draw."""
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [0.0, 0.0, 1.0, 0.0])
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, [0.0, 0.0, 0.0, 1.0])
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    for x, y in [(-0.9, -0.9), (-0.1, -0.9), (-0.5, 0.5)]:
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glEndList()
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, [1.0, 0.0, 0.0, 1.0])
+    gl.glCallList(lst)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, [0.0, 1.0, 0.0, 1.0])
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    for x, y in [(0.1, -0.9), (0.9, -0.9), (0.5, 0.5)]:
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    img, _ = _buffers()
+    assert img[12, 12, :3].tolist() == [255, 0, 0]         # the list's triangle, queued
+    assert img[12, SIZE - 12, :3].tolist() == [0, 255, 0]

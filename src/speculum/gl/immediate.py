@@ -160,11 +160,12 @@ class Batch:
         self.material_changes.extend((len(self.positions), float(len(self.material_states) - 1)))
 
     def fresh_material(self, front, back):
-        """Whether (front, back) are the states recorded last and no vertex has been
-        emitted since (a run of glMaterial calls between two primitives: the states it
-        already copied are this batch's own, and may be written again)."""
+        """Whether (front, back) are states this batch copied for a glMaterial (not the
+        ones current when it began, which draws queued before it may share), recorded
+        last, with no vertex emitted since: a run of glMaterial calls between two
+        vertices or primitives then writes the copies it already made."""
         last = self.material_states[-1]
-        return (last[0] is front and last[1] is back
+        return (len(self.material_states) > 1 and last[0] is front and last[1] is back
                 and self.material_changes[-2] == len(self.positions))
 
     def modelview(self, mv):
@@ -199,7 +200,6 @@ class Batch:
         edge = _per_vertex(self.edge_flags, 1, stamps)[:, 0] != 0.0
         mat = _per_vertex(self.material_changes, 1, stamps)[:, 0].astype(np.int32)
         return pos, nrm, col, sec, tex, edge, mat
-
 
     def chunk(self):
         """The batch's primitives as a ``Chunk``.  (Its material states are not copied:
