@@ -186,11 +186,12 @@ def immediate_setup(gl, w, h):
 
 
 def _sphere_strips(gl, rings):
-    """The sphere in immediate mode: a triangle strip per stack."""
-    for i in range(IMMEDIATE_STACKS):
+    """The sphere in immediate mode: a triangle strip per stack (rings: stacks + 1 rings
+    of slices + 1 unit vectors)."""
+    for i in range(len(rings) - 1):
         a, b = rings[i], rings[i + 1]
         gl.glBegin(gl.GL_TRIANGLE_STRIP)
-        for j in range(IMMEDIATE_SLICES + 1):
+        for j in range(len(a)):
             x, y, z = a[j]
             gl.glNormal3f(x, y, z)
             gl.glVertex3f(x, y, z)
@@ -220,17 +221,7 @@ def objects_frame(gl, rings):
         gl.glScalef(0.085, 0.085, 0.085)
         gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE,
                         [0.2 + 0.6 * (k % n) / n, 0.8 - 0.6 * (k // n) / n, 0.4, 1.0])
-        for i in range(OBJECT_STACKS):
-            a, b = rings[i], rings[i + 1]
-            gl.glBegin(gl.GL_TRIANGLE_STRIP)
-            for j in range(OBJECT_SLICES + 1):
-                x, y, z = a[j]
-                gl.glNormal3f(x, y, z)
-                gl.glVertex3f(x, y, z)
-                x, y, z = b[j]
-                gl.glNormal3f(x, y, z)
-                gl.glVertex3f(x, y, z)
-            gl.glEnd()
+        _sphere_strips(gl, rings)
         gl.glPopMatrix()
     gl.glFinish()
 

@@ -604,6 +604,22 @@ def test_gouraud_colours_are_the_closed_form_at_every_pixel(opaque):
     assert (narrow[:, :121] == 0).all() and (narrow[:, 128:] == 0).all()
 
 
+@pytest.fixture
+def draw_calls(monkeypatch):
+    """The mode of every draw the GL API hands to the pipeline (``gl.draw.draw``), in
+    order."""
+    import speculum.gl.api as api
+    calls = []
+    real = api.draw
+
+    def counted(*args, **kwargs):
+        calls.append(args[1])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(api, "draw", counted)
+    return calls
+
+
 def _objects(flush_each, normal_mode):
     """A dozen small lit objects, each drawn between glPushMatrix and glPopMatrix with
     its own translation, rotation and scale (one mirrored, one non-uniform, one flat to
@@ -662,22 +678,14 @@ def _objects(flush_each, normal_mode):
 
 @pytest.mark.parametrize("normal_mode", [None, gl.GL_NORMALIZE, gl.GL_RESCALE_NORMAL],
                          ids=["plain", "normalize", "rescale"])
-def test_batch_across_matrix_and_material_changes(normal_mode, monkeypatch):
+def test_batch_across_matrix_and_material_changes(normal_mode, draw_calls):
     """glPushMatrix / glTranslate / glRotate / glScale / glPopMatrix and glMaterial between
     primitives no longer flush the batch: each primitive is transformed by the modelview
     current at its glBegin and lit with the material current at its vertices.  The image
     and depth must be those of the same program drawn object by object (glFlush after
     each), bit for bit, and the batched program must reach the pipeline as one draw per
     class run, not one per object."""
-    import speculum.gl.api as api
-    calls = []
-    real = api.draw
-
-    def counted(*args, **kwargs):
-        calls.append(args[1])
-        return real(*args, **kwargs)
-
-    monkeypatch.setattr(api, "draw", counted)
+    calls = draw_calls
     one_by_one = _objects(True, normal_mode)
     draws_one_by_one = len(calls)
     calls.clear()
@@ -792,19 +800,11 @@ def _queued_objects(flush_each):
     return _buffers()
 
 
-def test_lists_and_vertex_arrays_join_the_queued_draw(monkeypatch):
+def test_lists_and_vertex_arrays_join_the_queued_draw(draw_calls):
     """glCallList and glDrawArrays / glDrawElements per object queue their arrays behind
     the objects before them (and the immediate-mode batch closes into the queue): the
     scene is one draw, with the bits of drawing each object alone."""
-    import speculum.gl.api as api
-    calls = []
-    real = api.draw
-
-    def counted(*args, **kwargs):
-        calls.append(args[1])
-        return real(*args, **kwargs)
-
-    monkeypatch.setattr(api, "draw", counted)
+    calls = draw_calls
     one_by_one = _queued_objects(True)
     assert len(calls) == 10
     calls.clear()
