@@ -1000,9 +1000,13 @@ def _fetch(ctx, array, idx):
     if need > raw.size:
         raise IndexError(f"vertex array read past its end: element {int(idx.max())} needs "
                          f"{need} bytes, the array has {raw.size}")
-    offs = idx[:, None] * stride + np.arange(size)[None, :] * dt.itemsize
-    bytes_ = raw[offs[..., None] + np.arange(dt.itemsize)]
-    return bytes_.reshape(len(idx), size * dt.itemsize).copy().view(dt).astype(np.float64).reshape(len(idx), size)
+    if len(idx) == 0:
+        return np.zeros((0, size))
+    # the elements as a strided view of the bytes (numpy reads unaligned elements too),
+    # gathered: the same values as reading each element's bytes, in a few NumPy calls
+    count = (raw.size - size * dt.itemsize) // stride + 1
+    elements = np.ndarray((count, size), dtype=dt, buffer=raw, strides=(stride, dt.itemsize))
+    return elements[idx].astype(np.float64)
 
 
 def _array_attributes(ctx, idx):
@@ -1020,12 +1024,15 @@ def _array_attributes(ctx, idx):
                 code = {np.int8: "b", np.uint8: "ub", np.int16: "s", np.uint16: "us",
                         np.int32: "i", np.uint32: "ui"}[dt.type]
                 a = _normalize_ints(a, code)
-            out = np.tile(current, (n, 1)).astype(np.float64)
+            out = np.empty((n, len(current)))
+            out[:] = current
             out[:, :a.shape[1]] = a
             if width == 4 and a.shape[1] == 3:
                 out[:, 3] = 1.0
             return out
-        return np.tile(current, (n, 1)).astype(np.float64)
+        out = np.empty((n, len(current)))
+        out[:] = current
+        return out
     nrm = attr(C.GL_NORMAL_ARRAY, ctx.current_normal, 3, True)
     col = attr(C.GL_COLOR_ARRAY, ctx.current_color, 4, True)
     sec = attr(C.GL_SECONDARY_COLOR_ARRAY, ctx.current_secondary, 4, True)
