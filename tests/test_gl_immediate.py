@@ -872,3 +872,28 @@ def test_queued_draws_keep_their_material():
     img, _ = _buffers()
     assert img[12, 12, :3].tolist() == [255, 0, 0]         # the list's triangle, queued
     assert img[12, SIZE - 12, :3].tolist() == [0, 255, 0]
+
+
+def test_matrix_calls_give_the_transforms_of_core():
+    """glRotate / glTranslate / glScale build their matrices in Python floats: the
+    products must be those of ``core.transforms`` (the axis normalised as glRotate
+    does), to within 2 units in the last place (equal here)."""
+    from speculum.core.transforms import rotate
+    rng = np.random.default_rng(7)
+    for _ in range(500):
+        M0 = rng.normal(size=(4, 4))
+        angle = float(rng.uniform(-720.0, 720.0))
+        axis = rng.normal(size=3) * 10.0 ** rng.uniform(-3, 3)
+        t = rng.normal(size=3)
+        s = rng.normal(size=3)
+        gl.glLoadMatrixd(M0.T.copy())
+        gl.glRotated(angle, *axis)
+        gl.glTranslated(*t)
+        gl.glScaled(*s)
+        got = np.asarray(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX)).reshape(4, 4).T
+        T = np.eye(4)
+        T[:3, 3] = t
+        ref = M0 @ rotate(angle, axis / np.linalg.norm(axis)) @ T @ np.diag([*s, 1.0])
+        np.testing.assert_array_max_ulp(got, ref, maxulp=2)
+    with pytest.raises(ValueError):
+        gl.glRotatef(float("nan"), 0.0, 0.0, 1.0)
