@@ -430,7 +430,7 @@ def _batched_lines(parts):
 
 
 def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, parts=None,
-         indexed=False, edge_flags=None, modelviews=None, mesa_starts=None, mesa_indexed=None):
+         edge_flags=None, modelviews=None, mesa_starts=None, mesa_indexed=None):
     """pos (N, 4), nrm (N, 3), col (N, 4), sec (N, 4), tex (N, 4) float64 object-space
     vertex arrays of one primitive of ``mode`` or, with ``parts`` = [(mode, n), ...], of
     consecutive primitives of one class (triangles, lines or points) drawn with the same
@@ -441,7 +441,7 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     batch's primitives between glPushMatrix, glTranslate, ...); by default the current
     one for all.  mesa_starts: the first vertex of each vertex batch Mesa would have made
     of these (``immediate.Batch``; by default one), and mesa_indexed whether each is a
-    glDrawElements (by default ``indexed`` for all)."""
+    glDrawElements (by default none is)."""
     if parts is None:
         parts = [(mode, len(pos))]
     n = len(pos)
@@ -526,8 +526,8 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
         vsec[:] = np.clip(sec[:, None, :3], 0.0, 1.0)     # glSecondaryColor
 
     if mode in TRIANGLE_MODES:
-        quads_13 = indexed
-        if not quads_13 and any(m == C.GL_QUADS for m, _ in parts):
+        quads_13 = False
+        if any(m == C.GL_QUADS for m, _ in parts):
             quads_13 = _quads_13(ctx, parts, pos, clip, modelviews, mesa_starts or [0],
                                  mesa_indexed)
         faces, prov = _batched_triangles(parts, quads_13)
