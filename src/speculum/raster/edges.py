@@ -24,6 +24,23 @@ MANY_TILES = -2          # in several tiles, or clipped (binning walks it again)
 
 
 @inline_kernel
+def column_tile(u, ntx, nty):
+    """The row-major index (ty * ntx + tx) of the u-th tile in column order (down each
+    column of tiles, the columns left to right), for a grid of ntx x nty tiles.
+
+    The passes deal tiles out to their threads as items u, every thread's from the whole
+    range (``core.jit.dealt``), so that at any moment the threads work on items u, u + 1,
+    ...  Numbered along the rows, those are horizontally neighbouring tiles: every row of
+    one tile ends where the same row of the other begins, and the threads' stores then
+    meet in the cache (the hardware prefetches past the end of a tile row into the
+    other's): two threads writing a 512 x 512 buffer tile by tile took twice as long as
+    with the tiles numbered in columns, and as long as one thread (measured on a 2-core
+    AMD EPYC).  Numbered down the columns, neighbouring items are tiles one above the
+    other, whose rows lie a tile's height apart."""
+    return (u % nty) * ntx + u // nty
+
+
+@inline_kernel
 def edge_bias(xa, ya, xb, yb):
     """0 if the edge a -> b owns the pixel centres on it (left or bottom edge), else 1."""
     dy = yb - ya

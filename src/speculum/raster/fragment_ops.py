@@ -13,7 +13,7 @@ from ..core.color import rgba8_word, u8_of_f32
 from ..core.jit import dealt, inline_kernel, kernel, parallel_kernel, prange, spread
 from ..shading.fragment import (FACE_FRONT, P_SHADE, P_TWO_SIDED, SHADE_FLAT, barycentric,
                                 shade_span, span_scratch)
-from .edges import SUBPIXEL
+from .edges import SUBPIXEL, column_tile
 from .passes import face_run_data, interpolated_row_state
 from .scan import TILE, TILE_BUFFER, fetch_triangle, visibility_records, window_depth
 
@@ -442,9 +442,11 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
         if interpolated_only:
             # (no span scratch: 18 arrays a group, for nothing)
             words = np.empty(TILE + 8, np.uint32)
-            # every n_groups-th tile from the group's first (in ``dealt`` order): each
-            # thread's groups cover the whole image
-            for k in range(dealt(g, n_groups), n_tiles, n_groups):
+            # every n_groups-th tile from the group's first (in ``dealt`` order, the tiles
+            # numbered down the columns: ``column_tile``): each thread's groups cover the
+            # whole image
+            for u in range(dealt(g, n_groups), n_tiles, n_groups):
+                k = column_tile(u, ntx, nty)
                 drawn, tx0, ty0, ni, nj = _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth,
                                                      tz, tid, func, reorder)
                 if not drawn:
@@ -464,7 +466,8 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
         xs = np.empty(TILE, np.int64)
         scr = span_scratch(TILE)
         out = scr[0]
-        for k in range(dealt(g, n_groups), n_tiles, n_groups):
+        for u in range(dealt(g, n_groups), n_tiles, n_groups):
+            k = column_tile(u, ntx, nty)
             drawn, tx0, ty0, ni, nj = _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth, tz,
                                                  tid, func, reorder)
             if not drawn:

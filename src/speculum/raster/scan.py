@@ -14,8 +14,10 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import dealt, inline_kernel, kernel, parallel_kernel, prange
+from ..core.runs import run_end
 from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
-from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, covers_small_box, edge_functions
+from .edges import (MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, column_tile, covers_small_box,
+                    edge_functions)
 
 WIDE = 16      # boxes at least this wide are first classified against the tile, and
 # their rows that an edge crosses are depth-tested over the covered interval alone
@@ -52,6 +54,7 @@ LANES_MIN = 3
 SMALL_EXTENT = 64
 # the tile buffers' length: a LANES step from any pixel of the tile stays inside
 TILE_BUFFER = TILE * TILE + LANES
+FEW_RUNS = 8            # a tile row with fewer changes of face is marked run by run
 # A record (``bin_triangles``) is a row of RECORD int32: the counter-clockwise snapped
 # vertices x0, y0, x1, y1, x2, y2, the face id (column FACE_ID), and (column CLOCKWISE) 1
 # when the face was clockwise in the window: a closed mesh's faces seen from outside
@@ -949,9 +952,11 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen, reo
         # does not)
         tz = np.empty(0, np.float32)
         tid = np.empty(0, np.int32)
-        # every n_groups-th tile from the group's first (in ``dealt`` order): each
-        # thread's groups cover the whole image
-        for k in range(dealt(g, n_groups), n_tiles, n_groups):
+        # every n_groups-th tile from the group's first (in ``dealt`` order, the tiles
+        # numbered down the columns: ``column_tile``): each thread's groups cover the
+        # whole image
+        for u in range(dealt(g, n_groups), n_tiles, n_groups):
+            k = column_tile(u, ntx, nty)
             ty0 = (k // ntx) * TILE
             tx0 = (k % ntx) * TILE
             nj = min(TILE, H - ty0)
@@ -980,19 +985,33 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen, reo
                     for i in range(ni):
                         drow[i] = zr[i]
                 # mark the faces shown: a row of one face (a large triangle's) once, after
-                # a vectorised test; any other row pixel by pixel with plain stores, the
-                # background's into the spare last entry (no branch per pixel: the
-                # runs of a dense mesh are a pixel or two, their ends unpredictable)
+                # a vectorised count of where the face changes; a row of a few runs (a
+                # large triangle's edge) once a run; any other row pixel by pixel with
+                # plain stores, the background's into the spare last entry (no branch per
+                # pixel: the runs of a dense mesh are a pixel or two, their ends
+                # unpredictable).  A store a pixel into the few entries of a large
+                # triangle's faces is a store into the cache line the other threads
+                # store into for the same faces: on a full-screen quad those rows took
+                # longer than the rest of the pass, and as long with two threads as with
+                # one (measured)
+                nxt = ir[1:]
+                changes = 0
+                for i in range(ni - 1):
+                    changes += np.int32(nxt[i] != ir[i])
                 first = ir[0]
-                differ = 0
-                for i in range(ni):
-                    differ |= ir[i] ^ first
-                if differ == 0:
+                if changes == 0:
                     if first >= 0 and first != last:
                         seen[first] = True
                         last = first
                     continue
                 last = -1
+                if changes < FEW_RUNS:
+                    i = 0
+                    while i < ni:
+                        f = ir[i]
+                        seen[f if f >= 0 else spare] = True
+                        i = run_end(ir, i, f)
+                    continue
                 for i in range(ni):
                     f = ir[i]
                     seen[f if f >= 0 else spare] = True
