@@ -8,6 +8,7 @@ recorded instead of (or as well as) executed while a display list is being compi
 """
 import functools
 import math
+import operator
 import re
 
 import numpy as np
@@ -757,7 +758,10 @@ def glEnd(ctx):
         # an error recorded between glBegin and glEnd surfaces here, as with PyOpenGL
         batch.discard()
         _fail(ctx.error)
-    if batch.open_vertices():
+    enabled = ctx.enabled
+    # (one lookup of the five flags: glEnd is called once a primitive, and the loop of
+    # _check_supported took a fifth of a glBegin/glEnd pair's time)
+    if any(_UNSUPPORTED_FLAGS(enabled)) and batch.open_vertices():
         try:
             _check_supported(ctx)
         except GLNotSupported:
@@ -768,15 +772,21 @@ def glEnd(ctx):
         _flush(ctx)
     # batched primitives take the tracked colours from their vertices, so bringing the
     # material up to date here does not change them
-    _track_color_material(ctx)
+    if enabled[C.GL_COLOR_MATERIAL]:
+        _track_color_material(ctx)
+
+
+_UNSUPPORTED = ((C.GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"), (C.GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"),
+                (C.GL_TEXTURE_GEN_S, "GL_TEXTURE_GEN_S"), (C.GL_TEXTURE_GEN_T, "GL_TEXTURE_GEN_T"),
+                (C.GL_TEXTURE_1D, "GL_TEXTURE_1D"))
+_UNSUPPORTED_FLAGS = operator.itemgetter(*(cap for cap, _ in _UNSUPPORTED))
 
 
 def _check_supported(ctx):
     """Refuse state whose effect speculum does not render, naming it (no silent wrong image)."""
-    for cap, what in ((C.GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"), (C.GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"),
-                      (C.GL_TEXTURE_GEN_S, "GL_TEXTURE_GEN_S"), (C.GL_TEXTURE_GEN_T, "GL_TEXTURE_GEN_T"),
-                      (C.GL_TEXTURE_1D, "GL_TEXTURE_1D")):
-        if ctx.enabled[cap]:
+    enabled = ctx.enabled
+    for cap, what in _UNSUPPORTED:
+        if enabled[cap]:
             raise GLNotSupported(f"{what} is enabled: speculum does not implement it yet")
 
 

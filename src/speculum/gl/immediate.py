@@ -274,10 +274,12 @@ def _record_current(log, at, value):
     """glBegin's record of a current value (a tuple) in its change log, stamped at: none
     when it is the value recorded last (an attribute constant over the batch is then one
     record, and needs no search per vertex)."""
-    value = list(map(float, value))
-    if not log or log[-len(value):] != value:
-        log.append(at)
-        log.extend(value)
+    # (compared before any conversion: the value is most often the one recorded last,
+    # and converting it first took half of glBegin's records)
+    if log and log[-len(value):] == list(value):
+        return
+    log.append(at)
+    log.extend(map(float, value))
 
 
 def _change_rows(changes, k):
