@@ -232,12 +232,17 @@ def _alias(name, fn):
 # --------------------------------------------------------------------------- argument forms
 def _values(args, n=None, name="value"):
     """Scalars or one sequence -> 1-D float64 array (PyOpenGL accepts lists, tuples, arrays)."""
-    a = np.asarray(args[0] if len(args) == 1 and not np.isscalar(args[0]) else args)
+    one = len(args) == 1 and (isinstance(args[0], (list, tuple, np.ndarray))
+                              or not np.isscalar(args[0]))
+    a = np.array(args[0] if one else args)      # (a copy: never a view of the caller's)
     if a.dtype.kind not in "biuf":
         # NumPy would turn None into NaN and "1.5" into 1.5; ctypes, under PyOpenGL,
         # refuses both
         raise TypeError(f"{name} expects numbers, got {args!r}")
-    a = a.astype(np.float64).reshape(-1)
+    if a.dtype != np.float64:
+        a = a.astype(np.float64)
+    if a.ndim != 1:
+        a = a.reshape(-1)
     if n is not None and a.size < n:
         raise TypeError(f"expected {n} values for {name}, got {a.size}")
     return a if n is None else a[:n]
@@ -642,18 +647,25 @@ def glPopMatrix(ctx):
 
 
 # The matrix calls run between the objects of a scene, a few per object: each builds its
-# matrix from Python floats (NumPy scalars and np.eye cost more than the product) and
-# multiplies as GL does, C = C M.
+# matrix M from Python floats (NumPy scalars, np.eye and a nested list cost more than the
+# product) and multiplies as GL does, C = C M (np.dot: 0.7x as long as @ for 4 x 4, the
+# same product).
+def _matrix_of(*m):
+    """A (4, 4) float64 matrix from its 16 entries, row by row (0.55x as long as from a
+    nested list)."""
+    return np.array(m).reshape(4, 4)
+
+
 @entry
 def glTranslatef(ctx, x, y, z):
-    ctx.matrix = ctx.matrix @ np.array([[1.0, 0.0, 0.0, float(x)], [0.0, 1.0, 0.0, float(y)],
-                                        [0.0, 0.0, 1.0, float(z)], [0.0, 0.0, 0.0, 1.0]])
+    ctx.matrix = np.dot(ctx.matrix, _matrix_of(1.0, 0.0, 0.0, float(x), 0.0, 1.0, 0.0, float(y),
+                                               0.0, 0.0, 1.0, float(z), 0.0, 0.0, 0.0, 1.0))
 
 
 @entry
 def glScalef(ctx, x, y, z):
-    ctx.matrix = ctx.matrix @ np.array([[float(x), 0.0, 0.0, 0.0], [0.0, float(y), 0.0, 0.0],
-                                        [0.0, 0.0, float(z), 0.0], [0.0, 0.0, 0.0, 1.0]])
+    ctx.matrix = np.dot(ctx.matrix, _matrix_of(float(x), 0.0, 0.0, 0.0, 0.0, float(y), 0.0, 0.0,
+                                               0.0, 0.0, float(z), 0.0, 0.0, 0.0, 0.0, 1.0))
 
 
 @entry
@@ -665,7 +677,7 @@ def glRotatef(ctx, angle, x, y, z):
     n = math.sqrt(x * x + y * y + z * z)
     if n == 0:
         return      # GL: a zero axis leaves the matrix unchanged (Mesa)
-    ctx.matrix = ctx.matrix @ _rotation(angle, x / n, y / n, z / n)
+    ctx.matrix = np.dot(ctx.matrix, _rotation(angle, x / n, y / n, z / n))
 
 
 def _rotation(angle_deg, x, y, z):
@@ -677,10 +689,10 @@ def _rotation(angle_deg, x, y, z):
     t = math.radians(float(angle_deg))
     c, s = math.cos(t), math.sin(t)
     C = 1.0 - c
-    return np.array([[x * x * C + c, x * y * C - z * s, x * z * C + y * s, 0.0],
-                     [y * x * C + z * s, y * y * C + c, y * z * C - x * s, 0.0],
-                     [x * z * C - y * s, y * z * C + x * s, z * z * C + c, 0.0],
-                     [0.0, 0.0, 0.0, 1.0]])
+    return _matrix_of(x * x * C + c, x * y * C - z * s, x * z * C + y * s, 0.0,
+                      y * x * C + z * s, y * y * C + c, y * z * C - x * s, 0.0,
+                      x * z * C - y * s, y * z * C + x * s, z * z * C + c, 0.0,
+                      0.0, 0.0, 0.0, 1.0)
 
 
 @entry
@@ -1499,6 +1511,9 @@ _MATERIAL_PNAMES = (C.GL_AMBIENT, C.GL_DIFFUSE, C.GL_AMBIENT_AND_DIFFUSE, C.GL_S
                     C.GL_SHININESS, C.GL_EMISSION, C.GL_COLOR_INDEXES)
 
 
+_NOTHING_TRACKED = frozenset()
+
+
 def _set_material(ctx, face, pname, v, ints):
     face = _enum(face, _FACES)
     pname = _enum(pname, _MATERIAL_PNAMES)
@@ -1515,9 +1530,9 @@ def _set_material(ctx, face, pname, v, ints):
         ctx.front, ctx.back = ctx.front.shallow_copy(), ctx.back.shallow_copy()
     if rec is not None and ctx.begin_mode is None:
         rec.new_mesa_batch = True       # (Mesa flushes its vertices here)
-    targets = [m for f, m in ((C.GL_FRONT, ctx.front), (C.GL_BACK, ctx.back))
-               if face in (f, C.GL_FRONT_AND_BACK)]
-    tracked, tracked_faces = set(), []
+    targets = ((ctx.front, ctx.back) if face == C.GL_FRONT_AND_BACK
+               else (ctx.front,) if face == C.GL_FRONT else (ctx.back,))
+    tracked, tracked_faces = _NOTHING_TRACKED, ()
     if ctx.enabled[C.GL_COLOR_MATERIAL]:
         # the colours GL_COLOR_MATERIAL tracks ignore glMaterial (as Mesa does)
         mode = ctx.color_material_mode
@@ -1532,12 +1547,13 @@ def _set_material(ctx, face, pname, v, ints):
         elif pname == C.GL_COLOR_INDEXES:
             m.color_indexes = v[:3].copy()
         else:
-            c = (v[:4] / (2 ** 31 - 1) if ints else v[:4]).copy()
-            skip = tracked if any(m is t for t in tracked_faces) else set()
+            # (each field its own array, made here)
+            c = v[:4] / (2 ** 31 - 1) if ints else v[:4].copy()
+            skip = tracked if any(m is t for t in tracked_faces) else _NOTHING_TRACKED
             if pname in (C.GL_AMBIENT, C.GL_AMBIENT_AND_DIFFUSE) and "ambient" not in skip:
-                m.ambient = c.copy()
+                m.ambient = c.copy() if pname == C.GL_AMBIENT_AND_DIFFUSE else c
             if pname in (C.GL_DIFFUSE, C.GL_AMBIENT_AND_DIFFUSE) and "diffuse" not in skip:
-                m.diffuse = c.copy()
+                m.diffuse = c
             if pname == C.GL_SPECULAR and "specular" not in skip:
                 m.specular = c
             if pname == C.GL_EMISSION and "emission" not in skip:
