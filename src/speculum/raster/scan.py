@@ -14,7 +14,6 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import dealt, inline_kernel, kernel, parallel_kernel, prange
-from ..core.runs import run_end
 from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
 from .edges import (MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, column_tile, covers_small_box,
                     edge_functions)
@@ -54,7 +53,6 @@ LANES_MIN = 3
 SMALL_EXTENT = 64
 # the tile buffers' length: a LANES step from any pixel of the tile stays inside
 TILE_BUFFER = TILE * TILE + LANES
-FEW_RUNS = 8            # a tile row with fewer changes of face is marked run by run
 # A record (``bin_triangles``) is a row of RECORD int32: the counter-clockwise snapped
 # vertices x0, y0, x1, y1, x2, y2, the face id (column FACE_ID), and (column CLOCKWISE) 1
 # when the face was clockwise in the window: a closed mesh's faces seen from outside
@@ -985,33 +983,19 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen, reo
                     for i in range(ni):
                         drow[i] = zr[i]
                 # mark the faces shown: a row of one face (a large triangle's) once, after
-                # a vectorised count of where the face changes; a row of a few runs (a
-                # large triangle's edge) once a run; any other row pixel by pixel with
-                # plain stores, the background's into the spare last entry (no branch per
-                # pixel: the runs of a dense mesh are a pixel or two, their ends
-                # unpredictable).  A store a pixel into the few entries of a large
-                # triangle's faces is a store into the cache line the other threads
-                # store into for the same faces: on a full-screen quad those rows took
-                # longer than the rest of the pass, and as long with two threads as with
-                # one (measured)
-                nxt = ir[1:]
-                changes = 0
-                for i in range(ni - 1):
-                    changes += np.int32(nxt[i] != ir[i])
+                # a vectorised test; any other row pixel by pixel with plain stores, the
+                # background's into the spare last entry (no branch per pixel: the
+                # runs of a dense mesh are a pixel or two, their ends unpredictable)
                 first = ir[0]
-                if changes == 0:
+                differ = 0
+                for i in range(ni):
+                    differ |= ir[i] ^ first
+                if differ == 0:
                     if first >= 0 and first != last:
                         seen[first] = True
                         last = first
                     continue
                 last = -1
-                if changes < FEW_RUNS:
-                    i = 0
-                    while i < ni:
-                        f = ir[i]
-                        seen[f if f >= 0 else spare] = True
-                        i = run_end(ir, i, f)
-                    continue
                 for i in range(ni):
                     f = ir[i]
                     seen[f if f >= 0 else spare] = True
