@@ -32,8 +32,8 @@ def column_tile(u, ntx, nty):
     range (``core.jit.dealt``), so that at any moment the threads work on items u, u + 1,
     ...  Numbered along the rows, those are horizontally neighbouring tiles: every row of
     one tile ends where the same row of the other begins, and the threads' stores then
-    meet in the cache (the hardware prefetches past the end of a tile row into the
-    other's): two threads writing a 512 x 512 buffer tile by tile took twice as long as
+    meet in the cache (likely the hardware prefetching past the end of a tile row into
+    the other's): two threads writing a 512 x 512 buffer tile by tile took twice as long as
     with the tiles numbered in columns, and as long as one thread (measured on a 2-core
     AMD EPYC).  Numbered down the columns, neighbouring items are tiles one above the
     other, whose rows lie a tile's height apart."""
