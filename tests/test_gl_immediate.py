@@ -176,7 +176,9 @@ def test_fast_entry_point_argument_forms(form):
 
 @pytest.mark.parametrize("call", [lambda: gl.glVertex3f("a", 0, 0), lambda: gl.glVertex3f(0, 0),
                                   lambda: gl.glNormal3f(None, 0, 1), lambda: gl.glColor4f(1, 0, 0),
-                                  lambda: gl.glVertex3fv([0.0, 1.0])])
+                                  lambda: gl.glVertex3fv([0.0, 1.0]),
+                                  lambda: gl.glVertex3f(0, 0, 0, 1), lambda: gl.glNormal3f(0, 0, 1, 0),
+                                  lambda: gl.glVertex3f(0, 0, 0, 1, 2)])
 def test_fast_entry_points_fail_as_the_full_ones(call):
     """A malformed call between glBegin and glEnd fails as it does where the full entry
     point takes it (outside any primitive's fast path), and records nothing."""
@@ -843,6 +845,25 @@ def test_material_table_follows_glMaterial_between_frames():
     assert frame([0.0, 0.0, 1.0, 1.0]) == [0, 0, 255]
     gl.glPopAttrib()
     assert frame(None) == [0, 255, 0]
+
+
+def test_material_rows_are_patched_as_they_would_be_built():
+    """glMaterial on a state whose table row is kept patches the row
+    (``MaterialState.__setattr__``): each field, on shallow copies that share the row,
+    gives the row a state with those fields builds afresh."""
+    from speculum.gl.state import MaterialState
+    rng = np.random.default_rng(3)
+    m = MaterialState()
+    m.row()
+    for name in ["diffuse", "ambient", "specular", "emission", "shininess", "diffuse"] * 3:
+        m = m.shallow_copy()
+        setattr(m, name, float(rng.uniform(0, 128)) if name == "shininess"
+                else rng.uniform(0, 1, 4))
+        fresh = MaterialState()
+        for field in ("ambient", "diffuse", "specular", "emission", "shininess"):
+            setattr(fresh, field, getattr(m, field))
+        assert m.row() == fresh.row()
+        assert len(m.row()) == gl_draw.MATERIAL_SIZE
 
 
 def test_queued_draws_keep_their_material():

@@ -717,9 +717,15 @@ for _n, _f in (("glTranslated", glTranslatef), ("glScaled", glScalef), ("glRotat
 
 
 # --------------------------------------------------------------------------- vertices
+_PRIMITIVE_ENUMS = {m: m for m in PRIMITIVES}     # a valid mode -> itself, an int
+
+
 @entry
 def glBegin(ctx, mode):
-    mode = _enum(mode, PRIMITIVES)
+    try:
+        mode = _PRIMITIVE_ENUMS[mode]     # (a course program's frame has hundreds of glBegin)
+    except (KeyError, TypeError):
+        mode = _enum(mode, PRIMITIVES)
     klass = _CLASS.get(mode, 2)
     if (ctx.batch is not None and ctx.batch.klass != klass) or (
             ctx.queued and ctx.queued[0].klass != klass):
@@ -780,7 +786,7 @@ def glEnd(ctx):
             batch.discard()
             raise
     batch.end()
-    if len(batch) > MAX_BATCH_VERTICES:
+    if len(batch.positions) > 4 * MAX_BATCH_VERTICES:
         _flush(ctx)
     # batched primitives take the tracked colours from their vertices, so bringing the
     # material up to date here does not change them
@@ -804,7 +810,10 @@ def _check_supported(ctx):
 
 def _floats(args, n, name):
     """n floats from scalars or one sequence (the hot path of immediate mode: no NumPy for
-    plain scalars)."""
+    plain scalars).  More scalars than n is a TypeError, as PyOpenGL's ctypes call
+    raises for glVertex3f(x, y, z, w)."""
+    if len(args) > n:
+        raise TypeError(f"{name}{n} takes {n} values, got {len(args)}")
     try:
         if n == 3:
             return (float(args[0]), float(args[1]), float(args[2]))

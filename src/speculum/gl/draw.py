@@ -43,6 +43,7 @@ from ..shading.fragment import (FACE_FRONT, P_AMBIENT, P_FOG_COLOR, P_FOG_DENSIT
 from ..shading.vertex import light_vertices, transform_homogeneous
 from ..texture import Texture, pack_textures
 from . import constants as C
+from .immediate import float_array
 from .state import cos_cutoff
 
 _BLEND_CODES = {C.GL_ZERO: 0, C.GL_ONE: 1, C.GL_SRC_COLOR: 2, C.GL_ONE_MINUS_SRC_COLOR: 3,
@@ -197,24 +198,6 @@ def packed_lights(ctx):
     if not rows:
         return np.zeros((1, LIGHT_SIZE)), 0
     return np.array(rows, dtype=np.float64), len(rows)
-
-
-def _material_row(m):
-    """The material table's row (MATERIAL_SIZE,) of MaterialState m, as a tuple, its
-    texture index 0 (the draw sets it).  Kept on the state until a field of it is set
-    (``MaterialState.__setattr__``): a queue of objects has a state per object, most of
-    them drawn again next frame."""
-    row = m.__dict__.get("_row")
-    if row is None:
-        r = [0.0] * MATERIAL_SIZE
-        r[M_EMISSION:M_EMISSION + 3] = m.emission[:3].tolist()
-        r[M_AMBIENT:M_AMBIENT + 3] = m.ambient[:3].tolist()
-        r[M_DIFFUSE:M_DIFFUSE + 3] = m.diffuse[:3].tolist()
-        r[M_ALPHA] = float(m.diffuse[3])
-        r[M_SPECULAR:M_SPECULAR + 3] = m.specular[:3].tolist()
-        r[M_SHININESS] = float(m.shininess)
-        row = m.__dict__["_row"] = tuple(r)
-    return row
 
 
 def bound_texture(ctx):
@@ -383,12 +366,15 @@ def _per_part(quads_13, parts):
     return quads_13 if isinstance(quads_13, tuple) else (bool(quads_13),) * len(parts)
 
 
-def _batched_triangles(parts, quads_13=False):
+def _batched_triangles(parts, quads_13=False, n=None):
     """Triangles and provoking vertices of consecutive primitives [(mode, n), ...]
     (read-only arrays: a program that draws the same primitives every frame gets them
-    from a cache); quads_13: a bool for every part, or a tuple of one per part."""
+    from a cache); quads_13: a bool for every part, or a tuple of one per part; n: their
+    vertices, when the caller knows."""
     parts = tuple(parts)
-    if sum(n for _, n in parts) <= _CACHED_VERTICES:
+    if n is None:
+        n = sum(k for _, k in parts)
+    if n <= _CACHED_VERTICES:
         return _assembled_cached(parts, quads_13)
     return _assembled(parts, quads_13)
 
@@ -465,12 +451,8 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     uv = ws.empty("gl.uv", (n, 2))
     # each run of vertices transformed by its own modelview, in one pass
     G = len(modelviews)
-    MVs = np.empty((G, 4, 4))
+    MVs = np.array([M for _, M in modelviews], dtype=np.float64).reshape(G, 4, 4)
     Minvs = np.empty((G, 3, 3))
-    modes = np.empty(G, np.int64)
-    scales = np.empty(G)
-    for g, (_, M) in enumerate(modelviews):
-        MVs[g] = M
     if G == 1:
         Minvs[0] = _linear_inverse(MVs[0])
     else:
@@ -480,8 +462,7 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
         except np.linalg.LinAlgError:
             for g in range(G):
                 Minvs[g] = _linear_inverse(MVs[g])
-    for g in range(G):
-        modes[g], scales[g] = _normal_mode(ctx, Minvs[g])
+    modes, scales = _normal_modes(ctx, Minvs)
     run = np.zeros(0, np.int32)
     if G > 1:
         starts = np.array([s for s, _ in modelviews], np.int64)
@@ -495,8 +476,13 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     t_index = 0 if texture is not None else -1
     if material_states is None:
         material_states = [(ctx.front, ctx.back)]
-    materials = np.array([(_material_row(front), _material_row(back))
-                          for front, back in material_states], dtype=np.float64)
+    # (the states' rows, kept on them, packed at once: a queue of a hundred objects has
+    # two hundred)
+    rows = []
+    for front, back in material_states:
+        rows += front.row()
+        rows += back.row()
+    materials = float_array(rows).reshape(-1, 2, MATERIAL_SIZE)
     materials[:, :, M_TEXTURE] = t_index
     if lighting and ctx.enabled[C.GL_COLOR_MATERIAL]:
         cm = _CM_MODES[ctx.color_material_mode] | _CM_FACES[ctx.color_material_face]
@@ -527,10 +513,10 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
 
     if mode in TRIANGLE_MODES:
         quads_13 = False
-        if any(m == C.GL_QUADS for m, _ in parts):
+        if C.GL_QUADS in {m for m, _ in parts}:
             quads_13 = _quads_13(ctx, parts, pos, clip, modelviews, mesa_starts or [0],
                                  mesa_indexed)
-        faces, prov = _batched_triangles(parts, quads_13)
+        faces, prov = _batched_triangles(parts, quads_13, n)
         fill_front, fill_back = ctx.polygon_mode
         if fill_front != C.GL_FILL or fill_back != C.GL_FILL:
             edges = np.concatenate([polygon_edges(m, k, q)
@@ -563,17 +549,21 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
                 params, texture, rect)
 
 
-def _normal_mode(ctx, Minv):
-    """(normal_mode, rescale) of the vertex stage for a modelview whose upper 3x3 has
-    inverse Minv: 1 GL_NORMALIZE, 2 GL_RESCALE_NORMAL (by the factor GL derives from the
-    matrix), 0 neither."""
+def _normal_modes(ctx, Minvs):
+    """(normal_mode (G,) int64, rescale (G,) float64) of the vertex stage for modelviews
+    whose upper 3x3 have inverses Minvs (G, 3, 3): 1 GL_NORMALIZE, 2 GL_RESCALE_NORMAL
+    (by the factor GL derives from the matrix: the length of the inverse's third row),
+    0 neither (or a rescale factor of 0).  (For all of a batch's modelviews at once: a
+    hundred objects' are one call.)"""
+    G = len(Minvs)
     if ctx.enabled[C.GL_NORMALIZE]:
-        return 1, 1.0
+        return np.ones(G, np.int64), np.ones(G)
     if ctx.enabled[C.GL_RESCALE_NORMAL]:
-        s = np.sqrt(Minv[2, 0] ** 2 + Minv[2, 1] ** 2 + Minv[2, 2] ** 2)
-        if s > 0:
-            return 2, float(s)
-    return 0, 1.0
+        r = Minvs[:, 2, :]
+        s = np.sqrt(r[:, 0] ** 2 + r[:, 1] ** 2 + r[:, 2] ** 2)
+        rescale = s > 0
+        return np.where(rescale, 2, 0).astype(np.int64), np.where(rescale, s, 1.0)
+    return np.zeros(G, np.int64), np.ones(G)
 
 
 _INVERSES = {}          # the upper 3x3 of a modelview (bytes) -> its inverse

@@ -68,7 +68,7 @@ class Batch:
     """
     __slots__ = ("klass", "positions", "normals", "colors", "secondaries", "texcoords",
                  "edge_flags", "material_changes", "material_states", "modelviews", "_mv",
-                 "mesa_starts", "new_mesa_batch", "parts", "_mark")
+                 "mesa_starts", "new_mesa_batch", "parts", "_mark", "_recorded", "_open")
 
     def __init__(self, klass, material, modelview=None):
         self.klass = klass
@@ -93,6 +93,12 @@ class Batch:
         self.new_mesa_batch = False
         self.parts = []
         self._mark = None
+        # the current values (normal, colour, secondary colour, texture coordinates, edge
+        # flag) that the logs' last changes are known to hold, as the objects glBegin was
+        # given (None: not known): the context keeps the tuples ``sync`` gives it, so the
+        # next glBegin finds the same objects and compares nothing
+        self._recorded = [None] * 5
+        self._open = None       # (normals, colours, texcoords) recorded at glBegin
 
     def _logs(self):
         return (self.positions, self.normals, self.colors, self.secondaries, self.texcoords,
@@ -109,11 +115,23 @@ class Batch:
         if self.new_mesa_batch:
             self.mesa_starts.append(at // 4)
             self.new_mesa_batch = False
-        _record_current(self.normals, at, normal)
-        _record_current(self.colors, at, color)
-        _record_current(self.secondaries, at, secondary)
-        _record_current(self.texcoords, at, texcoord)
-        _record_current(self.edge_flags, at, (1.0 if edge_flag else 0.0,))
+        known = self._recorded
+        if normal is not known[0]:
+            _record_current(self.normals, at, normal)
+            known[0] = normal
+        if color is not known[1]:
+            _record_current(self.colors, at, color)
+            known[1] = color
+        if secondary is not known[2]:
+            _record_current(self.secondaries, at, secondary)
+            known[2] = secondary
+        if texcoord is not known[3]:
+            _record_current(self.texcoords, at, texcoord)
+            known[3] = texcoord
+        if edge_flag is not known[4]:
+            _record_current(self.edge_flags, at, (1.0 if edge_flag else 0.0,))
+            known[4] = edge_flag
+        self._open = (len(self.normals), len(self.colors), len(self.texcoords))
 
     def open_vertices(self):
         """Vertices of the primitive begun last, so far."""
@@ -121,8 +139,8 @@ class Batch:
 
     def end(self):
         """glEnd: the primitive begun last joins the batch; returns its vertex count."""
-        mode = self._mark[0]
-        n = self.open_vertices()
+        mode, lens = self._mark
+        n = (len(self.positions) - lens[0]) // 4
         if n:
             self.parts.append((mode, n))
         self._mark = None
@@ -133,6 +151,7 @@ class Batch:
         for log, n in zip(self._logs(), self._mark[1]):
             del log[n:]
         self._mark = None
+        self._recorded = [None] * 5
 
     # the full entry points record through these; the fast ones inline the appends
     def vertex(self, x, y, z, w):
@@ -179,9 +198,15 @@ class Batch:
     def sync(self, ctx):
         """Bring ctx's current normal, colour and texture coordinates up to date with the
         last changes recorded (the fast entry points only record them)."""
-        ctx.current_normal = tuple(self.normals[-3:])
-        ctx.current_color = tuple(self.colors[-4:])
-        ctx.current_texcoord = tuple(self.texcoords[-4:])
+        # (a value with no change since glBegin is still the context's, which glBegin
+        # recorded)
+        known, (n_nrm, n_col, n_tex) = self._recorded, self._open
+        if len(self.normals) != n_nrm:
+            ctx.current_normal = known[0] = tuple(self.normals[-3:])
+        if len(self.colors) != n_col:
+            ctx.current_color = known[1] = tuple(self.colors[-4:])
+        if len(self.texcoords) != n_tex:
+            ctx.current_texcoord = known[3] = tuple(self.texcoords[-4:])
 
     def __len__(self):
         """Vertices recorded."""
@@ -425,9 +450,9 @@ def fast_vertex(n, slow):
     """glVertex{n}: the position (x, y, z, w) appended to the batch."""
     live = LIVE
     if n == 3:
-        def glVertex(x, y=_NOT_GIVEN, z=_NOT_GIVEN, *rest):
+        def glVertex(x, y=_NOT_GIVEN, z=_NOT_GIVEN, w=_NOT_GIVEN):
             rec = live.rec
-            if rec is not None and not rest:
+            if rec is not None and w is _NOT_GIVEN:
                 try:
                     if z is not _NOT_GIVEN:
                         rec.positions.extend((float(x), float(y), float(z), 1.0))
@@ -437,7 +462,7 @@ def fast_vertex(n, slow):
                         return None
                 except (TypeError, ValueError, IndexError):
                     pass
-            return slow(*_given(x, y, z), *rest)
+            return slow(*_given(x, y, z, w))
         return glVertex
     tail = (0.0, 1.0)[n - 2:] if n < 4 else ()
 
@@ -460,9 +485,9 @@ def fast_normal(slow):
     record at glEnd (``Batch.sync``), nothing reading it in between."""
     live = LIVE
 
-    def glNormal(x, y=_NOT_GIVEN, z=_NOT_GIVEN, *rest):
+    def glNormal(x, y=_NOT_GIVEN, z=_NOT_GIVEN, w=_NOT_GIVEN):
         rec = live.rec
-        if rec is not None and not rest:
+        if rec is not None and w is _NOT_GIVEN:
             try:
                 if z is not _NOT_GIVEN:
                     rec.normals.extend((len(rec.positions), float(x), float(y), float(z)))
@@ -473,7 +498,7 @@ def fast_normal(slow):
                     return None
             except (TypeError, ValueError, IndexError):
                 pass
-        return slow(*_given(x, y, z), *rest)
+        return slow(*_given(x, y, z, w))
     return glNormal
 
 

@@ -9,6 +9,8 @@ import math
 import numpy as np
 
 from . import constants as C
+from ..lighting.material import (M_ALPHA, M_AMBIENT, M_DIFFUSE, M_EMISSION, M_SHININESS,
+                                 M_SPECULAR, MATERIAL_SIZE)
 
 MAX_LIGHTS = 8
 MAX_MODELVIEW_STACK_DEPTH = 32     # Mesa's limits
@@ -42,6 +44,13 @@ class LightState:
         return other
 
 
+# the fields of MaterialState in its row (``MaterialState.row``): (first entry, entries;
+# 0 for a scalar); the diffuse colour's alpha is the entry after its rgb (M_ALPHA)
+_ROW_SPANS = {"emission": (M_EMISSION, 3), "ambient": (M_AMBIENT, 3), "diffuse": (M_DIFFUSE, 4),
+              "specular": (M_SPECULAR, 3), "shininess": (M_SHININESS, 0)}
+assert M_ALPHA == M_DIFFUSE + 3
+
+
 class MaterialState:
     def __init__(self):
         self.ambient = np.array([0.2, 0.2, 0.2, 1.0])
@@ -58,11 +67,37 @@ class MaterialState:
         return other
 
     def __setattr__(self, name, value):
-        # a field set drops the cached row of the pipeline's material table
-        # (``gl.draw._material_row``)
+        # a field set brings the cached row of the pipeline's material table
+        # (``row``) up to date: patched, not dropped, since glMaterial gives a queued
+        # object's states new values on copies that share the row (``shallow_copy``),
+        # and rebuilding the rows of a hundred such states cost a millisecond a frame
         d = self.__dict__
         d[name] = value
-        d.pop("_row", None)
+        row = d.pop("_row", None)
+        span = _ROW_SPANS.get(name)
+        if row is not None and span is not None:
+            at, k = span
+            vals = ((float(value),) if k == 0 else
+                    tuple(value[:k].tolist() if isinstance(value, np.ndarray)
+                          else map(float, value[:k])))
+            d["_row"] = row[:at] + vals + row[at + len(vals):]
+
+    def row(self):
+        """The material table's row (MATERIAL_SIZE,) of this state, as a tuple, its
+        texture index 0 (the draw sets it); kept until a field of it is set, which
+        patches it (``__setattr__``): a queue of objects has a state per object, most
+        of them drawn again next frame."""
+        row = self.__dict__.get("_row")
+        if row is None:
+            r = [0.0] * MATERIAL_SIZE
+            r[M_EMISSION:M_EMISSION + 3] = np.asarray(self.emission, np.float64)[:3].tolist()
+            r[M_AMBIENT:M_AMBIENT + 3] = np.asarray(self.ambient, np.float64)[:3].tolist()
+            r[M_DIFFUSE:M_DIFFUSE + 3] = np.asarray(self.diffuse, np.float64)[:3].tolist()
+            r[M_ALPHA] = float(self.diffuse[3])
+            r[M_SPECULAR:M_SPECULAR + 3] = np.asarray(self.specular, np.float64)[:3].tolist()
+            r[M_SHININESS] = float(self.shininess)
+            row = self.__dict__["_row"] = tuple(r)
+        return row
 
     def shallow_copy(self):
         """A new state with the same values, sharing their arrays: for copy on write
