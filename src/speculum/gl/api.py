@@ -1558,7 +1558,7 @@ def _set_material(ctx, face, pname, v, ints):
         else:
             # (each field its own array, made here)
             c = v[:4] / (2 ** 31 - 1) if ints else v[:4].copy()
-            skip = tracked if any(m is t for t in tracked_faces) else _NOTHING_TRACKED
+            skip = tracked if m in tracked_faces else _NOTHING_TRACKED
             if pname in (C.GL_AMBIENT, C.GL_AMBIENT_AND_DIFFUSE) and "ambient" not in skip:
                 m.ambient = c.copy() if pname == C.GL_AMBIENT_AND_DIFFUSE else c
             if pname in (C.GL_DIFFUSE, C.GL_AMBIENT_AND_DIFFUSE) and "diffuse" not in skip:

@@ -191,7 +191,9 @@ class Batch:
         """glBegin with modelview mv (4, 4) current: recorded when it is another matrix
         than the last one recorded (the primitives from here on are transformed by it)."""
         self._mv = mv
-        if not np.array_equal(mv, self.modelviews[-1][1]):
+        last = self.modelviews[-1][1]
+        # (the bytes first: a tenth of array_equal's time, and most often they differ)
+        if mv.tobytes() != last.tobytes() and not np.array_equal(mv, last):
             self.modelviews.append((len(self.positions) // 4, mv.copy()))
             self.new_mesa_batch = True
 

@@ -77,9 +77,11 @@ class MaterialState:
         span = _ROW_SPANS.get(name)
         if row is not None and span is not None:
             at, k = span
-            vals = ((float(value),) if k == 0 else
-                    tuple(value[:k].tolist() if isinstance(value, np.ndarray)
-                          else map(float, value[:k])))
+            if k == 0:
+                vals = (float(value),)
+            else:
+                vals = tuple((value.tolist() if isinstance(value, np.ndarray)
+                              else [float(x) for x in value])[:k])
             d["_row"] = row[:at] + vals + row[at + len(vals):]
 
     def row(self):
