@@ -358,7 +358,7 @@ def test_tiles_covered_by_one_triangle_match_the_tile_loop(W, H):
     LESS rejects) never take the shortcut: ids, depth bits and the faces marked seen
     must be the same either way."""
     from speculum.raster.clip import GUARD_BAND_PX, prepare_triangles
-    from speculum.raster.scan import TILE, bin_triangles, raster_visibility
+    from speculum.raster.scan import SEEN_PAD, TILE, bin_triangles, raster_visibility
     rng = np.random.default_rng(5)
     # a tilted quad over the whole window (depth varies over it), a small face over part
     # of it, a large face past the window's corner, and part of the window left empty
@@ -380,11 +380,11 @@ def test_tiles_covered_by_one_triangle_match_the_tile_loop(W, H):
         depth = (np.full((H, W), np.nan, np.float32) if keep_depth
                  else np.zeros((0, 0), np.float32))
         ids = np.full((H, W), -7, np.int32)
-        seen = np.zeros(F + 1, np.bool_)
+        seen = np.zeros(F + 1 + SEEN_PAD, np.bool_)
         raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, seen,
                           R[1].shape[0] == 0)
         return ids, depth, np.concatenate([seen[:4] | seen[4:F].reshape(-1, 4).any(axis=0)
-                                           if F > 4 else seen[:4], seen[-1:]])
+                                           if F > 4 else seen[:4], seen[F:F + 1]])
 
     ids, depth, seen = visibility(faces)
     ids2, depth2, seen2 = visibility(np.concatenate([faces, faces]))

@@ -34,7 +34,7 @@ from ..shading.vertex import light_faces, light_vertices
 from ..texture import pack_textures
 from .clip import GUARD_BAND_PX, det_validity, prepare_triangles
 from .passes import raster_forward, resolve_aux, resolve_visibility
-from .scan import TILE, bin_triangles, raster_visibility
+from .scan import SEEN_PAD, TILE, bin_triangles, raster_visibility
 
 # lighting (per pixel and per vertex) through the vectorised passes where they apply
 # (tests compare them with the reference paths by turning this off)
@@ -399,7 +399,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
                                vp, rect, width, height, gx, gy, records=True)
             R, tile_start, (rxy, rz), ntx, nty = r
             # (its last entry: raster_visibility's spare)
-            face_need = ws.zeros("draw.face_need", F + 1, np.bool_)
+            face_need = ws.zeros("draw.face_need", F + 1 + SEEN_PAD, np.bool_)
             raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, depth, ids, face_need,
                               R[1].shape[0] == 0)
             face_need = face_need[:F]
