@@ -242,24 +242,31 @@ def lower_scene(scene, camera, width, height, spatial=True):
     textures, tex_index = [], {}
     mat_rows = []
     objects = scene.objects
-    V_total = sum(o.mesh.n_vertices for o in objects)
-    F_total = sum(o.mesh.n_faces for o in objects)
+    # what the draw's arrays need, in one walk over the objects (a frame's fixed cost is
+    # most of a small draw's: measured)
+    V_total = F_total = 0
+    any_uv = any_color = False
+    see_through = []
+    for obj in objects:
+        mesh = obj.mesh
+        V_total += mesh.n_vertices
+        F_total += mesh.n_faces
+        any_uv = any_uv or mesh.uvs is not None
+        colors = mesh.colors
+        any_color = any_color or colors is not None
+        # an opaque object's large mesh is drawn in a spatial order of its faces
+        # (``geometry.fetch_order``); a transparent one's faces keep theirs
+        see_through.append(obj.material.transparent or obj.back_material.transparent or (
+            colors is not None and bool((colors[:, 3] < 1).any())))
     # the draw's arrays, filled object by object (no per-object temporaries to concatenate)
     # (from the workspace pool: memory of earlier frames, not fresh pages)
     p_eye = ws.empty("scene.p_eye", (V_total, 3))
     n_eye = ws.empty("scene.n_eye", (V_total, 3))
     clip = ws.empty("scene.clip", (V_total, 4))
     # what most draws have none of is read from shared zeros, not filled per frame
-    any_uv = any(o.mesh.uvs is not None for o in objects)
-    any_color = any(o.mesh.colors is not None for o in objects)
     uv = ws.zeros("scene.uv", (V_total, 2)) if any_uv else ws.shared_zeros((V_total, 2))
     vcolor = ws.zeros("scene.vcolor", (V_total, 4)) if any_color else ws.shared_zeros((V_total, 4))
     vcm = ws.zeros("scene.vcm", V_total, np.int8) if any_color else ws.shared_zeros(V_total, np.int8)
-    # an opaque object's large mesh is drawn in a spatial order of its faces
-    # (``geometry.fetch_order``); a transparent one's faces keep theirs
-    see_through = [obj.material.transparent or obj.back_material.transparent or (
-        obj.mesh.colors is not None and bool((obj.mesh.colors[:, 3] < 1).any()))
-        for obj in objects]
     in_order = [t or not spatial for t in see_through]
     one = len(objects) == 1      # one object: its face array as it is, no copy
     vmat = ws.shared_zeros(V_total, np.int32) if one else ws.empty("scene.vmat", V_total, np.int32)
@@ -312,8 +319,8 @@ def lower_scene(scene, camera, width, height, spatial=True):
                     vmat=vmat, faces=faces, fmat=fmat, mirrored=mirrored, transparent=transparent,
                     any_transparent=any(t and o.mesh.n_faces > 0
                                         for t, o in zip(see_through, objects)),
-                    any_color_material=any(o.mesh.colors is not None and o.mesh.n_vertices > 0
-                                           for o in objects))
+                    any_color_material=any_color and any(
+                        o.mesh.colors is not None and o.mesh.n_vertices > 0 for o in objects))
     materials = (np.array(mat_rows, dtype=np.float64) if mat_rows
                  else np.zeros((1, 2, MATERIAL_SIZE)))
     if not mat_rows:
@@ -366,7 +373,8 @@ def render(scene, camera, width=640, height=480, shading="phong", specular="blin
     if k * k != samples:
         raise ValueError(f"samples must be a square number (1, 4, 9, 16, ...), got {samples!r}")
     check_size(width, height)
-    check_size(width * k, height * k)
+    if k != 1:
+        check_size(width * k, height * k)
     W, H = width * k, height * k
 
     geom, materials, textures, lights, n_lights, face_offsets, face_orders = lower_scene(

@@ -180,7 +180,8 @@ def _code(vcode, faces, f):
 @parallel_kernel
 def _classify(vcode, faces, keep, codes, partial):
     """codes[f]: 0 = inside the guard band, 1 = needs clipping, 2 = outside or not kept;
-    partial[c]: the number of faces of chunk c that need clipping."""
+    partial (N_CHUNKS + 1,): the number of faces that need clipping before each chunk
+    (``_prefix_counts``)."""
     K = faces.shape[0]
     for c in prange(N_CHUNKS):
         n = 0
@@ -189,7 +190,18 @@ def _classify(vcode, faces, keep, codes, partial):
             code = _code(vcode, faces, f) if keep[f] else 2
             codes[f] = code
             n += code == 1
-        partial[c] = n
+        partial[c + 1] = n
+    _prefix_counts(partial)
+
+
+@inline_kernel
+def _prefix_counts(partial):
+    """partial (N_CHUNKS + 1,), each chunk's count in partial[c + 1] -> the counts before
+    each chunk (partial[0] = 0): the prefix sum in the kernel that counted, not a NumPy
+    call after it (two calls' set-up cost more than a small draw's classification)."""
+    partial[0] = 0
+    for c in range(N_CHUNKS):
+        partial[c + 1] += partial[c]
 
 
 @inline_kernel
@@ -293,7 +305,7 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
         start, stop = chunk_range(c, K)
         if start >= stop:
             # (a draw of fewer faces than chunks: no scratch for the empty ones)
-            partial[c] = 0
+            partial[c + 1] = 0
             continue
         inp = np.empty((8, BLOCK), np.int64)
         out = np.empty((4, BLOCK), np.int64)
@@ -340,7 +352,8 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
                 if code == 1:
                     n += 1
                     ftile[f] = MANY_TILES
-        partial[c] = n
+        partial[c + 1] = n
+    _prefix_counts(partial)
 
 
 @kernel
@@ -425,19 +438,17 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
     win = ws.empty("setup.win", (V, 4))        # rows of 32 bytes from a 64-byte boundary
     project_vertices(clip, vp, depth_range, gx, gy, vcode, wxy, win)
     codes = ws.empty("setup.codes", K, np.int8)
-    counts = np.zeros(N_CHUNKS, np.int64)
+    partial = np.empty(N_CHUNKS + 1, np.int64)
     if facing_out is None:
-        _classify(vcode, faces, keep, codes, counts)
+        _classify(vcode, faces, keep, codes, partial)
         tile_counts, ftile = np.zeros((0, 0), np.int64), np.zeros(0, np.int32)
     else:
         mirrored, exclude, cull, front, ok, ntx, nty = facing_out
         tile_counts = np.zeros((N_CHUNKS, ntx * nty), np.int64)
         ftile = ws.empty("setup.ftile", K, np.int32)
         _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, bool(cull),
-                         np.ascontiguousarray(rect, dtype=np.int64), codes, counts, front, ok,
+                         np.ascontiguousarray(rect, dtype=np.int64), codes, partial, front, ok,
                          ntx, tile_counts, ftile)
-    partial = np.zeros(N_CHUNKS + 1, np.int64)
-    np.add.accumulate(counts, out=partial[1:])      # (np.cumsum's wrapper costs 2 us more)
     P = int(partial[-1])
     sx = np.empty((P * SUB_SLOTS, 3), np.int64)
     sy = np.empty((P * SUB_SLOTS, 3), np.int64)
