@@ -493,3 +493,56 @@ def test_culling_triangles_that_cross_the_near_plane(tri):
             np.testing.assert_array_equal(on.face_id, off.face_id)
         else:
             assert np.all(on.face_id == -1)
+
+
+def test_setup_decisions_in_float64_are_the_integer_ones():
+    """Setup decides a block of faces in float64 (``clip._decide_block``, with
+    ``edges.pixel_box_f`` and ``covers_small_box_f``) for the vector instructions AVX2
+    has; every value is an integer below 2^53, so each decision must be the one the
+    integer tests (``edges.pixel_box``, ``covers_small_box``, the snapped area) give:
+    random triangles from sub-pixel to guard-band size, on the pixel grid's centres and
+    edges, degenerate and axis-aligned ones, either winding."""
+    from speculum.raster.clip import (BLOCK, B_FRONT, B_KEEP, B_MIRRORED, B_ONE_TILE, B_TILE,
+                                      _decide_block)
+    from speculum.raster.edges import SUBPIXEL, TILE_BITS, covers_small_box, pixel_box
+    rng = np.random.default_rng(11)
+    W, H, ntx = 1920, 1080, 30
+    lim = 8192 * SUBPIXEL
+    checked = 0
+    for trial in range(400):
+        scale = [2, 60, 300, 3000, 200000][trial % 5]
+        cx = rng.integers(-lim, W * SUBPIXEL + lim, BLOCK)
+        cy = rng.integers(-lim, H * SUBPIXEL + lim, BLOCK)
+        if trial % 3 == 0:                       # around the window
+            cx = rng.integers(-600, W * SUBPIXEL + 600, BLOCK)
+            cy = rng.integers(-600, H * SUBPIXEL + 600, BLOCK)
+        xy = np.stack([cx + rng.integers(-scale, scale + 1, (3, BLOCK)),
+                       cy + rng.integers(-scale, scale + 1, (3, BLOCK))], axis=1)
+        if trial % 4 == 1:                       # on centres, edges and corners of pixels
+            xy = (xy // 64) * 64
+        if trial % 7 == 2:                       # degenerate: repeated or collinear vertices
+            xy[2] = xy[0] if trial % 2 else 2 * xy[1] - xy[0]
+        mirrored = rng.integers(0, 2, BLOCK)
+        cull = bool(trial % 2)
+        inp = np.zeros((8, BLOCK))
+        inp[0:6:2], inp[1:6:2] = xy[:, 0], xy[:, 1]
+        inp[B_MIRRORED] = mirrored
+        out = np.zeros((4, BLOCK), np.int32)
+        _decide_block(BLOCK, inp, out, cull, 0, 0, W, H, ntx)
+        for k in range(BLOCK):
+            x0, y0, x1, y1, x2, y2 = (int(v) for v in inp[:6, k])
+            area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
+            i0, j0, i1, j1 = pixel_box(x0, y0, x1, y1, x2, y2, 0, 0, W, H)
+            front = (area > 0) != bool(mirrored[k])
+            small = i1 - i0 <= 1 and j1 - j0 <= 1
+            covered = bool(covers_small_box(x0, y0, x1, y1, x2, y2, area < 0, i0, j0, i1 > i0,
+                                            j1 > j0))
+            keep = not (area == 0 or i0 > i1 or j0 > j1 or (cull and not front)
+                        or (small and not covered))
+            assert out[B_KEEP, k] == keep and out[B_FRONT, k] == front, (trial, k)
+            if keep:
+                t0 = (j0 >> TILE_BITS) * ntx + (i0 >> TILE_BITS)
+                one = (i0 >> TILE_BITS) == (i1 >> TILE_BITS) and (j0 >> TILE_BITS) == (j1 >> TILE_BITS)
+                assert out[B_TILE, k] == t0 and out[B_ONE_TILE, k] == one, (trial, k)
+                checked += 1
+    assert checked > 10000

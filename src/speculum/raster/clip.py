@@ -22,7 +22,8 @@ import numpy as np
 
 from ..core import workspace as ws
 from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
-from .edges import MANY_TILES, NO_TILE, SUBPIXEL, TILE_BITS, bbox, covers_small_box, pixel_box
+from .edges import (MANY_TILES, NO_TILE, SUBPIXEL, TILE, TILE_BITS, bbox, covers_small_box_f,
+                    pixel_box_f)
 
 GUARD_BAND_PX = 8192.0
 MAX_POLY = 12           # a triangle clipped by 6 planes has at most 9 vertices
@@ -233,31 +234,40 @@ B_KEEP, B_FRONT, B_TILE, B_ONE_TILE = range(4)                      # rows of it
 @kernel
 def _decide_block(m, inp, out, cull, r0, r1, r2, r3, ntx):
     """What setup decides for m faces inside the guard band from their snapped window
-    vertices: inp (8, BLOCK) int64 rows B_X0 .. B_MIRRORED; out (4, BLOCK) int64 rows
-    B_KEEP (drawn: it can cover a pixel centre of rect = (r0, r1, r2, r3) and is front-facing
-    if cull), B_FRONT, B_TILE (its first tile) and B_ONE_TILE (its box lies in that one tile).
+    vertices: inp (8, BLOCK) float64 rows B_X0 .. B_MIRRORED (the snapped integers);
+    out (4, BLOCK) int32 rows B_KEEP (drawn: it can cover a pixel centre of rect = (r0,
+    r1, r2, r3) and is front-facing if cull), B_FRONT, B_TILE (its first tile) and
+    B_ONE_TILE (its box lies in that one tile); B_TILE is meaningful only where B_KEEP.
 
-    One face's decision is a few hundred integer operations and the faces are
-    independent: over structure-of-arrays rows indexed from 0, with selects for every
-    choice, the compiler vectorises the loop (measured: 3x faster than one face at a
-    time).  The tests are those of ``edges``: the snapped area, ``pixel_box``,
-    ``covers_small_box``."""
+    One face's decision is a few hundred operations and the faces are independent: over
+    structure-of-arrays rows indexed from 0, with selects for every choice, the compiler
+    vectorises the loop (measured: 3x faster than one face at a time).  The tests are
+    those of ``edges`` (the snapped area, ``pixel_box``, ``covers_small_box``) in their
+    float64 form, the same integers (``edges.pixel_box_f``): in int64, whose products
+    and shifts AVX2 has no vector instructions for, the block took twice as long (7.1
+    against 3.4 us for 256 faces, measured on an AMD EPYC)."""
     X0, Y0, X1, Y1 = inp[B_X0], inp[B_Y0], inp[B_X1], inp[B_Y1]
     X2, Y2, MIR = inp[B_X2], inp[B_Y2], inp[B_MIRRORED]
     KEEP, FRONT, TILE_, ONE = out[B_KEEP], out[B_FRONT], out[B_TILE], out[B_ONE_TILE]
+    f0, f1, f2, f3 = np.float64(r0), np.float64(r1), np.float64(r2), np.float64(r3)
+    inv_tile = 1.0 / TILE
     for k in range(m):
         x0, y0, x1, y1, x2, y2 = X0[k], Y0[k], X1[k], Y1[k], X2[k], Y2[k]
         area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0)
-        i0, j0, i1, j1 = pixel_box(x0, y0, x1, y1, x2, y2, r0, r1, r2, r3)
-        fr = (area > 0) != (MIR[k] != 0)
-        small = (i1 - i0 <= 1) & (j1 - j0 <= 1)
-        covered = covers_small_box(x0, y0, x1, y1, x2, y2, area < 0, i0, j0, i1 > i0, j1 > j0)
-        drop = ((area == 0) | (i0 > i1) | (j0 > j1) | (cull & (not fr))
+        i0, j0, i1, j1 = pixel_box_f(x0, y0, x1, y1, x2, y2, f0, f1, f2, f3)
+        fr = (area > 0.0) != (MIR[k] != 0.0)
+        small = (i1 - i0 <= 1.0) & (j1 - j0 <= 1.0)
+        covered = covers_small_box_f(x0, y0, x1, y1, x2, y2, 1.0 if area < 0.0 else 0.0,
+                                     i0, j0, i1 > i0, j1 > j0)
+        drop = ((area == 0.0) | (i0 > i1) | (j0 > j1) | (cull & (not fr))
                 | (small & (not covered)))
-        tx0, ty0, tx1, ty1 = i0 >> TILE_BITS, j0 >> TILE_BITS, i1 >> TILE_BITS, j1 >> TILE_BITS
+        tx0, ty0 = np.floor(i0 * inv_tile), np.floor(j0 * inv_tile)
+        tx1, ty1 = np.floor(i1 * inv_tile), np.floor(j1 * inv_tile)
         KEEP[k] = 0 if drop else 1
         FRONT[k] = 1 if fr else 0
-        TILE_[k] = ty0 * ntx + tx0
+        # (through int32, which AVX2 converts float64 to: a kept face's tile is a small
+        # integer; a dropped one's, read by nothing, may be anything)
+        TILE_[k] = np.int32(ty0 * ntx + tx0)
         ONE[k] = 1 if (tx0 == tx1) & (ty0 == ty1) else 0
 
 
@@ -307,8 +317,8 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
             # (a draw of fewer faces than chunks: no scratch for the empty ones)
             partial[c + 1] = 0
             continue
-        inp = np.empty((8, BLOCK), np.int64)
-        out = np.empty((4, BLOCK), np.int64)
+        inp = np.empty((8, BLOCK), np.float64)
+        out = np.empty((4, BLOCK), np.int32)
         n = 0
         for b0 in range(start, stop, BLOCK):
             m = min(BLOCK, stop - b0)
@@ -321,7 +331,8 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
                 inp[B_X1, k], inp[B_Y1, k] = wxy[b, 0], wxy[b, 1]
                 inp[B_X2, k], inp[B_Y2, k] = wxy[d, 0], wxy[d, 1]
                 inp[B_MIRRORED, k] = mirrored[f]
-                inp[B_SLOW, k] = (vcode[a] | vcode[b] | vcode[d]) != 0 or (any_excluded and exclude[f])
+                inp[B_SLOW, k] = 1.0 if ((vcode[a] | vcode[b] | vcode[d]) != 0
+                                         or (any_excluded and exclude[f])) else 0.0
             _decide_block(m, inp, out, cull, r0, r1, r2, r3, ntx)
             _store_block(m, b0, out, front, ok, codes, ftile)
             for k in range(m):
@@ -360,8 +371,9 @@ def _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, cull, rect, cod
 def _count_box_tiles(inp, k, rect, ntx, counts, c):
     """Count face k of the block (``_decide_block``'s input) in every tile its box meets
     (the few kept faces whose box crosses a tile border)."""
-    i0, j0, i1, j1 = bbox(inp[B_X0, k], inp[B_Y0, k], inp[B_X1, k], inp[B_Y1, k], inp[B_X2, k],
-                          inp[B_Y2, k], rect)
+    i0, j0, i1, j1 = bbox(np.int64(inp[B_X0, k]), np.int64(inp[B_Y0, k]), np.int64(inp[B_X1, k]),
+                          np.int64(inp[B_Y1, k]), np.int64(inp[B_X2, k]), np.int64(inp[B_Y2, k]),
+                          rect)
     for ty in range(j0 >> TILE_BITS, (j1 >> TILE_BITS) + 1):
         for tx in range(i0 >> TILE_BITS, (i1 >> TILE_BITS) + 1):
             counts[c, ty * ntx + tx] += 1

@@ -49,6 +49,60 @@ def edge_bias(xa, ya, xb, yb):
     return 0 if owns else 1
 
 
+# The float64 twins of the tests above, for setup's per-face decisions (``clip.
+# _decide_block``).  AVX2 has no vector instruction for int64 products, nor for int64
+# arithmetic shifts: with the coordinates as float64 the loop over a block of faces
+# vectorises, and every value is the same integer.  Snapped coordinates are below 2^23 in
+# magnitude (16384 pixels of viewport and the guard band on each side, at 1/256 pixel),
+# so differences are below 2^24, each product below 2^48 and the sums below 2^51: exact
+# in float64's 53 bits; x >> 8 is floor(x / 256), exact for a power of two.  (A test
+# compares them with the integer ones on random and degenerate triangles.)
+
+@inline_kernel
+def edge_bias_f(xa, ya, xb, yb):
+    """``edge_bias`` of float64 coordinates, as 0.0 or 1.0."""
+    dy = yb - ya
+    owns = (dy < 0.0) | ((dy == 0.0) & (xb - xa > 0.0))
+    return 0.0 if owns else 1.0
+
+
+@inline_kernel
+def pixel_box_f(x0, y0, x1, y1, x2, y2, r0, r1, r2, r3):
+    """``pixel_box`` of float64 coordinates and rectangle: the same integers, as float64."""
+    half = SUBPIXEL // 2
+    inv = 1.0 / SUBPIXEL
+    xmin, xmax = select_min(select_min(x0, x1), x2), select_max(select_max(x0, x1), x2)
+    ymin, ymax = select_min(select_min(y0, y1), y2), select_max(select_max(y0, y1), y2)
+    return (select_max(np.floor((xmin + (SUBPIXEL - 1 - half)) * inv), r0),
+            select_max(np.floor((ymin + (SUBPIXEL - 1 - half)) * inv), r1),
+            select_min(np.floor((xmax - half) * inv), r2 - 1.0),
+            select_min(np.floor((ymax - half) * inv), r3 - 1.0))
+
+
+@inline_kernel
+def covers_small_box_f(x0, y0, x1, y1, x2, y2, cw, i0, j0, wide, tall):
+    """``covers_small_box`` of float64 coordinates and box (cw: 1.0 for clockwise, else
+    0.0): the coefficients negated by a factor of -1, each bias flipped as |bias - cw|,
+    and "all three edge values >= 0" as their minimum >= 0 (the integer test ORs their
+    sign bits)."""
+    px = i0 * SUBPIXEL + SUBPIXEL // 2
+    py = j0 * SUBPIXEL + SUBPIXEL // 2
+    s = 1.0 - 2.0 * cw
+    A0, B0 = (y1 - y2) * s, (x2 - x1) * s
+    A1, B1 = (y2 - y0) * s, (x0 - x2) * s
+    A2, B2 = (y0 - y1) * s, (x1 - x0) * s
+    e0 = A0 * (px - x1) + B0 * (py - y1) - abs(edge_bias_f(x1, y1, x2, y2) - cw)
+    e1 = A1 * (px - x2) + B1 * (py - y2) - abs(edge_bias_f(x2, y2, x0, y0) - cw)
+    e2 = A2 * (px - x0) + B2 * (py - y0) - abs(edge_bias_f(x0, y0, x1, y1) - cw)
+    dx0, dx1, dx2 = A0 * SUBPIXEL, A1 * SUBPIXEL, A2 * SUBPIXEL
+    dy0, dy1, dy2 = B0 * SUBPIXEL, B1 * SUBPIXEL, B2 * SUBPIXEL
+    c00 = select_min(select_min(e0, e1), e2) >= 0.0
+    c10 = select_min(select_min(e0 + dx0, e1 + dx1), e2 + dx2) >= 0.0
+    c01 = select_min(select_min(e0 + dy0, e1 + dy1), e2 + dy2) >= 0.0
+    c11 = select_min(select_min(e0 + dx0 + dy0, e1 + dx1 + dy1), e2 + dx2 + dy2) >= 0.0
+    return c00 | (wide & c10) | (tall & c01) | (wide & tall & c11)
+
+
 @inline_kernel
 def select_min(a, b):
     return a if a < b else b
