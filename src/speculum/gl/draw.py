@@ -18,9 +18,7 @@ from ..core import workspace as ws
 from ..lighting.lights import (L_AMBIENT, L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT,
                                L_POSITION, L_SPECULAR, L_SPOT_DIR, LIGHT_SIZE)
 from ..lighting.material import (CM_AMBIENT, CM_AMBIENT_AND_DIFFUSE, CM_BACK, CM_DIFFUSE,
-                                 CM_EMISSION, CM_FRONT, CM_SPECULAR, M_ALPHA, M_AMBIENT,
-                                 M_DIFFUSE, M_EMISSION, M_SHININESS, M_SPECULAR, M_TEXTURE,
-                                 MATERIAL_SIZE)
+                                 CM_EMISSION, CM_FRONT, CM_SPECULAR, M_TEXTURE, MATERIAL_SIZE)
 from ..lighting.models import SPECULAR_BLINN
 from ..raster.clip import GUARD_BAND_PX, prepare_triangles
 from ..raster.fragment_ops import (F_ALPHA_REF, F_BLEND_COLOR, O_ALPHA_FUNC,

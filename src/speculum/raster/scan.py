@@ -872,7 +872,8 @@ def _one_cover(tile_start, rxy, rect, k, tx0, ty0, ni, nj):
 # faces' entries.  (Every pixel's store into its face's entry made two threads that draw
 # the same faces write the same cache line pixel after pixel: on the full-screen quad,
 # whose two faces every tile shows, two threads took 186 us for the pass, one 196;
-# marking runs, 107.)
+# marking runs, 107: measured on the pass alone; in the frame, and on the bunny, no
+# change was measured.)
 SEEN_PAD = 64 * 64
 
 
@@ -887,7 +888,7 @@ def _covered_tile(q0, rxy, rz, tx0, ty0, ni, nj, depth, ids, seen):
     """The tile of ni x nj pixels from (tx0, ty0) where ``_one_cover`` found record q0
     alone (or, q0 = -1, nothing): its depth plane tested (LESS) against the cleared
     depth 1.0 at each pixel, written to the frame's ids (and depth when it has rows)
-    directly; its face, or the background (seen's spare last entry), marked seen where
+    directly; its face, or the background (seen's spare entry, ``SEEN_PAD``), marked seen where
     it shows.  The same depths as the tile loop of ``visibility_records`` (the plane from
     the tile's first column)."""
     keep_depth = depth.shape[0] > 0
@@ -945,10 +946,11 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen, reo
     tile_start, rxy, rz: ``bin_triangles(..., records=True)``; rect: R[10].
     depth: (H, W) float32 window depth, out (1.0 where nothing is drawn; (0, 0): not
     written); ids: (H, W)
-    int32 face id, out (-1 = nothing), rows bottom first (GL window y); seen: (F + 1,)
-    bool, cleared by the caller: set for every face left in ids (threads may store the
-    same True to the same byte: the result does not depend on the order), and the spare
-    last entry for any background pixel; reorder: the face ids increase with submission
+    int32 face id, out (-1 = nothing), rows bottom first (GL window y); seen: (F + 1 +
+    SEEN_PAD,) bool, cleared by the caller: set for every face left in ids (threads may
+    store the same True to the same byte: the result does not depend on the order), the
+    spare entry F for any background pixel, and the slots after it scratch; reorder: the
+    face ids increase with submission
     order (no ``fid`` in the triangle source), so that ``visibility_records`` may draw
     the clockwise faces last.
 
@@ -1002,8 +1004,9 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen, reo
                         drow[i] = zr[i]
                 # mark the faces shown: a row of one face (a large triangle's) once, after
                 # a vectorised test; any other row pixel by pixel with plain stores, the
-                # background's into the spare last entry (no branch per pixel: the
-                # runs of a dense mesh are a pixel or two, their ends unpredictable)
+                # background's into the spare entry and a run's later pixels into the
+                # group's slot (no branch per pixel: the runs of a dense mesh are a pixel
+                # or two, their ends unpredictable)
                 first = ir[0]
                 differ = 0
                 for i in range(ni):
