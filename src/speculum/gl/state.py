@@ -73,9 +73,11 @@ class MaterialState:
         # and rebuilding the rows of a hundred such states cost a millisecond a frame
         d = self.__dict__
         d[name] = value
-        row = d.pop("_row", None)
         span = _ROW_SPANS.get(name)
-        if row is not None and span is not None:
+        # (taken off first: a value that fails to convert leaves no stale row; the other
+        # fields are not in the row and leave it)
+        row = d.pop("_row", None) if span is not None else None
+        if row is not None:
             at, k = span
             if k == 0:
                 vals = (float(value),)

@@ -60,7 +60,8 @@ def edge_bias(xa, ya, xb, yb):
 
 @inline_kernel
 def edge_bias_f(xa, ya, xb, yb):
-    """``edge_bias`` of float64 coordinates, as 0.0 or 1.0."""
+    """``edge_bias`` of float64 coordinates, as 0.0 or 1.0 (``edge_bias`` itself gives an
+    int64, whose conversion to float64 AVX2 has no vector instruction for)."""
     dy = yb - ya
     owns = (dy < 0.0) | ((dy == 0.0) & (xb - xa > 0.0))
     return 0.0 if owns else 1.0
