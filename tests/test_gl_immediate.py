@@ -378,6 +378,77 @@ def test_opaque_path_matches_on_dense_overlapping_draws():
     np.testing.assert_array_equal(results[0][1], results[1][1])
 
 
+def _triangles(pos, nrm, col):
+    gl.glBegin(gl.GL_TRIANGLES)
+    for t in range(len(pos)):
+        for k in range(3):
+            gl.glColor4fv(col[t, k])
+            gl.glNormal3fv(nrm[t, k])
+            gl.glVertex3fv(pos[t, k])
+    gl.glEnd()
+
+
+def test_a_pending_clear_is_what_every_reader_and_draw_sees():
+    """A glClear of the whole window is written by the next opaque draw as it draws
+    (``Context.color``): over a framebuffer that held an earlier frame, with a clear
+    colour and depth unlike a new context's, the next frame's draws (Gouraud, flat, fogged
+    through the span shader, the depth test against the cleared 0.7, tiles left
+    untouched) give raster_gl's bits, which fills the buffers first; pixels no draw
+    covers hold the clear values, and a read with no draw after the clear sees them."""
+    w, h = 150, 70                                  # 3 x 2 tiles, partial ones on two sides
+    rng = np.random.default_rng(5)
+    first = _random_triangles(rng, 80)
+    second = _random_triangles(rng, 30)
+    second[0][:, :, :2] = second[0][:, :, :2] * 0.3 - 0.5       # a corner of the window
+    second[0][:, :, 2] = rng.uniform(-1, 0.8, second[0].shape[:2])  # some behind 0.7
+    clear_rgba = np.array([0.2, 0.4, 0.6, 0.8], np.float32)
+    want_word = np.floor(clear_rgba * 255 + 0.5).astype(np.uint8)
+    results = []
+    for opaque in (True, False):
+        gl_draw.OPAQUE_PATH = opaque
+        try:
+            gl.create_context(w, h)
+            gl.glViewport(0, 0, w, h)
+            _lit_scene()
+            gl.glViewport(0, 0, w, h)
+            _triangles(*first)
+            gl.glFinish()
+            gl.glClearColor(*clear_rgba)
+            gl.glClearDepth(0.7)
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+            gl.glShadeModel(gl.GL_SMOOTH)
+            _triangles(second[0][:10], second[1][:10], second[2][:10])
+            gl.glShadeModel(gl.GL_FLAT)
+            _triangles(second[0][10:20], second[1][10:20], second[2][10:20])
+            gl.glShadeModel(gl.GL_SMOOTH)
+            gl.glEnable(gl.GL_FOG)
+            _triangles(second[0][20:], second[1][20:], second[2][20:])
+            gl.glDisable(gl.GL_FOG)
+            results.append(_buffers())
+        finally:
+            gl_draw.OPAQUE_PATH = True
+    color, depth = results[0]
+    np.testing.assert_array_equal(color, results[1][0])
+    np.testing.assert_array_equal(depth, results[1][1])
+    untouched = depth == np.float32(0.7)
+    assert 0.3 < untouched.mean() < 1.0
+    assert (color[untouched] == want_word).all()
+    # the far tiles, which no draw of the second frame touches, are cleared too
+    assert (color[:, 128:] == want_word).all() and (depth[:, 128:] == np.float32(0.7)).all()
+    # a read with no draw after the clear: the cleared buffers
+    _triangles(*first)
+    gl.glFinish()
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    ctx = gl.get_current_context()
+    assert ctx.clear_word >= 0 and ctx.clear_z == np.float32(0.7)
+    px = np.frombuffer(gl.glReadPixels(0, 0, w, h, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+                       np.uint8).reshape(h, w, 4)
+    assert (px == want_word).all()
+    z = np.asarray(gl.glReadPixels(0, 0, w, h, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)).reshape(h, w)
+    assert np.allclose(z, 0.7)
+    assert ctx.clear_word == -1 and ctx.clear_z == -1.0
+
+
 def test_array_element_takes_the_recorded_current_values():
     """glArrayElement inside glBegin reads the current normal and colour set by the fast
     entry points (which only record them until glEnd)."""

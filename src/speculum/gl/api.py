@@ -397,19 +397,28 @@ def glClear(ctx, mask):
         x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw), min(y1, sy + sh)
     if x1 <= x0 or y1 <= y0:
         return
+    # a clear of a whole buffer waits for the next draw, which writes the cleared values
+    # as it draws (``Context.color``)
+    whole = (x0, y0, x1, y1) == (0, 0, ctx.width, ctx.height)
     if mask & C.GL_COLOR_BUFFER_BIT:
         # (in float32, as every colour write of the GL path: ``fragment_ops.gl_byte``)
         c = to_u8(np.asarray(ctx.clear_color, dtype=np.float32))
-        region = ctx.color[y0:y1, x0:x1]
-        if all(ctx.color_mask):
+        if all(ctx.color_mask) and whole:
+            ctx.clear_word = int(c.view(np.uint32)[0])
+        elif all(ctx.color_mask):
             # one pass, a pixel's 4 bytes at a time
-            fill_rows(region.view(np.uint32)[:, :, 0], c.view(np.uint32)[0])
+            fill_rows(ctx.color[y0:y1, x0:x1].view(np.uint32)[:, :, 0], c.view(np.uint32)[0])
         else:
+            region = ctx.color[y0:y1, x0:x1]
             for k in range(4):
                 if ctx.color_mask[k]:
                     region[:, :, k] = c[k]
     if mask & C.GL_DEPTH_BUFFER_BIT and ctx.depth_mask:
-        fill_rows(ctx.depth[y0:y1, x0:x1], np.float32(ctx.clear_depth))
+        if whole:
+            # (as the buffer stores it: float32)
+            ctx.clear_z = float(np.float32(ctx.clear_depth))
+        else:
+            fill_rows(ctx.depth[y0:y1, x0:x1], np.float32(ctx.clear_depth))
     if mask & C.GL_STENCIL_BUFFER_BIT:
         ctx.stencil[y0:y1, x0:x1] = ctx.clear_stencil
 

@@ -665,8 +665,12 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
         if len(rxy):
             # (a GL draw's face ids are the faces' positions in it, no ``fid``: the scan
             # may draw one winding first)
-            raster_gl_opaque(tile_start, rxy, rz, R[10], ntx, nty, vp, ctx.depth, ctx.color, S,
-                             interpolated_only, func, bool(ops[O_DEPTH_TEST]), R[1].shape[0] == 0)
+            # (the buffers as they are, with any clear still pending: the kernel writes
+            # the cleared values as it goes, ``Context.color``)
+            raster_gl_opaque(tile_start, rxy, rz, R[10], ntx, nty, vp, ctx._depth, ctx._color, S,
+                             interpolated_only, func, bool(ops[O_DEPTH_TEST]), R[1].shape[0] == 0,
+                             ctx.clear_word, ctx.clear_z)
+            ctx.clear_word, ctx.clear_z = -1, -1.0
         return
     tile_start, tile_tris = bin_triangles(R, ntx, nty)
     if len(tile_tris) == 0:

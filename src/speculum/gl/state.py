@@ -170,6 +170,40 @@ class Context:
         self.raise_errors = True
         self.reset_state()
 
+    # A glClear of a whole buffer is kept pending (``clear_word``, the pixel word the
+    # colour buffer is cleared to, and ``clear_z``, the depth; -1 when none) until the
+    # next opaque draw writes the cleared values tile by tile as it draws
+    # (``fragment_ops.raster_gl_opaque``), or until anything else reads or writes the
+    # buffer: ``color`` and ``depth`` fill it first, so every other reader sees the
+    # cleared buffer.
+    @property
+    def color(self):
+        """(H, W, 4) uint8, rows bottom first."""
+        if self.clear_word >= 0:
+            from ..raster.fragment_ops import fill_rows
+            fill_rows(self._color.view(np.uint32)[:, :, 0], np.uint32(self.clear_word))
+            self.clear_word = -1
+        return self._color
+
+    @color.setter
+    def color(self, value):
+        self._color = value
+        self.clear_word = -1
+
+    @property
+    def depth(self):
+        """(H, W) float32, rows bottom first."""
+        if self.clear_z >= 0.0:
+            from ..raster.fragment_ops import fill_rows
+            fill_rows(self._depth, np.float32(self.clear_z))
+            self.clear_z = -1.0
+        return self._depth
+
+    @depth.setter
+    def depth(self, value):
+        self._depth = value
+        self.clear_z = -1.0
+
     def reset_state(self):
         self.enabled = dict(CAPABILITIES)
         self.client_enabled = {a: False for a in CLIENT_ARRAYS}

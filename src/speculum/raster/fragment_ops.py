@@ -416,7 +416,7 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
 
 @parallel_kernel
 def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
-                     interpolated_only, func, write_depth, reorder):
+                     interpolated_only, func, write_depth, reorder, clear_word, clear_z):
     """``raster_gl`` for the plain state of an opaque draw: depth test GL_LESS, GL_LEQUAL
     or GL_ALWAYS with the depth written, or no depth test (``func``: ``scan.DEPTH_*``;
     write_depth False for no test), all colour channels written, no alpha or stencil
@@ -431,6 +431,11 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
     interpolated_only: no per-pixel lighting, texture, fog or secondary colour in the draw
     (``_opaque_row_interpolated``); reorder: the records' face ids increase with
     submission order (``visibility_records``).
+    clear_word (>= 0: a glClear of the whole colour buffer to this pixel word that has
+    not been written yet) and clear_z (>= 0: the same for the depth buffer): the draw
+    writes the cleared values itself, each tile just before it is drawn (and every tile
+    it does not touch), so the buffers are not first filled in a pass of their own and
+    then read back tile by tile (llvmpipe bins its clears the same way).
     """
     H, W = depth.shape
     pixels = color.reshape(-1).view(np.uint32)      # (H * W,): a pixel's 4 bytes per element
@@ -448,17 +453,18 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
             for u in range(dealt(g, n_groups), n_tiles, n_groups):
                 k = column_tile(u, ntx, nty)
                 drawn, tx0, ty0, ni, nj = _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth,
-                                                     tz, tid, func, reorder)
+                                                     tz, tid, func, reorder, clear_z)
                 if not drawn:
+                    _clear_tile(tx0, ty0, ni, nj, depth, pixels, clear_word, clear_z)
                     continue
                 for jj in range(nj):
                     j = ty0 + jj
-                    # tz is the depth buffer wherever nothing was drawn: all of it goes back
-                    if write_depth:
-                        drow = depth[j, tx0:tx0 + ni]
-                        zr = tz[jj * TILE:jj * TILE + ni]
-                        for i in range(ni):
-                            drow[i] = zr[i]
+                    # tz is the depth buffer (or its clear value) wherever nothing was
+                    # drawn: all of it goes back
+                    _depth_row(depth[j, tx0:tx0 + ni], tz[jj * TILE:jj * TILE + ni],
+                               write_depth, clear_z)
+                    if clear_word >= 0:
+                        pixels[j * W + tx0:j * W + tx0 + ni] = np.uint32(clear_word)
                     _opaque_row_interpolated(tid[jj * TILE:jj * TILE + ni], tx0, j, vp,
                                              pixels[j * W:(j + 1) * W], S, words)
             continue
@@ -469,16 +475,23 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
         for u in range(dealt(g, n_groups), n_tiles, n_groups):
             k = column_tile(u, ntx, nty)
             drawn, tx0, ty0, ni, nj = _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth, tz,
-                                                 tid, func, reorder)
+                                                 tid, func, reorder, clear_z)
             if not drawn:
+                _clear_tile(tx0, ty0, ni, nj, depth, pixels, clear_word, clear_z)
                 continue
             for jj in range(nj):
                 j = ty0 + jj
                 n = 0
+                if clear_z >= 0.0:
+                    # the whole row goes back: the fragments' depths and the clear value
+                    _depth_row(depth[j, tx0:tx0 + ni], tz[jj * TILE:jj * TILE + ni],
+                               write_depth, clear_z)
+                if clear_word >= 0:
+                    pixels[j * W + tx0:j * W + tx0 + ni] = np.uint32(clear_word)
                 for i in range(ni):
                     f = tid[jj * TILE + i]
                     if f >= 0:
-                        if write_depth:
+                        if write_depth and clear_z < 0.0:
                             depth[j, tx0 + i] = tz[jj * TILE + i]
                         fids[n] = f
                         xs[n] = tx0 + i
@@ -491,9 +504,10 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
 
 
 @inline_kernel
-def _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth, tz, tid, func, reorder):
+def _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth, tz, tid, func, reorder, clear_z):
     """Tile k's triangles into the tile buffers tz, tid, tz loaded from the depth buffer
-    first (``visibility_records``; tid cleared).  Pixels of the tile outside the
+    first, or set to clear_z where that is >= 0 (a pending clear: ``raster_gl_opaque``)
+    (``visibility_records``; tid cleared).  Pixels of the tile outside the
     framebuffer are never covered (the triangles' boxes are cut to the raster
     rectangle).  -> (drawn, tx0, ty0, ni, nj): the tile's first pixel and size, drawn
     False (and the buffers untouched) for a tile no triangle touches."""
@@ -504,15 +518,42 @@ def _draw_tile(tile_start, rxy, rz, rect, k, ntx, depth, tz, tid, func, reorder)
     ni = min(TILE, W - tx0)
     if tile_start[k] == tile_start[k + 1]:
         return False, tx0, ty0, ni, nj
-    tz[:] = np.float32(1.0)
     tid[:] = np.int32(-1)
-    for jj in range(nj):
-        drow = depth[ty0 + jj, tx0:tx0 + ni]
-        zr = tz[jj * TILE:jj * TILE + ni]
-        for i in range(ni):
-            zr[i] = drow[i]
+    if clear_z >= 0.0:
+        tz[:] = np.float32(clear_z)
+    else:
+        tz[:] = np.float32(1.0)
+        for jj in range(nj):
+            drow = depth[ty0 + jj, tx0:tx0 + ni]
+            zr = tz[jj * TILE:jj * TILE + ni]
+            for i in range(ni):
+                zr[i] = drow[i]
     visibility_records(tile_start, rxy, rz, rect, k, tx0, ty0, tz, tid, func, reorder)
     return True, tx0, ty0, ni, nj
+
+
+@inline_kernel
+def _depth_row(drow, zr, write_depth, clear_z):
+    """A tile row's depths back into the depth buffer's row drow: the tile buffer's zr
+    when the draw writes depth, else the pending clear value clear_z (if >= 0), else
+    nothing."""
+    if write_depth:
+        for i in range(drow.shape[0]):
+            drow[i] = zr[i]
+    elif clear_z >= 0.0:
+        drow[:] = np.float32(clear_z)
+
+
+@inline_kernel
+def _clear_tile(tx0, ty0, ni, nj, depth, pixels, clear_word, clear_z):
+    """A tile the draw does not touch, when a clear is pending (``raster_gl_opaque``): its
+    pixels set to clear_word (if >= 0) and its depths to clear_z (if >= 0)."""
+    W = depth.shape[1]
+    for j in range(ty0, ty0 + nj):
+        if clear_z >= 0.0:
+            depth[j, tx0:tx0 + ni] = np.float32(clear_z)
+        if clear_word >= 0:
+            pixels[j * W + tx0:j * W + tx0 + ni] = np.uint32(clear_word)
 
 
 @parallel_kernel
