@@ -356,7 +356,8 @@ def anchored_colour(t, S0, Sn, r0, RP, RQ, g0, GP, GQ, u0, UP, UQ, a0, AP, AQ):
 
 
 @inline_kernel
-def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
+def _opaque_row_interpolated(tid, i_first, j, vp, crow, faces, binv, fflags, vcol, fcol,
+                             params, words):
     """The visible fragments of one tile row whose colours are only interpolated
     (Gouraud) or copied (flat): no per-pixel lighting, texture, fog or colour sum in the
     draw.  tid: (n,) the row's face ids (-1: not drawn), from column i_first (the tile's
@@ -370,8 +371,9 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
     overwritten by the next run), which goes into the row in one loop at the end, a
     select per pixel: the pixels not drawn keep their colour, and the row's stores are
     plain ones (AMD's Zen 2 and 3 run masked stores many times slower).  Indices are
-    unsigned where they can be: Numba then adds no test for a negative index."""
-    faces, binv, fflags, vcol, fcol, params = S[0], S[1], S[2], S[9], S[11], S[15]
+    unsigned where they can be: Numba then adds no test for a negative index.  faces,
+    binv, fflags, vcol, fcol, params: those of the shading-input tuple, taken out of it
+    once by the caller (taken here, each row counted six references up and down)."""
     dxn, vp0, yn, two_sided, flat, flat_vertex = interpolated_row_state(vp, j, params)
     n = np.uint64(tid.shape[0])
     base = np.uint64(i_first)
@@ -409,9 +411,13 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, S, words):
             c += _U8
         i = i_end
     if drawn:
+        # the select in bit masks: written ``words[q] if tid[q] >= 0 else out[q]``, it
+        # compiled to a load from the selected address, a scalar loop (profiled: a tenth
+        # of the many-objects scene's kernel)
         out = crow[i_first:i_first + tid.shape[0]]
         for q in range(tid.shape[0]):
-            out[q] = words[q] if tid[q] >= 0 else out[q]
+            keep = np.uint32(np.int32(tid[q] >> 31))      # all ones where nothing was drawn
+            out[q] = (words[q] & ~keep) | (out[q] & keep)
 
 
 @parallel_kernel
@@ -441,6 +447,7 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
     pixels = color.reshape(-1).view(np.uint32)      # (H * W,): a pixel's 4 bytes per element
     n_tiles = ntx * nty
     n_groups = min(n_tiles, 64)
+    faces, binv, fflags, vcol, fcol, params = S[0], S[1], S[2], S[9], S[11], S[15]
     for g in prange(n_groups):
         tz = np.empty(TILE_BUFFER, np.float32)
         tid = np.empty(TILE_BUFFER, np.int32)
@@ -466,7 +473,8 @@ def raster_gl_opaque(tile_start, rxy, rz, rect, ntx, nty, vp, depth, color, S,
                     if clear_word >= 0:
                         pixels[j * W + tx0:j * W + tx0 + ni] = np.uint32(clear_word)
                     _opaque_row_interpolated(tid[jj * TILE:jj * TILE + ni], tx0, j, vp,
-                                             pixels[j * W:(j + 1) * W], S, words)
+                                             pixels[j * W:(j + 1) * W], faces, binv, fflags,
+                                             vcol, fcol, params, words)
             continue
         fids = np.empty(TILE, np.int32)
         xs = np.empty(TILE, np.int64)
