@@ -5,10 +5,7 @@ Every compiled kernel is declared with ``@kernel`` (serial) or ``@parallel_kerne
 thread count).  ``error_model="numpy"`` removes Python's zero-division checks, which
 cost time and block vectorisation; ``cache=True`` keeps compiled code across runs.
 ``fastmath`` stays off: results are compared with Mesa to 1/255 and must not depend on
-reassociation.  The one flag the lighting kernels take (``reciprocal_kernel``) is LLVM's
-``arcp``: a division may become a multiplication by the reciprocal, and 1 / sqrt(x) the
-hardware's estimate refined by a Newton step (a float32 ulp or two, far below 1/255);
-nothing is reordered, so the image is still the same for any thread count.
+reassociation.
 """
 
 import numba
@@ -20,14 +17,6 @@ _OPTIONS = dict(cache=True, error_model="numpy", nogil=True)
 def kernel(fn):
     """A serial compiled kernel."""
     return numba.njit(**_OPTIONS)(fn)
-
-
-def reciprocal_kernel(fn):
-    """A serial kernel whose divisions may be multiplications by a reciprocal (``arcp``):
-    for the lighting passes, whose normalisations 1 / |v| and divisions were half of the
-    per-pixel light loop on AVX2 (profiled: each square root and division waits on the
-    last; the estimate and its Newton step are multiplications)."""
-    return numba.njit(fastmath={"arcp"}, **_OPTIONS)(fn)
 
 
 def inline_kernel(fn):

@@ -38,8 +38,7 @@ import math
 import numpy as np
 
 from ..core.color import rgba8_word
-from ..core.jit import (band_rows, inline_kernel, kernel, parallel_kernel, prange,
-                        reciprocal_kernel, spread)
+from ..core.jit import inline_kernel, kernel, parallel_kernel, prange, spread, band_rows
 from ..core.runs import fill_run, run_end
 from ..lighting.lights import (L_AMBIENT, L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT,
                                L_POSITION, L_SPECULAR, L_SPOT_DIR)
@@ -175,9 +174,8 @@ def _start_fragment(sc, k, px, py, pz, nx, ny, nz, local_viewer, e0, e1, e2):
     (0, 0, 1) for a viewer at infinity), and the primary / secondary accumulators
     (e0, e1, e2: emission + ambient * scene ambient; 0)."""
     if local_viewer:
-        # (-1 / sqrt of the square: one reciprocal square root in a ``reciprocal_kernel``)
-        vn2 = px * px + py * py + pz * pz
-        iv = np.float32(-1.0) / math.sqrt(vn2) if vn2 > np.float32(0.0) else np.float32(0.0)
+        vn = math.sqrt(px * px + py * py + pz * pz)
+        iv = np.float32(-1.0) / vn if vn > np.float32(0.0) else np.float32(0.0)
         vx, vy, vz = px * iv, py * iv, pz * iv
     else:
         vx, vy, vz = 0.0, 0.0, 1.0
@@ -199,7 +197,7 @@ def _start_fragment(sc, k, px, py, pz, nx, ny, nz, local_viewer, e0, e1, e2):
     sc[R_SB * SPAN + k] = zero
 
 
-@reciprocal_kernel
+@kernel
 def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye, sgn,
                      local_viewer, base):
     """Span slots n0..n0+cnt-1 <- the fragments at columns x0..x0+cnt-1 of face f: P, N
@@ -247,8 +245,8 @@ def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye
         nx = (gnx * kf + hnx) * inv
         ny = (gny * kf + hny) * inv
         nz = (gnz * kf + hnz) * inv
-        nn2 = nx * nx + ny * ny + nz * nz
-        q = sgn32 / math.sqrt(nn2) if nn2 > zero else sgn32
+        nn = math.sqrt(nx * nx + ny * ny + nz * nz)
+        q = sgn32 / nn if nn > zero else sgn32
         _start_fragment(sc, k, (gpx * kf + hpx) * inv, (gpy * kf + hpy) * inv,
                         (gpz * kf + hpz) * inv, nx * q, ny * q, nz * q, local_viewer, e0, e1, e2)
 
@@ -260,7 +258,7 @@ def _attribute_line(g0, g1, g2, h0, h1, h2, a0, a1, a2):
     return (np.float32(g0 * a0 + g1 * a1 + g2 * a2), np.float32(h0 * a0 + h1 * a1 + h2 * a2))
 
 
-@reciprocal_kernel
+@kernel
 def _interpolate_short(sc, n, fs, xs, yn, vp0, dxn, binv, faces, p_eye, n_eye, sgn,
                        local_viewer, base):
     """``_interpolate_run`` for the fragments of short runs, in one loop over the span:
@@ -292,8 +290,8 @@ def _interpolate_short(sc, n, fs, xs, yn, vp0, dxn, binv, faces, p_eye, n_eye, s
         nx = np.float32(b0 * n_eye[i0, 0] + b1 * n_eye[i1, 0] + b2 * n_eye[i2, 0])
         ny = np.float32(b0 * n_eye[i0, 1] + b1 * n_eye[i1, 1] + b2 * n_eye[i2, 1])
         nz = np.float32(b0 * n_eye[i0, 2] + b1 * n_eye[i1, 2] + b2 * n_eye[i2, 2])
-        nn2 = nx * nx + ny * ny + nz * nz
-        q = sgn32 / math.sqrt(nn2) if nn2 > np.float32(0.0) else sgn32
+        nn = math.sqrt(nx * nx + ny * ny + nz * nz)
+        q = sgn32 / nn if nn > np.float32(0.0) else sgn32
         _start_fragment(sc, k, np.float32(px), np.float32(py), np.float32(pz), nx * q, ny * q,
                         nz * q, local_viewer, e0, e1, e2)
 
@@ -311,7 +309,7 @@ def _power(b, e, floor):
     return r
 
 
-@reciprocal_kernel
+@kernel
 def _light_span(sc, n, lt, prod, m, side, shin, floor, blinn):
     """Every light's contribution to the n fragments of the span (one material row m,
     side), accumulated into the primary and secondary rows: ``illuminate_span`` in
@@ -328,14 +326,12 @@ def _light_span(sc, n, lt, prod, m, side, shin, floor, blinn):
                 lx = lx0 - sc[R_PX * SPAN + k]
                 ly = ly0 - sc[R_PY * SPAN + k]
                 lz = lz0 - sc[R_PZ * SPAN + k]
-                # 1 / d from the square (a reciprocal square root), d = d^2 / d
-                d2 = lx * lx + ly * ly + lz * lz
-                inv = one / math.sqrt(d2) if d2 > zero else zero
-                d = d2 * inv
+                d = math.sqrt(lx * lx + ly * ly + lz * lz)
+                inv = one / d if d > zero else zero
                 sc[R_LX * SPAN + k] = lx * inv
                 sc[R_LY * SPAN + k] = ly * inv
                 sc[R_LZ * SPAN + k] = lz * inv
-                sc[R_F * SPAN + k] = one / (kc + kl * d + kq * d2)
+                sc[R_F * SPAN + k] = one / (kc + kl * d + kq * d * d)
         else:
             for k in range(n):
                 sc[R_LX * SPAN + k] = lx0
@@ -544,7 +540,7 @@ def resolve_phong(ids, vp, background, color, color32, faces, binv, fflags, fmat
 
 
 # --------------------------------------------------------------------------- per vertex
-@reciprocal_kernel
+@kernel
 def _light_vertex_span(sc, n, vs, p_eye, n_eye, m, sides, local_viewer, blinn, separate,
                        lt, mt, prod, vcol, vsec):
     """The lit colours of the n vertices vs[:n] (one material m) on each side: the same
