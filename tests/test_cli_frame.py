@@ -78,26 +78,29 @@ def test_the_command_exits_with_mains_code_and_everything_written(tmp_path):
     assert sorted(marker.read_text().split()) == ["atexit", "thread"]
 
 
-def test_the_blas_probe_runs_without_scipy_linalg_and_leaves_it_importable():
-    # the rendering commands import numba's NumPy overloads with scipy.linalg hidden (its
-    # BLAS probe costs a third of a warm demo); afterwards scipy.linalg imports as before
-    # and numba still compiles np.dot with it.  In a fresh process: here numba has long
-    # imported those overloads.
+def test_a_warm_render_loads_kernels_without_numbas_compiler_registries_and_compiles_after():
+    # speculum's kernels load from the cache without the registries that only compiling
+    # needs (numba.np.arraymath is one: importing it is most of the cost); a compile that
+    # follows in the same process, the user's own functions included, works as before.
+    render = ("import speculum as sp; s = sp.Scene(); s.add(sp.shapes.sphere(1.0, 6, 8)); "
+              "s.add(sp.DirectionalLight()); f = sp.render(s, sp.Camera.look_at(), 16, 12)\n")
+    subprocess.run([sys.executable, "-c", render], check=True, timeout=900)   # warm the cache
     code = (
-        "import sys, numpy as np\n"
-        "import speculum.cli as c\n"
+        "import sys, numpy as np\n" + render +
         "assert 'numba.np.arraymath' not in sys.modules\n"
-        "c._hide_scipy_from_numbas_blas_probe()\n"
-        "assert 'numba.np.arraymath' in sys.modules\n"
-        "assert sys.modules.get('scipy.linalg', 0) is not None\n"
-        "try:\n    import scipy.linalg\nexcept ImportError:\n    print('no scipy'); sys.exit(0)\n"
+        "assert (f.color[6, 8] != f.color[0, 0]).any()\n"
         "import numba\n"
-        "f = numba.njit(lambda a, b: np.dot(a, b))\n"
-        "assert f(np.ones(3), np.arange(3.0)) == 3.0\n"
+        "from numba.typed import List\n"
+        "g = numba.njit(lambda a, b: np.dot(a, b) + np.sum(a))\n"
+        "assert g(np.ones(3), np.arange(3.0)) == 6.0\n"
+        "h = numba.njit(lambda n: len([i * i for i in range(n)]))\n"
+        "assert h(5) == 5\n"
+        "lst = List([1.0, 2.0])\n"
+        "assert numba.njit(lambda l: l[0] + l[1])(lst) == 3.0\n"
         "print('ok')\n")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stderr
-    assert r.stdout.strip() in ("ok", "no scipy")
+    assert r.stdout.strip() == "ok"
 
 
 def test_help_explains_the_models():

@@ -70,28 +70,6 @@ def demo_scene():
     return scene, cam
 
 
-def _hide_scipy_from_numbas_blas_probe():
-    """Import numba's NumPy overloads (``numba.np.arraymath``) with ``scipy.linalg`` hidden.
-
-    That module probes for a BLAS when it is imported, by importing ``scipy.linalg``: a
-    third to half a second on two cores, more than the rest of a warm demo's kernel
-    loading, for nothing that speculum uses (its kernels call no np.dot, np.linalg,
-    np.convolve).  numba imports it at the first kernel it loads or compiles; the
-    commands that only render import it first, with the probe failing fast, after which
-    numba's np.convolve / np.correlate use its own inner-product loop instead of BLAS
-    (nothing else depends on the probe: np.dot and np.linalg find SciPy when first
-    compiled).  ``import speculum`` does not do this: a library must not change numba
-    for its user's own kernels; nor does ``run``, which runs the user's program.
-    """
-    if "numba.np.arraymath" in sys.modules or "scipy.linalg" in sys.modules:
-        return
-    sys.modules["scipy.linalg"] = None      # `import scipy.linalg...` raises ImportError
-    try:
-        import numba.np.arraymath  # noqa: F401
-    finally:
-        del sys.modules["scipy.linalg"]
-
-
 def _label(img, text):
     from PIL import ImageDraw
     d = ImageDraw.Draw(img)
@@ -110,7 +88,6 @@ def cmd_demo(args):
     import speculum as sp
     from PIL import Image
 
-    _hide_scipy_from_numbas_blas_probe()
     _warn_first_run()
     W, H = args.size
     pw = max(1, W // 3)
@@ -157,7 +134,6 @@ def default_view(scene, fovy=40.0, yaw=25.0, pitch=15.0):
 def cmd_render(args):
     import speculum as sp
 
-    _hide_scipy_from_numbas_blas_probe()
     _warn_first_run()
     try:
         mesh = sp.Mesh.load(args.model)

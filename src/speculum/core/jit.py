@@ -10,25 +10,57 @@ reassociation.
 
 import numba
 import numpy as np
+from numba.core import caching as _caching
 
 _OPTIONS = dict(cache=True, error_model="numpy", nogil=True)
 
 
+class _KernelCache(_caching.FunctionCache):
+    """Numba's on-disk cache of a kernel, loaded without preparing to compile.
+
+    Before it loads a cached kernel, Numba's cache "refreshes" its compilation contexts:
+    it imports and installs every typing and lowering registry Numba has (numba.np,
+    numba.typed, numba.cpython, ...), a quarter to half a second of a warm
+    ``speculum demo`` on two cores, for machine code that is not compiled again.  Loading
+    needs only Numba's runtime (NRT) initialised, which the cached code calls.  A compile
+    that does follow (a new specialisation, or the user's own functions) refreshes the
+    contexts itself, in the compiler.  Set as the class of the kernels' caches
+    (:func:`_cached`) only where this Numba's cache has the methods used here.
+    """
+
+    def load_overload(self, sig, target_context):
+        from numba.core.runtime import rtsys
+        rtsys.initialize(target_context)
+        with self._guard_against_spurious_io_errors():
+            return self._load_overload(sig, target_context)
+
+
+_LOADS_WITHOUT_REFRESH = all(hasattr(_caching.Cache, m) for m in
+                             ("load_overload", "_load_overload", "_guard_against_spurious_io_errors"))
+
+
+def _cached(dispatcher):
+    """``dispatcher`` with its on-disk cache loading as :class:`_KernelCache` does."""
+    if _LOADS_WITHOUT_REFRESH and type(getattr(dispatcher, "_cache", None)) is _caching.FunctionCache:
+        dispatcher._cache.__class__ = _KernelCache
+    return dispatcher
+
+
 def kernel(fn):
     """A serial compiled kernel."""
-    return numba.njit(**_OPTIONS)(fn)
+    return _cached(numba.njit(**_OPTIONS)(fn))
 
 
 def inline_kernel(fn):
     """A serial kernel inlined into its callers at Numba's IR level: for small helpers
     called per vertex or per pixel with array arguments, whose views and reference counts
     would otherwise cost more than their arithmetic."""
-    return numba.njit(inline="always", **_OPTIONS)(fn)
+    return _cached(numba.njit(inline="always", **_OPTIONS)(fn))
 
 
 def parallel_kernel(fn):
     """A compiled kernel whose ``prange`` loops run on all of Numba's threads."""
-    return numba.njit(parallel=True, **_OPTIONS)(fn)
+    return _cached(numba.njit(parallel=True, **_OPTIONS)(fn))
 
 
 prange = numba.prange
@@ -68,8 +100,8 @@ def _reversed_bits(i, b):
     return v
 
 
-_reversed_bits = numba.njit(inline="always", **_OPTIONS)(_reversed_bits)
-dealt = numba.njit(inline="always", **_OPTIONS)(_dealt)
+_reversed_bits = inline_kernel(_reversed_bits)
+dealt = inline_kernel(_dealt)
 
 
 def _spread(k, n):
