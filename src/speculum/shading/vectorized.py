@@ -169,17 +169,16 @@ def _tables(params, lights, materials):
 
 
 @inline_kernel
-def _start_fragment(sc, k, px, py, pz, nx, ny, nz, local_viewer, e0, e1, e2):
-    """Slot k of the span: point P, normal N, the view vector V (towards the eye, or
-    (0, 0, 1) for a viewer at infinity), and the primary / secondary accumulators
-    (e0, e1, e2: emission + ambient * scene ambient; 0)."""
+def _start_fragment(sc, k, px, py, pz, nx, ny, nz, local_viewer):
+    """Slot k of the span: point P, normal N and the view vector V (towards the eye, or
+    (0, 0, 1) for a viewer at infinity).  (The primary and secondary accumulators are
+    started by the first light, ``_light_span``.)"""
     if local_viewer:
         vn = math.sqrt(px * px + py * py + pz * pz)
         iv = np.float32(-1.0) / vn if vn > np.float32(0.0) else np.float32(0.0)
         vx, vy, vz = px * iv, py * iv, pz * iv
     else:
         vx, vy, vz = 0.0, 0.0, 1.0
-    zero = np.float32(0.0)
     sc[R_PX * SPAN + k] = px
     sc[R_PY * SPAN + k] = py
     sc[R_PZ * SPAN + k] = pz
@@ -189,20 +188,13 @@ def _start_fragment(sc, k, px, py, pz, nx, ny, nz, local_viewer, e0, e1, e2):
     sc[R_VX * SPAN + k] = vx
     sc[R_VY * SPAN + k] = vy
     sc[R_VZ * SPAN + k] = vz
-    sc[R_PR * SPAN + k] = e0
-    sc[R_PG * SPAN + k] = e1
-    sc[R_PB * SPAN + k] = e2
-    sc[R_SR * SPAN + k] = zero
-    sc[R_SG * SPAN + k] = zero
-    sc[R_SB * SPAN + k] = zero
 
 
 @kernel
 def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye, sgn,
-                     local_viewer, base):
+                     local_viewer):
     """Span slots n0..n0+cnt-1 <- the fragments at columns x0..x0+cnt-1 of face f: P, N
-    (renormalised, times sgn), V, and the primary / secondary accumulators (base (3,),
-    0).
+    (renormalised, times sgn) and V.
 
     Along a row the unnormalised barycentrics are linear in the column offset k,
     b_i = g_i k + h_i, and so is each attribute's numerator sum_i b_i a_i = G k + H: the
@@ -233,7 +225,6 @@ def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye
     gnx, hnx = _attribute_line(g0, g1, g2, h0, h1, h2, n_eye[i0, 0], n_eye[i1, 0], n_eye[i2, 0])
     gny, hny = _attribute_line(g0, g1, g2, h0, h1, h2, n_eye[i0, 1], n_eye[i1, 1], n_eye[i2, 1])
     gnz, hnz = _attribute_line(g0, g1, g2, h0, h1, h2, n_eye[i0, 2], n_eye[i1, 2], n_eye[i2, 2])
-    e0, e1, e2 = base[0], base[1], base[2]
     sgn32 = f4(sgn)
     zero = f4(0.0)
     one = f4(1.0)
@@ -248,7 +239,7 @@ def _interpolate_run(sc, n0, cnt, x0, yn, vp0, dxn, binv, f, faces, p_eye, n_eye
         nn = math.sqrt(nx * nx + ny * ny + nz * nz)
         q = sgn32 / nn if nn > zero else sgn32
         _start_fragment(sc, k, (gpx * kf + hpx) * inv, (gpy * kf + hpy) * inv,
-                        (gpz * kf + hpz) * inv, nx * q, ny * q, nz * q, local_viewer, e0, e1, e2)
+                        (gpz * kf + hpz) * inv, nx * q, ny * q, nz * q, local_viewer)
 
 
 @inline_kernel
@@ -260,14 +251,13 @@ def _attribute_line(g0, g1, g2, h0, h1, h2, a0, a1, a2):
 
 @kernel
 def _interpolate_short(sc, n, fs, xs, yn, vp0, dxn, binv, faces, p_eye, n_eye, sgn,
-                       local_viewer, base):
+                       local_viewer):
     """``_interpolate_run`` for the fragments of short runs, in one loop over the span:
     slot k < n <- the fragment at column xs[k] of face fs[k] (none where fs[k] < 0: its
     run's own loop has interpolated it).  On a dense mesh runs are short (2.3 pixels on
     the bunny at 1080p) and a loop per run costs more in its set-up than in its
     arithmetic; this loop does not vectorise (its loads are gathers), the loop of a long
     run does, so each kind of run takes its own."""
-    e0, e1, e2 = base[0], base[1], base[2]
     sgn32 = np.float32(sgn)
     for k in range(n):
         f = fs[k]
@@ -293,7 +283,7 @@ def _interpolate_short(sc, n, fs, xs, yn, vp0, dxn, binv, faces, p_eye, n_eye, s
         nn = math.sqrt(nx * nx + ny * ny + nz * nz)
         q = sgn32 / nn if nn > np.float32(0.0) else sgn32
         _start_fragment(sc, k, np.float32(px), np.float32(py), np.float32(pz), nx * q, ny * q,
-                        nz * q, local_viewer, e0, e1, e2)
+                        nz * q, local_viewer)
 
 
 @kernel
@@ -310,13 +300,23 @@ def _power(b, e, floor):
 
 
 @kernel
-def _light_span(sc, n, lt, prod, m, side, shin, floor, blinn):
-    """Every light's contribution to the n fragments of the span (one material row m,
-    side), accumulated into the primary and secondary rows: ``illuminate_span`` in
-    float32."""
+def _light_span(sc, n, lt, prod, m, side, shin, floor, blinn, e0, e1, e2):
+    """The primary and secondary colour of the n fragments of the span (one material
+    row m, side): (e0, e1, e2) (emission + ambient * scene ambient) and 0, plus every
+    light's contribution: ``illuminate_span`` in float32.  The first light's loop writes
+    the rows (the sum started from e and 0), the others' add to them: starting the rows
+    apart stored six values a fragment and loaded them again."""
     zero = np.float32(0.0)
     one = np.float32(1.0)
     two = np.float32(2.0)
+    if lt.shape[0] == 0:
+        for k in range(n):
+            sc[R_PR * SPAN + k] = e0
+            sc[R_PG * SPAN + k] = e1
+            sc[R_PB * SPAN + k] = e2
+            sc[R_SR * SPAN + k] = zero
+            sc[R_SG * SPAN + k] = zero
+            sc[R_SB * SPAN + k] = zero
     for li in range(lt.shape[0]):
         lx0, ly0, lz0 = lt[li, T_X], lt[li, T_X + 1], lt[li, T_X + 2]
         # direction to the light L and distance attenuation F
@@ -353,30 +353,56 @@ def _light_span(sc, n, lt, prod, m, side, shin, floor, blinn):
         ar, ag, ab = prod[m, side, li, X_AMB], prod[m, side, li, X_AMB + 1], prod[m, side, li, X_AMB + 2]
         dr, dg, db = prod[m, side, li, X_DIF], prod[m, side, li, X_DIF + 1], prod[m, side, li, X_DIF + 2]
         sr, sg, sb = prod[m, side, li, X_SPE], prod[m, side, li, X_SPE + 1], prod[m, side, li, X_SPE + 2]
-        for k in range(n):
-            lx, ly, lz = sc[R_LX * SPAN + k], sc[R_LY * SPAN + k], sc[R_LZ * SPAN + k]
-            nx, ny, nz = sc[R_NX * SPAN + k], sc[R_NY * SPAN + k], sc[R_NZ * SPAN + k]
-            vx, vy, vz = sc[R_VX * SPAN + k], sc[R_VY * SPAN + k], sc[R_VZ * SPAN + k]
-            F = sc[R_F * SPAN + k]
-            ndl = nx * lx + ny * ly + nz * lz
-            dif = max(ndl, zero)
-            if blinn:
-                hx, hy, hz = lx + vx, ly + vy, lz + vz
-                hh = hx * hx + hy * hy + hz * hz
-                base = (nx * hx + ny * hy + nz * hz) / math.sqrt(hh) if hh > zero else zero
-            else:
-                rx = two * ndl * nx - lx
-                ry = two * ndl * ny - ly
-                rz = two * ndl * nz - lz
-                base = rx * vx + ry * vy + rz * vz
-            spec = _power(max(base, zero), shin, floor)
-            spec = spec if ndl > zero else zero
-            sc[R_PR * SPAN + k] += F * (ar + dr * dif)
-            sc[R_PG * SPAN + k] += F * (ag + dg * dif)
-            sc[R_PB * SPAN + k] += F * (ab + db * dif)
-            sc[R_SR * SPAN + k] += F * sr * spec
-            sc[R_SG * SPAN + k] += F * sg * spec
-            sc[R_SB * SPAN + k] += F * sb * spec
+        if li == 0:
+            for k in range(n):
+                lx, ly, lz = sc[R_LX * SPAN + k], sc[R_LY * SPAN + k], sc[R_LZ * SPAN + k]
+                nx, ny, nz = sc[R_NX * SPAN + k], sc[R_NY * SPAN + k], sc[R_NZ * SPAN + k]
+                vx, vy, vz = sc[R_VX * SPAN + k], sc[R_VY * SPAN + k], sc[R_VZ * SPAN + k]
+                F = sc[R_F * SPAN + k]
+                ndl = nx * lx + ny * ly + nz * lz
+                dif = max(ndl, zero)
+                if blinn:
+                    hx, hy, hz = lx + vx, ly + vy, lz + vz
+                    hh = hx * hx + hy * hy + hz * hz
+                    base = (nx * hx + ny * hy + nz * hz) / math.sqrt(hh) if hh > zero else zero
+                else:
+                    rx = two * ndl * nx - lx
+                    ry = two * ndl * ny - ly
+                    rz = two * ndl * nz - lz
+                    base = rx * vx + ry * vy + rz * vz
+                spec = _power(max(base, zero), shin, floor)
+                spec = spec if ndl > zero else zero
+                sc[R_PR * SPAN + k] = e0 + F * (ar + dr * dif)
+                sc[R_PG * SPAN + k] = e1 + F * (ag + dg * dif)
+                sc[R_PB * SPAN + k] = e2 + F * (ab + db * dif)
+                sc[R_SR * SPAN + k] = F * sr * spec
+                sc[R_SG * SPAN + k] = F * sg * spec
+                sc[R_SB * SPAN + k] = F * sb * spec
+        else:
+            for k in range(n):
+                lx, ly, lz = sc[R_LX * SPAN + k], sc[R_LY * SPAN + k], sc[R_LZ * SPAN + k]
+                nx, ny, nz = sc[R_NX * SPAN + k], sc[R_NY * SPAN + k], sc[R_NZ * SPAN + k]
+                vx, vy, vz = sc[R_VX * SPAN + k], sc[R_VY * SPAN + k], sc[R_VZ * SPAN + k]
+                F = sc[R_F * SPAN + k]
+                ndl = nx * lx + ny * ly + nz * lz
+                dif = max(ndl, zero)
+                if blinn:
+                    hx, hy, hz = lx + vx, ly + vy, lz + vz
+                    hh = hx * hx + hy * hy + hz * hz
+                    base = (nx * hx + ny * hy + nz * hz) / math.sqrt(hh) if hh > zero else zero
+                else:
+                    rx = two * ndl * nx - lx
+                    ry = two * ndl * ny - ly
+                    rz = two * ndl * nz - lz
+                    base = rx * vx + ry * vy + rz * vz
+                spec = _power(max(base, zero), shin, floor)
+                spec = spec if ndl > zero else zero
+                sc[R_PR * SPAN + k] += F * (ar + dr * dif)
+                sc[R_PG * SPAN + k] += F * (ag + dg * dif)
+                sc[R_PB * SPAN + k] += F * (ab + db * dif)
+                sc[R_SR * SPAN + k] += F * sr * spec
+                sc[R_SG * SPAN + k] += F * sg * spec
+                sc[R_SB * SPAN + k] += F * sb * spec
 
 
 @kernel
@@ -446,9 +472,9 @@ def _flush(sc, n, xs, nq, fs, yn, vp0, dxn, binv, faces, p_eye, n_eye, local_vie
     sgn = 1.0 if side == 0 else -1.0     # two-sided: the back is lit with -N
     if nq > 0:
         _interpolate_short(sc, n, fs, xs, yn, vp0, dxn, binv, faces, p_eye, n_eye, sgn,
-                           local_viewer, mt[m, side, U_BASE:U_BASE + 3])
+                           local_viewer)
     _light_span(sc, n, lt, prod, m, side, int(mt[m, side, U_SHININESS]), mt[m, side, U_FLOOR],
-                blinn)
+                blinn, mt[m, side, U_BASE], mt[m, side, U_BASE + 1], mt[m, side, U_BASE + 2])
     _store_span(sc, n, xs, rgba, row_q, px, row_px, mt[m, side, U_ALPHA], separate)
 
 
@@ -516,7 +542,7 @@ def resolve_phong(ids, vp, background, color, color32, faces, binv, fflags, fmat
                     cnt = min(i_end - x, SPAN - n)
                     if cnt >= LONG_RUN:
                         _interpolate_run(sc, n, cnt, x, yn, vp0, dxn, binv, f, faces, p_eye,
-                                         n_eye, sgn, local_viewer, mt[m, side, U_BASE:U_BASE + 3])
+                                         n_eye, sgn, local_viewer)
                         if nq > 0:
                             fs[n:n + cnt] = -1      # (done: _interpolate_short skips it)
                     else:
@@ -553,9 +579,9 @@ def _light_vertex_span(sc, n, vs, p_eye, n_eye, m, sides, local_viewer, blinn, s
         for k in range(n):
             v = vs[k]
             _start_fragment(sc, k, p_eye[v, 0], p_eye[v, 1], p_eye[v, 2], sgn * n_eye[v, 0],
-                            sgn * n_eye[v, 1], sgn * n_eye[v, 2], local_viewer, e0, e1, e2)
+                            sgn * n_eye[v, 1], sgn * n_eye[v, 2], local_viewer)
         _light_span(sc, n, lt, prod, m, side, int(mt[m, side, U_SHININESS]),
-                    mt[m, side, U_FLOOR], blinn)
+                    mt[m, side, U_FLOOR], blinn, e0, e1, e2)
         alpha = mt[m, side, U_ALPHA]
         for k in range(n):
             v = vs[k]
