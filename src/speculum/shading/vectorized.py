@@ -308,7 +308,6 @@ def _light_span(sc, n, lt, prod, m, side, shin, floor, blinn, e0, e1, e2):
     apart stored six values a fragment and loaded them again."""
     zero = np.float32(0.0)
     one = np.float32(1.0)
-    two = np.float32(2.0)
     if lt.shape[0] == 0:
         for k in range(n):
             sc[R_PR * SPAN + k] = e0
@@ -355,23 +354,10 @@ def _light_span(sc, n, lt, prod, m, side, shin, floor, blinn, e0, e1, e2):
         sr, sg, sb = prod[m, side, li, X_SPE], prod[m, side, li, X_SPE + 1], prod[m, side, li, X_SPE + 2]
         if li == 0:
             for k in range(n):
-                lx, ly, lz = sc[R_LX * SPAN + k], sc[R_LY * SPAN + k], sc[R_LZ * SPAN + k]
-                nx, ny, nz = sc[R_NX * SPAN + k], sc[R_NY * SPAN + k], sc[R_NZ * SPAN + k]
-                vx, vy, vz = sc[R_VX * SPAN + k], sc[R_VY * SPAN + k], sc[R_VZ * SPAN + k]
                 F = sc[R_F * SPAN + k]
-                ndl = nx * lx + ny * ly + nz * lz
+                ndl = _n_dot_l(sc, k)
                 dif = max(ndl, zero)
-                if blinn:
-                    hx, hy, hz = lx + vx, ly + vy, lz + vz
-                    hh = hx * hx + hy * hy + hz * hz
-                    base = (nx * hx + ny * hy + nz * hz) / math.sqrt(hh) if hh > zero else zero
-                else:
-                    rx = two * ndl * nx - lx
-                    ry = two * ndl * ny - ly
-                    rz = two * ndl * nz - lz
-                    base = rx * vx + ry * vy + rz * vz
-                spec = _power(max(base, zero), shin, floor)
-                spec = spec if ndl > zero else zero
+                spec = _specular_at(sc, k, ndl, shin, floor, blinn)
                 sc[R_PR * SPAN + k] = e0 + F * (ar + dr * dif)
                 sc[R_PG * SPAN + k] = e1 + F * (ag + dg * dif)
                 sc[R_PB * SPAN + k] = e2 + F * (ab + db * dif)
@@ -380,29 +366,44 @@ def _light_span(sc, n, lt, prod, m, side, shin, floor, blinn, e0, e1, e2):
                 sc[R_SB * SPAN + k] = F * sb * spec
         else:
             for k in range(n):
-                lx, ly, lz = sc[R_LX * SPAN + k], sc[R_LY * SPAN + k], sc[R_LZ * SPAN + k]
-                nx, ny, nz = sc[R_NX * SPAN + k], sc[R_NY * SPAN + k], sc[R_NZ * SPAN + k]
-                vx, vy, vz = sc[R_VX * SPAN + k], sc[R_VY * SPAN + k], sc[R_VZ * SPAN + k]
                 F = sc[R_F * SPAN + k]
-                ndl = nx * lx + ny * ly + nz * lz
+                ndl = _n_dot_l(sc, k)
                 dif = max(ndl, zero)
-                if blinn:
-                    hx, hy, hz = lx + vx, ly + vy, lz + vz
-                    hh = hx * hx + hy * hy + hz * hz
-                    base = (nx * hx + ny * hy + nz * hz) / math.sqrt(hh) if hh > zero else zero
-                else:
-                    rx = two * ndl * nx - lx
-                    ry = two * ndl * ny - ly
-                    rz = two * ndl * nz - lz
-                    base = rx * vx + ry * vy + rz * vz
-                spec = _power(max(base, zero), shin, floor)
-                spec = spec if ndl > zero else zero
+                spec = _specular_at(sc, k, ndl, shin, floor, blinn)
                 sc[R_PR * SPAN + k] += F * (ar + dr * dif)
                 sc[R_PG * SPAN + k] += F * (ag + dg * dif)
                 sc[R_PB * SPAN + k] += F * (ab + db * dif)
                 sc[R_SR * SPAN + k] += F * sr * spec
                 sc[R_SG * SPAN + k] += F * sg * spec
                 sc[R_SB * SPAN + k] += F * sb * spec
+
+
+# (helpers of one value each: one returning N.L, the diffuse and the specular term
+# together kept the light loop from vectorising, measured)
+@inline_kernel
+def _n_dot_l(sc, k):
+    """N.L at slot k of the span."""
+    return (sc[R_NX * SPAN + k] * sc[R_LX * SPAN + k] + sc[R_NY * SPAN + k] * sc[R_LY * SPAN + k]
+            + sc[R_NZ * SPAN + k] * sc[R_LZ * SPAN + k])
+
+
+@inline_kernel
+def _specular_at(sc, k, ndl, shin, floor, blinn):
+    """The specular factor at slot k: Blinn's (N.H)^n (H the normalised L + V, 0 where
+    L + V = 0) or Phong's (R.V)^n (R = 2 (N.L) N - L), 0 where N.L <= 0."""
+    zero = np.float32(0.0)
+    two = np.float32(2.0)
+    lx, ly, lz = sc[R_LX * SPAN + k], sc[R_LY * SPAN + k], sc[R_LZ * SPAN + k]
+    nx, ny, nz = sc[R_NX * SPAN + k], sc[R_NY * SPAN + k], sc[R_NZ * SPAN + k]
+    vx, vy, vz = sc[R_VX * SPAN + k], sc[R_VY * SPAN + k], sc[R_VZ * SPAN + k]
+    if blinn:
+        hx, hy, hz = lx + vx, ly + vy, lz + vz
+        hh = hx * hx + hy * hy + hz * hz
+        base = (nx * hx + ny * hy + nz * hz) / math.sqrt(hh) if hh > zero else zero
+    else:
+        base = (two * ndl * nx - lx) * vx + (two * ndl * ny - ly) * vy + (two * ndl * nz - lz) * vz
+    spec = _power(max(base, zero), shin, floor)
+    return spec if ndl > zero else zero
 
 
 @kernel
