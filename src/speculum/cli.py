@@ -81,7 +81,7 @@ def _warn_first_run():
     from .core.jit import compiled_cache_exists
     if not compiled_cache_exists():
         print("speculum: first run: compiling the renderer's kernels (once; one and a half to "
-              "five minutes on two cores)...", file=sys.stderr, flush=True)
+              "seven minutes on two cores)...", file=sys.stderr, flush=True)
 
 
 def cmd_demo(args):

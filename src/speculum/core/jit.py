@@ -5,7 +5,8 @@ Every compiled kernel is declared with ``@kernel`` (serial) or ``@parallel_kerne
 thread count).  ``error_model="numpy"`` removes Python's zero-division checks, which
 cost time and block vectorisation; ``cache=True`` keeps compiled code across runs.
 ``fastmath`` stays off: results are compared with Mesa to 1/255 and must not depend on
-reassociation.
+reassociation.  The kernels' caches load compiled code without first preparing Numba to
+compile (``_KernelCache``).
 """
 
 import numba
