@@ -103,6 +103,26 @@ def test_a_warm_render_loads_kernels_without_numbas_compiler_registries_and_comp
     assert r.stdout.strip() == "ok"
 
 
+def test_kernels_take_the_loading_cache_only_where_numba_has_its_methods(monkeypatch):
+    # a Numba whose cache lacks the methods, or passes other parameters, keeps its own
+    # loading for speculum's kernels too
+    import numba
+    from numba.core import caching
+    from speculum.core import jit
+    from speculum.raster.scan import raster_visibility
+    assert type(raster_visibility._cache) is jit._KernelCache
+    assert jit._loads_without_refresh()
+    monkeypatch.setattr(jit, "_LOADS_WITHOUT_REFRESH", False)
+    assert type(jit.kernel(lambda x: x + 1)._cache) is caching.FunctionCache
+    monkeypatch.setattr(caching.Cache, "load_overload", lambda self, sig, ctx, extra=None: None)
+    assert not jit._loads_without_refresh()
+    monkeypatch.undo()
+    f = jit.kernel(lambda x: x + 1)
+    assert type(f._cache) is jit._KernelCache
+    uncached = numba.njit(lambda x: x)      # no on-disk cache: nothing to swap
+    assert jit._cached(uncached) is uncached and type(uncached._cache) is not jit._KernelCache
+
+
 def test_help_explains_the_models():
     r = subprocess.run([sys.executable, "-m", "speculum", "--help"], capture_output=True, text=True)
     assert r.returncode == 0

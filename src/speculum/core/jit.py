@@ -36,8 +36,21 @@ class _KernelCache(_caching.FunctionCache):
             return self._load_overload(sig, target_context)
 
 
-_LOADS_WITHOUT_REFRESH = all(hasattr(_caching.Cache, m) for m in
-                             ("load_overload", "_load_overload", "_guard_against_spurious_io_errors"))
+def _loads_without_refresh():
+    """Whether this Numba's cache has the methods ``_KernelCache`` uses, with the
+    parameters it passes (a later Numba may change them: its own loading then runs)."""
+    import inspect
+    try:
+        return (list(inspect.signature(_caching.Cache.load_overload).parameters)
+                == ["self", "sig", "target_context"]
+                and list(inspect.signature(_caching.Cache._load_overload).parameters)
+                == ["self", "sig", "target_context"]
+                and callable(_caching.Cache._guard_against_spurious_io_errors))
+    except (AttributeError, TypeError, ValueError):
+        return False
+
+
+_LOADS_WITHOUT_REFRESH = _loads_without_refresh()
 
 
 def _cached(dispatcher):
