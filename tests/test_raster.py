@@ -400,6 +400,52 @@ def test_tiles_covered_by_one_triangle_match_the_tile_loop(W, H):
     if W * H > 4096:
         assert set(np.unique(ids)) >= {0, 1, 3}
 
+
+@pytest.mark.parametrize("case", ["quad", "triangle", "fan", "dense"])
+def test_faces_marked_seen_are_the_faces_left_in_the_ids(case):
+    """The visibility pass marks every face it leaves in the id buffer, and the
+    background's entry when a pixel shows none, and nothing else: rows of one value,
+    of two (a large triangle's edge, the quad's diagonal, a face and the background)
+    and of many each have their own way of marking.  Checked against the ids."""
+    from speculum.raster.clip import GUARD_BAND_PX, prepare_triangles
+    from speculum.raster.scan import SEEN_PAD, TILE, bin_triangles, raster_visibility
+    W, H = 256, 192
+    rng = np.random.default_rng(11)
+    if case == "quad":            # the screen, two faces split along the diagonal
+        xy = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], float)
+        faces = np.array([[0, 1, 2], [0, 2, 3]], np.int32)
+    elif case == "triangle":      # one face over the background
+        xy = np.array([[-0.8, -0.7], [0.9, -0.2], [-0.1, 0.85]])
+        faces = np.array([[0, 1, 2]], np.int32)
+    elif case == "fan":           # thin faces around a centre, some left off screen
+        a = np.linspace(0, 2 * np.pi, 41)[:-1]
+        xy = np.concatenate([[[0.05, -0.02]], np.c_[1.6 * np.cos(a), 1.3 * np.sin(a)]])
+        faces = np.array([[0, 1 + k, 1 + (k + 1) % 40] for k in range(0, 40, 1) if k % 7],
+                         np.int32)
+    else:                         # many small faces at random depths
+        xy = rng.uniform(-1.1, 1.1, (900, 2))
+        faces = np.arange(900, dtype=np.int32).reshape(-1, 3)
+        xy[faces[:, 1]] = xy[faces[:, 0]] + rng.uniform(-0.15, 0.15, (300, 2))
+        xy[faces[:, 2]] = xy[faces[:, 0]] + rng.uniform(-0.15, 0.15, (300, 2))
+    clip = np.c_[xy, rng.uniform(-0.5, 0.5, len(xy)), np.ones(len(xy))]
+    F = len(faces)
+    R = prepare_triangles(clip, faces, np.ones(F, np.bool_), np.array([0.0, 0.0, W, H]),
+                          np.array([0.0, 1.0]), 1.0 + 2.0 * GUARD_BAND_PX / W,
+                          1.0 + 2.0 * GUARD_BAND_PX / H, np.array([0, 0, W, H]))
+    ntx, nty = (W + TILE - 1) // TILE, (H + TILE - 1) // TILE
+    tile_start, rxy, rz = bin_triangles(R, ntx, nty, records=True)
+    ids = np.full((H, W), -7, np.int32)
+    seen = np.zeros(F + 1 + SEEN_PAD, np.bool_)
+    raster_visibility(tile_start, rxy, rz, R[10], ntx, nty, np.zeros((0, 0), np.float32),
+                      ids, seen, True)
+    assert (ids >= -1).all()
+    shown = np.unique(ids[ids >= 0])
+    np.testing.assert_array_equal(np.nonzero(seen[:F])[0], shown)
+    assert seen[F] == (ids == -1).any()
+    if case in ("quad", "triangle"):
+        assert len(shown) == F          # (what the case is for)
+
+
 # ---------------------------------------------------------------------- 4. full pipeline
 def screen_triangles(mesh, transform, cam, W, H):
     """Window-space (pixels, y up) triangles of a mesh for an orthographic camera."""
