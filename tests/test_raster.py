@@ -401,7 +401,7 @@ def test_tiles_covered_by_one_triangle_match_the_tile_loop(W, H):
         assert set(np.unique(ids)) >= {0, 1, 3}
 
 
-@pytest.mark.parametrize("case", ["quad", "triangle", "fan", "dense"])
+@pytest.mark.parametrize("case", ["quad", "triangle", "fan", "dense", "between"])
 def test_faces_marked_seen_are_the_faces_left_in_the_ids(case):
     """The visibility pass marks every face it leaves in the id buffer, and the
     background's entry when a pixel shows none, and nothing else: rows of one value,
@@ -422,6 +422,15 @@ def test_faces_marked_seen_are_the_faces_left_in_the_ids(case):
         xy = np.concatenate([[[0.05, -0.02]], np.c_[1.6 * np.cos(a), 1.3 * np.sin(a)]])
         faces = np.array([[0, 1 + k, 1 + (k + 1) % 40] for k in range(0, 40, 1) if k % 7],
                          np.int32)
+    elif case == "between":
+        # faces 1 (left) and 2 (right) end every row of the tile x 128..191 and a strip
+        # (faces 0 and 3, split by its diagonal) lies between them inside that tile: the
+        # ids between a row's ends are ones whose bits the ends' cover (0 and 3 between 1
+        # and 2), so a bitwise test of 'only the two end values' would pass them over
+        xy = np.array([[0.1, -3], [0.1, 3], [-3, 0], [0.2, -3], [3, 0], [0.2, 3],
+                       [0.1, -1.5], [0.2, -1.5], [0.2, 1.5], [0.1, 1.5]])
+        faces = np.array([[6, 7, 8], [0, 1, 2], [3, 4, 5], [6, 8, 9]], np.int32)
+        assert TILE == 64 and W == 256    # (the strip, pixels 141..153, in that tile)
     else:                         # many small faces at random depths
         xy = rng.uniform(-1.1, 1.1, (900, 2))
         faces = np.arange(900, dtype=np.int32).reshape(-1, 3)
@@ -442,7 +451,7 @@ def test_faces_marked_seen_are_the_faces_left_in_the_ids(case):
     shown = np.unique(ids[ids >= 0])
     np.testing.assert_array_equal(np.nonzero(seen[:F])[0], shown)
     assert seen[F] == (ids == -1).any()
-    if case in ("quad", "triangle"):
+    if case in ("quad", "triangle", "between"):
         assert len(shown) == F          # (what the case is for)
 
 
@@ -1070,9 +1079,12 @@ def test_work_is_dealt_out_over_the_whole_image():
             assert np.all(np.diff(bands[0])[: max(1, H // 256) - 1] == 1)
 
 
-# packed single-precision compares / selects / int32 max (SSE or AVX forms): a vectorised
-# depth-test loop has them, the scalar one only ucomiss and branches or cmov
-_PACKED = r"^\s+v?(cmp\w*ps|blendvps|pmaxsd|pcmpgtd)\s"
+# packed single-precision compares / selects / int32 max, and packed integer compares
+# (SSE, AVX and AVX-512 forms: AVX-512 compares into mask registers, vpcmpgtq for the
+# edge tests, and selects by masked moves or vblendmps): a vectorised depth-test loop has
+# them, the scalar one only ucomiss and branches or cmov
+_PACKED = r"^\s+v?(cmp\w*ps|blendvps|blendmps|pblendmd|pmaxsd|pcmpgt[dq]|pcmpn?(eq|lt|le)[dq])\s"
+
 
 
 def _function_asm(asm, name):

@@ -1019,12 +1019,14 @@ def raster_visibility(tile_start, rxy, rz, rect, ntx, nty, depth, ids, seen, reo
                 # a row of two faces, or of a face and the background (a row crossing a
                 # large triangle's edge: the quad's diagonal tiles are an eighth of its
                 # pixels and took a fifth of the pass pixel by pixel): its first and last
-                # values are all it shows, found by a second vectorised test (the pass
-                # 0.82-0.86x on the quad at 512x512, the bunny's unchanged: measured)
+                # values are all it shows, found by a second vectorised test that counts
+                # the pixels showing neither (not a bitwise test: ids 1 and 2 at the ends
+                # cover the bits of a 0 or a 3 between them)
                 end = ir[ni - 1]
                 others = 0
                 for i in range(ni):
-                    others |= (ir[i] ^ first) & (ir[i] ^ end)
+                    v = ir[i]
+                    others += (v != first) & (v != end)
                 last = -1
                 if others == 0:
                     seen[first if first >= 0 else spare] = True
