@@ -550,9 +550,15 @@ def bench_rows(scenes, resolutions, modes, repeats, threads=None):
                     rows.append(dict(scene=name, res=f"{w}x{h}", mode=m, speculum_ms=s_ms, llvmpipe_ms=m_ms,
                                      ratio=s_ms / m_ms, peak_mb=peak[m],
                                      mad=image_difference(img, mesa_imgs[m])))
-                    print(f"{name:>10} {w}x{h:<5} {m:<13} {s_ms:9.1f} {m_ms:9.1f} {s_ms / m_ms:7.2f} "
+                    print(f"{name:>10} {w}x{h:<5} {m:<13} {_ms(s_ms)} {_ms(m_ms)} {s_ms / m_ms:7.2f} "
                           f"{peak[m]:8.0f} {rows[-1]['mad']:6.3f}", flush=True)
     return rows
+
+
+def _ms(v):
+    """A table cell of milliseconds: two decimals below 10 ms (the quad's 512x512 frames
+    are a few tenths of a millisecond on either side), one above."""
+    return f"{v:9.2f}" if v < 10 else f"{v:9.1f}"
 
 
 WARM_RUNS = 5    # warm starts are a second or two each: a median of several, as elsewhere
