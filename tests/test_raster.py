@@ -1086,7 +1086,6 @@ def test_work_is_dealt_out_over_the_whole_image():
 _PACKED = r"^\s+v?(cmp\w*ps|blendvps|blendmps|pblendmd|pmaxsd|pcmpgt[dq]|pcmpn?(eq|lt|le)[dq])\s"
 
 
-
 def _function_asm(asm, name):
     """The machine code of the functions named ``name`` in an assembly listing: not the
     Python wrapper, nor the copies of other kernels linked into the same library."""
