@@ -125,6 +125,43 @@ def test_gouraud_vertex_colours_are_perspective_correct(coloured_quad, shading):
     np.testing.assert_allclose(fr.linear[cov], np.clip(expect, 0, 1), atol=0.02)
 
 
+def test_gouraud_colours_under_an_orthographic_camera():
+    """Under a parallel projection every face is at one w, and a long run of a face's
+    pixels is affine in its offset: the resolve divides its coefficients once for the run
+    (``passes._constant_sum``).  Each pixel still has the barycentric mix of the vertex
+    colours at its centre, to float32 rounding, in the 8-bit image as in the float one."""
+    from speculum.core.color import to_u8
+    W, H = 160, 90
+    half_h = 1.0
+    half_w = half_h * W / H
+    # a quad wider than the view, in the plane z = 0, facing the camera
+    pos = np.array([[-2.0, -1.2, 0], [2.1, -1.3, 0], [1.9, 1.25, 0], [-2.2, 1.1, 0]])
+    colors = np.array([[1.0, 0.1, 0.0, 1.0], [0.0, 1.0, 0.2, 1.0], [0.1, 0.0, 1.0, 1.0],
+                       [0.9, 0.8, 0.05, 1.0]])
+    faces = np.array([[0, 1, 2], [0, 2, 3]])
+    scene = sp.Scene(background=(0, 0, 0, 1))
+    scene.add(sp.Mesh(pos, faces, colors=colors), sp.Material())
+    cam = sp.Camera.orthographic(2 * half_h, eye=(0, 0, 3), near=1.0, far=5.0)
+    fr = sp.render(scene, cam, W, H, shading="gouraud", lighting=False)
+    assert (fr.face_id >= 0).all()
+    # pixel centres in the plane (rows top first)
+    x = -half_w + (np.arange(W) + 0.5) * (2 * half_w / W)
+    y = half_h - (np.arange(H) + 0.5) * (2 * half_h / H)
+    q = np.stack(np.meshgrid(x, y), -1)                     # (H, W, 2)
+    f = faces[fr.face_id]                                   # (H, W, 3)
+    a, b, c = (pos[f[..., k], :2] for k in range(3))
+    cross = lambda u, v: u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
+    area = cross(b - a, c - a)
+    l0, l1 = cross(c - b, q - b) / area, cross(a - c, q - c) / area
+    l2 = 1 - l0 - l1
+    assert min(l0.min(), l1.min(), l2.min()) > -1e-9         # each pixel shows its face
+    expect = (l0[..., None] * colors[f[..., 0]] + l1[..., None] * colors[f[..., 1]]
+              + l2[..., None] * colors[f[..., 2]])
+    assert fr._rgba8 is not None, "the frame did not take the 8-bit resolve"
+    np.testing.assert_allclose(fr.linear, expect.astype(np.float32), atol=1e-6)
+    assert np.array_equal(fr.rgba, to_u8(fr.linear))     # (the float colour, shaded on access)
+
+
 def test_screen_linear_colours_differ_from_perspective_correct(coloured_quad):
     scene, cam, W, H, wpos, faces, colors, p = coloured_quad
     fr = sp.render(scene, cam, W, H, shading="gouraud", lighting=False, perspective_correct=False)

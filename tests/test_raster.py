@@ -622,6 +622,93 @@ def test_thread_count_does_not_change_the_image():
         assert x.tobytes() == y.tobytes(), f"{name} differs between 1 and 2 threads"
 
 
+def _small_gl_frame():
+    """A lit GL frame of small draws (a few dozen vertices each): a triangle strip per
+    stack of a sphere, a quad behind it, and a blended triangle -> the RGBA image."""
+    import math
+    import speculum.gl as gl
+    ctx = gl.create_context(70, 50)
+    try:
+        gl.glViewport(0, 0, 70, 50)
+        gl.glClearColor(0.1, 0.1, 0.2, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glFrustum(-0.7, 0.7, -0.5, 0.5, 1.0, 10.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glTranslatef(0, 0, -3)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [1.0, 2.0, 3.0, 1.0])
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, [0.6, 0.6, 0.6, 1.0])
+        gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 20.0)
+        for i in range(6):
+            gl.glBegin(gl.GL_TRIANGLE_STRIP)
+            for j in range(11):
+                for t in (math.pi * i / 6, math.pi * (i + 1) / 6):
+                    p = 2 * math.pi * j / 10
+                    x, y, z = math.sin(t) * math.cos(p), math.cos(t), math.sin(t) * math.sin(p)
+                    gl.glNormal3f(x, y, z)
+                    gl.glVertex3f(0.8 * x, 0.8 * y, 0.8 * z)
+            gl.glEnd()
+            gl.glFlush()                 # (each strip its own draw)
+        gl.glNormal3f(0, 0, 1)
+        gl.glBegin(gl.GL_QUADS)
+        for x, y in ((-2, -2), (2, -2), (2, 2), (-2, 2)):
+            gl.glVertex3f(x, y, -1.0)
+        gl.glEnd()
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, [0.2, 0.9, 0.3, 0.5])
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in ((-1, -0.8), (1, -0.6), (0, 0.9)):
+            gl.glVertex3f(x, y, 0.9)
+        gl.glEnd()
+        return np.frombuffer(gl.glReadPixels(0, 0, 70, 50, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+                             np.uint8).copy()
+    finally:
+        gl.make_current(None)
+
+
+def test_serial_twins_of_the_parallel_kernels_give_the_same_bits(monkeypatch):
+    """Below SMALL_WORK vertices or faces the vertex, setup and binning kernels of a draw
+    run serially (``core.jit.sized``: their serial twins, the same source).  Frames of
+    small meshes, through the scene API in every shading model and through the GL API,
+    are the same bits as with every kernel run on the threads."""
+    from speculum.core import jit
+    from speculum.raster import pipeline
+    assert jit.sized(pipeline.setup_seen, jit.SMALL_WORK - 1) is pipeline.setup_seen.serial
+    assert jit.sized(pipeline.setup_seen, jit.SMALL_WORK) is pipeline.setup_seen
+    scene = sp.Scene()
+    scene.add(sp.shapes.sphere(0.8, 8, 12), sp.Material(diffuse=(0.8, 0.3, 0.2), specular=0.6,
+                                                       shininess=30))
+    scene.add(sp.shapes.plane(4, 4, 2), sp.Material(diffuse=(0.5, 0.6, 0.7)),
+              transform=sp.translate(0, -0.6, 0))
+    scene.add(sp.shapes.cube(0.6), sp.Material(diffuse=(0.2, 0.9, 0.3), alpha=0.5),
+              transform=sp.translate(0.9, 0.0, 0.6))
+    scene.add(sp.PointLight(position=(2, 3, 4)))
+    scene.add(sp.SpotLight(position=(-2, 2, 2), direction=(1, -1, -1), cutoff=30, exponent=4))
+    cam = sp.Camera.look_at(eye=(0.5, 1.5, 4), target=(0, 0, 0), fovy=45)
+    assert sum(o.mesh.n_vertices for o in scene.objects) < jit.SMALL_WORK
+    runs = []
+    for small in (jit.SMALL_WORK, 0):            # serial twins, then every kernel parallel
+        monkeypatch.setattr(jit, "SMALL_WORK", small)
+        frames = [sp.render(scene, cam, 90, 70, shading=s, flat=f)
+                  for s, f in (("flat", "centroid"), ("flat", "provoking"), ("gouraud", "centroid"),
+                               ("phong", "centroid"))]
+        frames.append(sp.render(scene, cam, 90, 70, shading="gouraud", perspective_correct=False))
+        runs.append((frames, _small_gl_frame()))
+    (a, gl_a), (b, gl_b) = runs
+    for x, y in zip(a, b):
+        for name in ("rgba", "linear", "depth", "normal", "face_id"):
+            u, v = getattr(x, name), getattr(y, name)
+            assert u.tobytes() == v.tobytes(), name
+    assert gl_a.tobytes() == gl_b.tobytes()
+    assert len(np.unique(gl_a.reshape(-1, 4), axis=0)) > 20        # a lit image
+
+
 # ---------------------------------------------------------------------- 7. culling
 def assert_frames_equal(a, b):
     for name in ("linear", "depth", "normal", "face_id", "object_id"):

@@ -12,6 +12,7 @@ import numpy as np
 from .core import transforms as T
 from .core import workspace as ws
 from .core.color import srgb_encode, to_u8
+from .core.jit import sized
 from .lighting.lights import pack_lights
 from .lighting.material import CM_AMBIENT_AND_DIFFUSE, CM_BOTH, MATERIAL_SIZE, M_TEXTURE
 from .lighting.models import SPECULAR_MODELS
@@ -300,8 +301,8 @@ def lower_scene(scene, camera, width, height, spatial=True):
             spatial=not in_order[k])
         face_orders.append(face_order)
         normal_matrix, mirrored_now = _normal_transform(eye_from_object)
-        transform_vertices(positions, normals, eye_from_object, normal_matrix, clip_from_eye,
-                           p_eye, n_eye, clip, v_off)
+        sized(transform_vertices, V)(positions, normals, eye_from_object, normal_matrix,
+                                     clip_from_eye, p_eye, n_eye, clip, v_off)
         if uvs is not None:
             uv[v_off:v_off + V] = uvs
         if colors is not None:

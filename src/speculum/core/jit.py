@@ -9,6 +9,8 @@ reassociation.  The kernels' caches load compiled code without first preparing N
 compile (``_KernelCache``).
 """
 
+import types
+
 import numba
 import numpy as np
 from numba.core import caching as _caching
@@ -72,9 +74,34 @@ def inline_kernel(fn):
     return _cached(numba.njit(inline="always", **_OPTIONS)(fn))
 
 
+SMALL_WORK = 256     # work items (vertices, faces) below which ``sized`` picks the serial twin
+
+
 def parallel_kernel(fn):
-    """A compiled kernel whose ``prange`` loops run on all of Numba's threads."""
-    return _cached(numba.njit(parallel=True, **_OPTIONS)(fn))
+    """A compiled kernel whose ``prange`` loops run on all of Numba's threads.
+
+    It carries a serial twin, ``.serial``: the same source compiled without threads
+    (``prange`` is then ``range``), for the small inputs where starting the threads costs
+    more than the work (``sized``).  Each work item computes the same values either way,
+    so the results are the same bits.  The twin has a name of its own, so that Numba's
+    on-disk cache keeps the two compilations apart (it names its files by the function's
+    qualified name); it is compiled on its first call."""
+    twin = types.FunctionType(fn.__code__, fn.__globals__, fn.__name__ + "_serial",
+                              fn.__defaults__, fn.__closure__)
+    twin.__qualname__ = fn.__qualname__ + "_serial"
+    twin.__doc__ = fn.__doc__
+    dispatcher = _cached(numba.njit(parallel=True, **_OPTIONS)(fn))
+    dispatcher.serial = _cached(numba.njit(**_OPTIONS)(twin))
+    return dispatcher
+
+
+def sized(parallel, n):
+    """The parallel kernel for n work items, or its serial twin below SMALL_WORK: a
+    parallel launch costs ~2 us on two cores (OpenMP's threads woken and joined), a
+    serial call ~0.3, and a full-screen quad's vertex and face kernels have four vertices
+    and two faces of work (six such launches were a twentieth of its 512x512 frame)."""
+    # (any other callable, a test's wrapper of a kernel, is returned as it is)
+    return getattr(parallel, "serial", parallel) if n < SMALL_WORK else parallel
 
 
 prange = numba.prange

@@ -15,6 +15,7 @@ import functools
 import numpy as np
 
 from ..core import workspace as ws
+from ..core.jit import sized
 from ..lighting.lights import (L_AMBIENT, L_ATTEN, L_COS_CUTOFF, L_DIFFUSE, L_EXPONENT,
                                L_POSITION, L_SPECULAR, L_SPOT_DIR, LIGHT_SIZE)
 from ..lighting.material import (CM_AMBIENT, CM_AMBIENT_AND_DIFFUSE, CM_BACK, CM_DIFFUSE,
@@ -465,8 +466,8 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     if G > 1:
         starts = np.array([s for s, _ in modelviews], np.int64)
         run = (np.searchsorted(starts, np.arange(n), side="right") - 1).astype(np.int32)
-    transform_homogeneous(pos, nrm, tex, MVs, Minvs, P, T, modes, scales, run,
-                          p_eye, n_eye, clip, uv)
+    sized(transform_homogeneous, n)(pos, nrm, tex, MVs, Minvs, P, T, modes, scales, run,
+                                    p_eye, n_eye, clip, uv)
 
     lighting = ctx.enabled[C.GL_LIGHTING]
     lights, n_lights = packed_lights(ctx)
@@ -501,11 +502,13 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
         fast = vectorized.tables(params, lights, materials)
     if fast is not None:
         # the light loop written to vectorise (as the scene API's Gouraud draws)
-        vectorized.light_vertices(np.ascontiguousarray(p_eye), np.ascontiguousarray(n_eye), vmat,
-                                  np.zeros(0, np.bool_), params, *fast, vcol, vsec)
+        sized(vectorized.light_vertices, n)(np.ascontiguousarray(p_eye),
+                                            np.ascontiguousarray(n_eye), vmat,
+                                            np.zeros(0, np.bool_), params, *fast, vcol, vsec)
     else:
-        light_vertices(np.ascontiguousarray(p_eye), np.ascontiguousarray(n_eye), col, vcm, vmat,
-                       materials, lights, params, vcol, vsec, np.zeros(0, np.bool_))
+        sized(light_vertices, n)(np.ascontiguousarray(p_eye), np.ascontiguousarray(n_eye), col,
+                                 vcm, vmat, materials, lights, params, vcol, vsec,
+                                 np.zeros(0, np.bool_))
     if (not lighting or not params[P_SEPARATE_SPECULAR]) and ctx.enabled[C.GL_COLOR_SUM]:
         vsec[:] = np.clip(sec[:, None, :3], 0.0, 1.0)     # glSecondaryColor
 
@@ -598,7 +601,8 @@ def _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materi
     front = ws.empty("gl.front", F, np.bool_)
     ok = ws.empty("gl.ok", F, np.bool_)
     mirrored = ws.full("gl.mirrored", F, ctx.front_face == C.GL_CW, np.bool_)
-    face_setup(clip, faces, mirrored, np.zeros((0, 2)), np.zeros(0, np.bool_), binv, front, ok)
+    sized(face_setup, F)(clip, faces, mirrored, np.zeros((0, 2)), np.zeros(0, np.bool_), binv,
+                         front, ok)
     keep = ok.copy()
     if cull and ctx.enabled[C.GL_CULL_FACE]:
         if ctx.cull_face == C.GL_BACK:
@@ -864,9 +868,9 @@ def _polygon_modes(ctx, faces, prov, edge_mask, clip, p_eye, n_eye, uv, col, vco
     binv = np.zeros((F, 9))
     front = np.empty(F, np.bool_)
     ok = np.empty(F, np.bool_)
-    face_setup(clip, np.ascontiguousarray(faces, dtype=np.int32),
-               np.full(F, ctx.front_face == C.GL_CW), np.zeros((0, 2)), np.zeros(0, np.bool_), binv,
-               front, ok)
+    sized(face_setup, F)(clip, np.ascontiguousarray(faces, dtype=np.int32),
+                         np.full(F, ctx.front_face == C.GL_CW), np.zeros((0, 2)),
+                         np.zeros(0, np.bool_), binv, front, ok)
     keep = np.ones(F, bool)
     if ctx.enabled[C.GL_CULL_FACE]:
         keep = front if ctx.cull_face == C.GL_BACK else (~front if ctx.cull_face == C.GL_FRONT else ~keep)

@@ -21,7 +21,7 @@ import math
 import numpy as np
 
 from ..core import workspace as ws
-from ..core.jit import inline_kernel, kernel, parallel_kernel, prange
+from ..core.jit import inline_kernel, kernel, parallel_kernel, prange, sized
 from .edges import (MANY_TILES, NO_TILE, SUBPIXEL, TILE, TILE_BITS, bbox, covers_small_box_f,
                     pixel_box_f)
 
@@ -448,17 +448,17 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
     vcode = ws.empty("setup.vcode", V, np.int8)
     wxy = ws.empty("setup.wxy", (V, 2), np.int32)
     win = ws.empty("setup.win", (V, 4))        # rows of 32 bytes from a 64-byte boundary
-    project_vertices(clip, vp, depth_range, gx, gy, vcode, wxy, win)
+    sized(project_vertices, V)(clip, vp, depth_range, gx, gy, vcode, wxy, win)
     codes = ws.empty("setup.codes", K, np.int8)
     partial = np.empty(N_CHUNKS + 1, np.int64)
     if facing_out is None:
-        _classify(vcode, faces, keep, codes, partial)
+        sized(_classify, K)(vcode, faces, keep, codes, partial)
         tile_counts, ftile = np.zeros((0, 0), np.int64), np.zeros(0, np.int32)
     else:
         mirrored, exclude, cull, front, ok, ntx, nty = facing_out
         tile_counts = np.zeros((N_CHUNKS, ntx * nty), np.int64)
         ftile = ws.empty("setup.ftile", K, np.int32)
-        _classify_facing(vcode, wxy, clip, faces, mirrored, exclude, bool(cull),
+        sized(_classify_facing, K)(vcode, wxy, clip, faces, mirrored, exclude, bool(cull),
                          np.ascontiguousarray(rect, dtype=np.int64), codes, partial, front, ok,
                          ntx, tile_counts, ftile)
     P = int(partial[-1])
@@ -468,7 +468,7 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
     sface = np.empty(P * SUB_SLOTS, np.int32)
     if P:
         todo = np.nonzero(codes == 1)[0].astype(np.int64)
-        _setup_clipped(clip, faces, todo, vp, depth_range, gx, gy, sx, sy, zp, sface)
+        sized(_setup_clipped, P)(clip, faces, todo, vp, depth_range, gx, gy, sx, sy, zp, sface)
     fid = np.zeros(0, np.int32) if fid is None else np.ascontiguousarray(fid, dtype=np.int32)
     return (faces, fid, codes, partial, wxy, win, sx, sy, zp, sface,
             np.ascontiguousarray(rect, dtype=np.int64), tile_counts, ftile)

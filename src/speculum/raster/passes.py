@@ -163,6 +163,16 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
         # one alpha at the three vertices (an opaque surface's 1): every pixel has it,
         # as a single pixel would (v0 + b1 0 + b2 0), and the loop has a channel less
         same_alpha = (a0 == a1) & (a0 == a2)
+        # s is S0 at every pixel of a long run (a face at one depth, as an orthographic
+        # view draws every face): the run is then affine in k, each channel P / S0 + (Q /
+        # S0) k, one multiply-add a pixel and no division (the loop took 0.7x as long,
+        # measured on a full-screen quad at 512x512).  The 8-bit and the float resolve
+        # decide it alike, from the run's own pixels, so both give a pixel the same value
+        affine = n >= 32 and _constant_sum(S0, Sn, n)
+        if affine:
+            inv0 = f4(1.0) / S0
+            RP, RQ, GP, GQ = RP * inv0, RQ * inv0, GP * inv0, GQ * inv0
+            UP, UQ, AP, AQ = UP * inv0, UQ * inv0, AP * inv0, AQ * inv0
         if packed:
             # (the alpha byte alone; rgba8_word of a zero alpha has none)
             alpha = rgba8_word(f4(0.0), f4(0.0), f4(0.0), f4(a0))
@@ -176,30 +186,38 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
             if i + n_vec > W:
                 n_vec = n & ~7
             out32 = px[base_px + i:base_px + i + max(n, n_vec)]
-            if n_vec >= 32 and _constant_sum(S0, Sn, n_vec):
-                # s is S0 at every pixel of a long run (a face at one depth, as an
-                # orthographic view draws every face): its reciprocal once, the same bits
-                inv0 = f4(1.0) / S0
-                for k in range(n_vec):
-                    out32[k] = _run_word_at(f4(np.int32(k)), inv0, RP, RQ, GP, GQ, UP, UQ, AP,
-                                            AQ, alpha, same_alpha)
+            if affine:
+                # (a loop per alpha case: the test hoisted out of the loop)
+                if same_alpha:
+                    for k in range(n_vec):
+                        out32[k] = _affine_word(k, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, True)
+                else:
+                    for k in range(n_vec):
+                        out32[k] = _affine_word(k, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, False)
+                if n_vec < n:               # (n >= 32: the last 8 in one more step)
+                    tail = out32[n - 8:]
+                    for k in range(8):
+                        tail[k] = _affine_word(n - 8 + k, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha,
+                                               same_alpha)
             else:
                 for k in range(n_vec):
                     out32[k] = _run_word(k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha,
                                          same_alpha)
-            if n_vec < n:
-                if n >= 8:
-                    tail = out32[n - 8:]
-                    for k in range(8):
-                        tail[k] = _run_word(n - 8 + k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ,
-                                            alpha, same_alpha)
-                else:
-                    for k in range(n):
-                        out32[k] = _run_word(k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha,
-                                             same_alpha)
+                if n_vec < n:
+                    if n >= 8:
+                        tail = out32[n - 8:]
+                        for k in range(8):
+                            tail[k] = _run_word(n - 8 + k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP,
+                                                AQ, alpha, same_alpha)
+                    else:
+                        for k in range(n):
+                            out32[k] = _run_word(k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ,
+                                                 alpha, same_alpha)
         else:
             out = rgba[base + 4 * i:base + 4 * i_end]
             one = f4(1.0)
+            if affine:
+                S0, Sn = one, f4(0.0)       # (the coefficients divided already: s is 1)
             for k in range(n):
                 t, inv = _long_run_step(k, S0, Sn)
                 out[4 * k] = min((RP + RQ * t) * inv, one)
@@ -216,6 +234,17 @@ def _run_word(k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, same_alpha):
     alpha at the three vertices, an opaque surface's: a channel less to compute)."""
     t, inv = _long_run_step(k, S0, Sn)
     return _run_word_at(t, inv, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, same_alpha)
+
+
+@inline_kernel
+def _affine_word(k, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, same_alpha):
+    """Pixel k of a long run whose barycentric sum is constant, as its 8-bit word: the
+    channels P + Q k, their coefficients already divided by the sum (``_run_word``'s
+    other arguments)."""
+    t = np.float32(np.int32(k))
+    if same_alpha:
+        return rgba8_word(RP + RQ * t, GP + GQ * t, UP + UQ * t, np.float32(0.0)) | alpha
+    return rgba8_word(RP + RQ * t, GP + GQ * t, UP + UQ * t, AP + AQ * t)
 
 
 @inline_kernel

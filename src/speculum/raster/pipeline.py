@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import workspace as ws
-from ..core.jit import inline_kernel, parallel_kernel, prange, spread, threads
+from ..core.jit import inline_kernel, parallel_kernel, prange, sized, spread, threads
 from ..shading.fragment import (FACE_FRONT, P_FLAT_VERTEX, P_FOG_MODE, P_LIGHTING,
                                 P_SEPARATE_SPECULAR, P_SHADE, P_SIZE, SHADE_FLAT,
                                 SHADE_GOURAUD, SHADE_PHONG)
@@ -391,8 +391,8 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
                                records=True)
             else:
                 # screen-linear interpolation adds a validity condition of its own
-                face_setup(geom.clip, geom.faces, geom.mirrored, ndc, no_mask, np.zeros((0, 9)),
-                           front, ok)
+                sized(face_setup, F)(geom.clip, geom.faces, geom.mirrored, ndc, no_mask,
+                                     np.zeros((0, 9)), front, ok)
             keep = ok & front if cull_back else ok
             if not perspective_correct:
                 r = _rasterize(geom, keep & ~exclude if len(exclude) else keep, None,
@@ -411,13 +411,14 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             # vertices are apart while the true ones are collinear: rare) cannot be
             # interpolated: it is left out and visibility drawn again without it
             if perspective_correct:
-                invalid = setup_seen(geom.clip, geom.faces, geom.mirrored, geom.vcm, glass,
-                                     face_need, vert_need, binv, ok, front, fflags)
+                invalid = sized(setup_seen, F)(geom.clip, geom.faces, geom.mirrored, geom.vcm,
+                                               glass, face_need, vert_need, binv, ok, front,
+                                               fflags)
             else:
-                mark_needed(geom.faces, glass, face_need, vert_need)
-                invalid = face_setup(geom.clip, geom.faces, geom.mirrored, ndc, face_need, binv,
-                                     front, ok)
-                face_flags(front, geom.vcm, geom.faces, face_need, fflags)
+                sized(mark_needed, F)(geom.faces, glass, face_need, vert_need)
+                invalid = sized(face_setup, F)(geom.clip, geom.faces, geom.mirrored, ndc,
+                                               face_need, binv, front, ok)
+                sized(face_flags, F)(front, geom.vcm, geom.faces, face_need, fflags)
             if invalid == 0:
                 break
             exclude = (exclude if len(exclude) else np.zeros(F, np.bool_)) | (face_need & ~ok)
@@ -428,7 +429,7 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
         fnormal = np.zeros((1, 3))
         if shade == SHADE_FLAT and not flat_provoking:   # lit with its face normals
             fnormal = ws.empty("draw.fnormal", (F, 3))
-            face_normals(geom.p_eye, geom.faces, geom.mirrored, face_need, fnormal)
+            sized(face_normals, F)(geom.p_eye, geom.faces, geom.mirrored, face_need, fnormal)
 
         sides = 2
         vcol = np.zeros((1, sides, 4))
@@ -449,11 +450,12 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
                 fast = vectorized.tables(params, lights, materials)
             if fast is not None:
                 # the lights in the vectorised loop (``shading.vectorized``)
-                vectorized.light_vertices(geom.p_eye, geom.n_eye, geom.vmat, vert_need, params,
-                                          *fast, vcol, vsec)
+                sized(vectorized.light_vertices, V)(geom.p_eye, geom.n_eye, geom.vmat,
+                                                    vert_need, params, *fast, vcol, vsec)
             else:
-                light_vertices(geom.p_eye, geom.n_eye, geom.vcolor, geom.vcm, geom.vmat,
-                               materials, lights, params, vcol, vsec, vert_need)
+                sized(light_vertices, V)(geom.p_eye, geom.n_eye, geom.vcolor, geom.vcm,
+                                         geom.vmat, materials, lights, params, vcol, vsec,
+                                         vert_need)
         if shade == SHADE_FLAT:
             if flat_provoking:
                 # OpenGL: a flat-shaded triangle takes the colour of its last vertex; the
@@ -464,8 +466,9 @@ def draw(geom, materials, textures, lights, n_lights, params, width, height,
             else:
                 fcol = ws.empty("draw.fcol", (F, sides, 4))
                 fsec = ws.empty("draw.fsec", (F, sides, 3))
-                light_faces(geom.p_eye, geom.faces, fnormal, geom.vcolor, geom.vcm,
-                            geom.fmat, materials, lights, params, fcol, fsec, face_need)
+                sized(light_faces, F)(geom.p_eye, geom.faces, fnormal, geom.vcolor, geom.vcm,
+                                      geom.fmat, materials, lights, params, fcol, fsec,
+                                      face_need)
         texels, levels, tinfo, tparams = pack_textures(list(textures)) if textures else _no_textures()
         S = (geom.faces, binv, fflags, geom.fmat, fnormal, geom.p_eye, geom.n_eye, geom.uv,
              geom.vcolor, vcol, vsec, fcol, fsec, materials, lights, params,

@@ -13,7 +13,7 @@ the number of threads.
 import numpy as np
 
 from ..core import workspace as ws
-from ..core.jit import dealt, inline_kernel, kernel, parallel_kernel, prange
+from ..core.jit import dealt, inline_kernel, kernel, parallel_kernel, prange, sized
 from .clip import N_CHUNKS, SUB_SLOTS, chunk_range, depth_plane
 from .edges import (MANY_TILES, NO_TILE, SUBPIXEL, TILE, bbox, column_tile, covers_small_box,
                     edge_functions)
@@ -325,11 +325,11 @@ def bin_triangles(R, ntx, nty, records=False):
         counts, ftile = R[11], R[12]
         assert counts.shape == (N_CHUNKS, n_tiles)
         if R[3][-1] > 0:
-            _count_clipped(R, ntx, counts)
+            sized(_count_clipped, len(R[9]))(R, ntx, counts)
     else:
         counts = np.zeros((N_CHUNKS, n_tiles), np.int64)
         ftile = ws.empty("bin.ftile", len(R[0]), np.int32)
-        _bin_count(R, ntx, counts, ftile)
+        sized(_bin_count, len(R[0]))(R, ntx, counts, ftile)
     tile_start = np.empty(n_tiles + 1, np.int64)
     fill = np.empty_like(counts)
     _tile_offsets(counts, tile_start, fill)
@@ -337,10 +337,11 @@ def bin_triangles(R, ntx, nty, records=False):
     if records:
         rxy = ws.empty("bin.rxy", (N, RECORD), np.int32)
         rz = ws.empty("bin.rz", (N, 3))
-        _bin_fill(R, ntx, fill, np.zeros(0, np.int32), ftile, rxy, rz)
+        sized(_bin_fill, max(N, len(R[0])))(R, ntx, fill, np.zeros(0, np.int32), ftile, rxy, rz)
         return tile_start, rxy, rz
     tris = ws.empty("bin.tris", N, np.int32)
-    _bin_fill(R, ntx, fill, tris, ftile, np.zeros((0, RECORD), np.int32), np.zeros((0, 3)))
+    sized(_bin_fill, max(N, len(R[0])))(R, ntx, fill, tris, ftile, np.zeros((0, RECORD), np.int32),
+                                         np.zeros((0, 3)))
     return tile_start, tris
 
 
