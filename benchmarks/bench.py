@@ -13,7 +13,8 @@ glDrawElements + glFinish).  Fixed-function modes use GL's lighting on the Mesa 
 the matching shading model here; per-pixel modes use a GLSL Blinn-Phong shader there and
 shading="phong" here.  Runs alternate between the two sides, each timing its frames (at
 least 3, and for 0.1 s) after 1.5 s of warm-up frames (``timed_frames``); the table gives
-medians, the ratio speculum / llvmpipe, speculum's peak memory for the frame (tracemalloc: NumPy
+medians, the ratio speculum / llvmpipe (and, last, the range of the repetitions' own ratios:
+each speculum run against the Mesa run just before it), speculum's peak memory for the frame (tracemalloc: NumPy
 and Numba arrays), and the mean absolute difference of the two images over pixels that
 both cover away from silhouettes, so that a fast wrong image cannot win.
 
@@ -547,11 +548,15 @@ def bench_rows(scenes, resolutions, modes, repeats, threads=None):
                     tracemalloc.stop()
                     s_ms = statistics.median(spec_times[m]) * 1e3
                     m_ms = statistics.median(mesa_times[m]) * 1e3
+                    # each repetition's own ratio (its speculum run against the Mesa run
+                    # just before it): how far the machine's phases move a row
+                    reps = [s / t for s, t in zip(spec_times[m], mesa_times[m])]
                     rows.append(dict(scene=name, res=f"{w}x{h}", mode=m, speculum_ms=s_ms, llvmpipe_ms=m_ms,
-                                     ratio=s_ms / m_ms, peak_mb=peak[m],
+                                     ratio=s_ms / m_ms, ratio_runs=reps, peak_mb=peak[m],
                                      mad=image_difference(img, mesa_imgs[m])))
                     print(f"{name:>10} {w}x{h:<5} {m:<13} {_ms(s_ms)} {_ms(m_ms)} {s_ms / m_ms:7.2f} "
-                          f"{peak[m]:8.0f} {rows[-1]['mad']:6.3f}", flush=True)
+                          f"{peak[m]:8.0f} {rows[-1]['mad']:6.3f} {min(reps):5.2f}-{max(reps):.2f}",
+                          flush=True)
     return rows
 
 
@@ -608,7 +613,7 @@ def main(argv=None):
     except ValueError:
         ap.error(f"--res takes WxH[,WxH...], got {a.res!r}")
     print(f"{'scene':>10} {'res':<9} {'mode':<13} {'speculum':>9} {'llvmpipe':>9} {'ratio':>7} "
-          f"{'peak MB':>8} {'MAD':>6}")
+          f"{'peak MB':>8} {'MAD':>6} {'runs':>9}")
     print(f"{'':>10} {'':<9} {'':<13} {'ms':>9} {'ms':>9} {'':>7}")
     rows = bench_rows(scenes, res, modes, a.repeats, a.threads)
     extra = {} if a.no_startup else startup_times()
