@@ -459,8 +459,8 @@ def prepare_triangles(clip, faces, keep, vp, depth_range, gx, gy, rect, fid=None
         tile_counts = np.zeros((N_CHUNKS, ntx * nty), np.int64)
         ftile = ws.empty("setup.ftile", K, np.int32)
         sized(_classify_facing, K)(vcode, wxy, clip, faces, mirrored, exclude, bool(cull),
-                         np.ascontiguousarray(rect, dtype=np.int64), codes, partial, front, ok,
-                         ntx, tile_counts, ftile)
+                                   np.ascontiguousarray(rect, dtype=np.int64), codes, partial,
+                                   front, ok, ntx, tile_counts, ftile)
     P = int(partial[-1])
     sx = np.empty((P * SUB_SLOTS, 3), np.int64)
     sy = np.empty((P * SUB_SLOTS, 3), np.int64)
