@@ -179,17 +179,22 @@ def entry(fn=None, *, name=None):
     flushes = _NO_FLUSH.fullmatch(gl_name) is None
     matrix_call = _MATRIX_CALL.fullmatch(gl_name) is not None
 
+    # (the tests ordered so that a call's constants decide first, and the context read
+    # without a call: a course program's frame makes thousands of these calls besides
+    # its vertices)
     @functools.wraps(fn)
     def call(*args):
-        ctx = _ctx()
-        if (ctx.batch is not None or ctx.queued) and flushes and ctx.begin_mode is None and not (
+        ctx = _current
+        if ctx is None:
+            ctx = _ctx()                  # (raises)
+        if flushes and (ctx.batch is not None or ctx.queued) and ctx.begin_mode is None and not (
                 matrix_call and ctx.matrix_mode == C.GL_MODELVIEW):
             _flush(ctx)
-        if ctx.compiling is not None and compiled:
+        if compiled and ctx.compiling is not None:
             ctx.compiling[2].append((call, _snapshot(args)))
             if ctx.compiling[1] == C.GL_COMPILE:
                 return None
-        if ctx.begin_mode is not None and family is None:
+        if family is None and ctx.begin_mode is not None:
             # GL: INVALID_OPERATION; PyOpenGL reports it when glEnd checks the error
             _record(ctx, C.GL_INVALID_OPERATION, gl_name, args, defer=True)
             return None
