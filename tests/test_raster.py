@@ -692,14 +692,34 @@ def test_serial_twins_of_the_parallel_kernels_give_the_same_bits(monkeypatch):
     scene.add(sp.SpotLight(position=(-2, 2, 2), direction=(1, -1, -1), cutoff=30, exponent=4))
     cam = sp.Camera.look_at(eye=(0.5, 1.5, 4), target=(0, 0, 0), fovy=45)
     assert sum(o.mesh.n_vertices for o in scene.objects) < jit.SMALL_WORK
+    from speculum.shading import vertex
+    from speculum.raster import scan
+    calls = {}
+
+    def counted(name, twin):
+        def run(*a):
+            calls[name] = calls.get(name, 0) + 1
+            return twin(*a)
+        return run
+    # (the twins that the scene draws and the GL draws must take)
+    for owner, name in ((pipeline.setup_seen, "setup_seen"), (scan._bin_fill, "_bin_fill"),
+                        (vertex.transform_vertices, "transform_vertices"),
+                        (vertex.transform_homogeneous, "transform_homogeneous")):
+        monkeypatch.setattr(owner, "serial", counted(name, owner.serial))
     runs = []
     for small in (jit.SMALL_WORK, 0):            # serial twins, then every kernel parallel
         monkeypatch.setattr(jit, "SMALL_WORK", small)
+        calls.clear()
         frames = [sp.render(scene, cam, 90, 70, shading=s, flat=f)
                   for s, f in (("flat", "centroid"), ("flat", "provoking"), ("gouraud", "centroid"),
                                ("phong", "centroid"))]
         frames.append(sp.render(scene, cam, 90, 70, shading="gouraud", perspective_correct=False))
         runs.append((frames, _small_gl_frame()))
+        if small:
+            assert set(calls) == {"setup_seen", "_bin_fill", "transform_vertices",
+                                  "transform_homogeneous"}, calls
+        else:
+            assert not calls, calls
     (a, gl_a), (b, gl_b) = runs
     for x, y in zip(a, b):
         for name in ("rgba", "linear", "depth", "normal", "face_id"):
