@@ -187,18 +187,22 @@ def _resolve_row_interpolated(j, ids, vp, background, rgba, px, S):
                 n_vec = n & ~7
             out32 = px[base_px + i:base_px + i + max(n, n_vec)]
             if affine:
-                # (a loop per alpha case: the test hoisted out of the loop)
+                # (1 / s is 1: the compiler drops the multiplies by it; a loop per alpha
+                # case, the test hoisted out of the loop)
+                one = f4(1.0)
                 if same_alpha:
                     for k in range(n_vec):
-                        out32[k] = _affine_word(k, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, True)
+                        out32[k] = _run_word_at(f4(np.int32(k)), one, RP, RQ, GP, GQ, UP, UQ, AP,
+                                                AQ, alpha, True)
                 else:
                     for k in range(n_vec):
-                        out32[k] = _affine_word(k, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, False)
+                        out32[k] = _run_word_at(f4(np.int32(k)), one, RP, RQ, GP, GQ, UP, UQ, AP,
+                                                AQ, alpha, False)
                 if n_vec < n:               # (n >= 32: the last 8 in one more step)
                     tail = out32[n - 8:]
                     for k in range(8):
-                        tail[k] = _affine_word(n - 8 + k, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha,
-                                               same_alpha)
+                        tail[k] = _run_word_at(f4(np.int32(n - 8 + k)), one, RP, RQ, GP, GQ, UP,
+                                               UQ, AP, AQ, alpha, same_alpha)
             else:
                 for k in range(n_vec):
                     out32[k] = _run_word(k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha,
@@ -234,17 +238,6 @@ def _run_word(k, S0, Sn, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, same_alpha):
     alpha at the three vertices, an opaque surface's: a channel less to compute)."""
     t, inv = _long_run_step(k, S0, Sn)
     return _run_word_at(t, inv, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, same_alpha)
-
-
-@inline_kernel
-def _affine_word(k, RP, RQ, GP, GQ, UP, UQ, AP, AQ, alpha, same_alpha):
-    """Pixel k of a long run whose barycentric sum is constant, as its 8-bit word: the
-    channels P + Q k, their coefficients already divided by the sum (``_run_word``'s
-    other arguments)."""
-    t = np.float32(np.int32(k))
-    if same_alpha:
-        return rgba8_word(RP + RQ * t, GP + GQ * t, UP + UQ * t, np.float32(0.0)) | alpha
-    return rgba8_word(RP + RQ * t, GP + GQ * t, UP + UQ * t, AP + AQ * t)
 
 
 @inline_kernel

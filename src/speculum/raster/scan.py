@@ -334,14 +334,14 @@ def bin_triangles(R, ntx, nty, records=False):
     fill = np.empty_like(counts)
     _tile_offsets(counts, tile_start, fill)
     N = int(tile_start[-1])
+    fill_kernel = sized(_bin_fill, max(N, len(R[0])))     # (its work: the faces and entries)
     if records:
         rxy = ws.empty("bin.rxy", (N, RECORD), np.int32)
         rz = ws.empty("bin.rz", (N, 3))
-        sized(_bin_fill, max(N, len(R[0])))(R, ntx, fill, np.zeros(0, np.int32), ftile, rxy, rz)
+        fill_kernel(R, ntx, fill, np.zeros(0, np.int32), ftile, rxy, rz)
         return tile_start, rxy, rz
     tris = ws.empty("bin.tris", N, np.int32)
-    sized(_bin_fill, max(N, len(R[0])))(R, ntx, fill, tris, ftile, np.zeros((0, RECORD), np.int32),
-                                         np.zeros((0, 3)))
+    fill_kernel(R, ntx, fill, tris, ftile, np.zeros((0, RECORD), np.int32), np.zeros((0, 3)))
     return tile_start, tris
 
 
