@@ -677,6 +677,192 @@ def test_gouraud_colours_are_the_closed_form_at_every_pixel(opaque):
     assert (narrow[:, :121] == 0).all() and (narrow[:, 128:] == 0).all()
 
 
+def _strip_program(gl_):
+    """A grid of triangle strips whose vertices are shared between neighbouring strips,
+    with a normal and a colour per vertex (two strips' copies of a vertex are equal
+    calls), a fan, a quad strip and a polygon; the texture coordinate is left to the
+    value current at the call."""
+    n = 7
+    for i in range(n):
+        gl_.glBegin(gl_.GL_TRIANGLE_STRIP)
+        for j in range(n + 1):
+            for y in (i, i + 1):
+                u, v = -0.9 + 1.8 * j / n, -0.9 + 1.2 * y / n
+                gl_.glNormal3f(0.3 * u, 0.4 * v, 1.0)
+                gl_.glColor4f(0.5 + 0.5 * u, 0.5 + 0.5 * v, 0.3, 1.0)
+                gl_.glVertex3f(u, v, 0.2 * u * v)
+        gl_.glEnd()
+    gl_.glColor3f(0.9, 0.8, 0.1)
+    gl_.glBegin(gl_.GL_TRIANGLE_FAN)
+    for x, y in [(0.0, 0.6), (-0.3, 0.4), (-0.2, 0.9), (0.2, 0.9), (0.3, 0.4)]:
+        gl_.glVertex2f(x, y)
+    gl_.glEnd()
+    gl_.glBegin(gl_.GL_QUAD_STRIP)
+    for x in (-0.9, -0.7, -0.5):
+        gl_.glVertex2f(x, 0.5)
+        gl_.glVertex2f(x, 0.8)
+    gl_.glEnd()
+    gl_.glBegin(gl_.GL_POLYGON)
+    for x, y in [(0.5, 0.4), (0.9, 0.4), (0.9, 0.8), (0.7, 0.9), (0.5, 0.8)]:
+        gl_.glVertex2f(x, y)
+    gl_.glEnd()
+
+
+@pytest.mark.parametrize("state", ["smooth", "flat", "two_sided_culled", "lines"])
+def test_shared_vertices_draw_the_same_bits(state, monkeypatch):
+    """A display list's vertices that several primitives share are transformed and lit
+    once (``immediate.SharedVertices``): the list then draws what executing its calls
+    draws, bit for bit, and what the list draws with sharing turned off; the draw really
+    ran on the distinct vertices.  Under GL_LINE polygon mode the list is drawn from its
+    full arrays."""
+    import speculum.gl.api as api
+    import speculum.gl.immediate as immediate
+    seen = []
+    real = api.draw
+
+    def recorded(*args, **kwargs):
+        seen.append((len(args[2]), kwargs.get("triangles") is not None))
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(api, "draw", recorded)
+
+    def frame(how):
+        gl.create_context(SIZE, SIZE)
+        if how != "direct":
+            if how == "unshared":
+                monkeypatch.setattr(immediate, "SHARED_AT_MOST", 0.0)
+            lst = gl.glGenLists(1)
+            gl.glNewList(lst, gl.GL_COMPILE)
+            _strip_program(gl)
+            gl.glEndList()
+            monkeypatch.setattr(immediate, "SHARED_AT_MOST", 0.9)
+        _lit_scene()
+        gl.glDisable(gl.GL_COLOR_MATERIAL)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glTexCoord2f(0.25, 0.75)
+        if state == "flat":
+            gl.glShadeModel(gl.GL_FLAT)
+        if state == "two_sided_culled":
+            gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, gl.GL_TRUE)
+            gl.glEnable(gl.GL_CULL_FACE)
+            gl.glCullFace(gl.GL_FRONT)
+        if state == "lines":
+            gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glRotatef(20.0, 1.0, 0.3, 0.0)
+        del seen[:]
+        if how == "direct":
+            _strip_program(gl)
+        else:
+            gl.glCallList(lst)
+        out = _buffers()
+        return out, list(seen)
+
+    (direct, _), (shared, drawn), (unshared, drawn_unshared) = (
+        frame(how) for how in ("direct", "shared", "unshared"))
+    assert direct[0].any()
+    for a, b, c in zip(direct, shared, unshared):
+        np.testing.assert_array_equal(a, b)
+        np.testing.assert_array_equal(a, c)
+    n = 7 * 2 * 8 + 5 + 6 + 5                   # the primitives' vertices
+    assert drawn_unshared == [(n, False)]
+    if state == "lines":
+        assert drawn == [(n, False)]
+    else:
+        # the strips' 8 x 8 grid vertices, the fan, quad strip and polygon's own
+        assert drawn == [(8 * 8 + 5 + 6 + 5, True)]
+
+
+@pytest.mark.parametrize("mode", ["triangles", "strip", "list"])
+def test_draw_elements_fetch_each_element_once(mode, monkeypatch):
+    """glDrawElements of a mesh whose elements repeat runs the vertex stage once per
+    element used (``api._indexed_attributes``): the image is, bit for bit, glDrawArrays
+    of the same vertices written out, and the current colour is the last element's.
+    Also compiled into a display list."""
+    import speculum.gl.api as api
+    seen = []
+    real = api.draw
+
+    def recorded(*args, **kwargs):
+        seen.append(len(args[2]))
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(api, "draw", recorded)
+    # a 6 x 6 grid of vertices (the last one unused), ubyte colours (normalised at fetch)
+    g = 6
+    u, v = np.meshgrid(np.linspace(-0.9, 0.9, g), np.linspace(-0.9, 0.9, g))
+    verts = np.stack([u.ravel(), v.ravel(), 0.3 * u.ravel() * v.ravel()], 1)
+    nrms = np.stack([0.3 * u.ravel(), -0.2 * v.ravel(), np.ones(g * g)], 1)
+    cols = np.random.default_rng(3).integers(0, 256, (g * g, 4)).astype(np.uint8)
+    if mode == "strip":
+        prim = gl.GL_TRIANGLE_STRIP
+        # the rows of the grid in one strip, joined by degenerate triangles: each inner
+        # row's vertices are in two of its runs
+        idx = []
+        for r in range(g - 1):
+            run = [k for c in range(g) for k in (r * g + c, (r + 1) * g + c)]
+            idx += ([idx[-1], run[0]] if idx else []) + run
+        idx = np.array(idx)
+    else:
+        prim = gl.GL_TRIANGLES
+        quads = [(r * g + c, r * g + c + 1, (r + 1) * g + c + 1, (r + 1) * g + c)
+                 for r in range(g - 1) for c in range(g - 1) if (r, c) != (g - 2, g - 2)]
+        idx = np.array([q[k] for q in quads for k in (0, 1, 2, 0, 2, 3)])
+    idx = idx.astype(np.uint32)
+
+    def frame(indexed):
+        gl.create_context(SIZE, SIZE)
+        _lit_scene()
+        gl.glRotatef(25.0, 0.4, 1.0, 0.0)
+        for array in (gl.GL_VERTEX_ARRAY, gl.GL_NORMAL_ARRAY, gl.GL_COLOR_ARRAY):
+            gl.glEnableClientState(array)
+        gl.glColor4f(0.1, 0.2, 0.3, 0.4)
+        del seen[:]
+        if indexed:
+            gl.glVertexPointer(3, gl.GL_DOUBLE, 0, verts)
+            gl.glNormalPointer(gl.GL_DOUBLE, 0, nrms)
+            gl.glColorPointer(4, gl.GL_UNSIGNED_BYTE, 0, cols)
+            if mode == "list":
+                lst = gl.glGenLists(1)
+                gl.glNewList(lst, gl.GL_COMPILE)
+                gl.glDrawElements(prim, len(idx), gl.GL_UNSIGNED_INT, idx)
+                gl.glEndList()
+                gl.glCallList(lst)
+            else:
+                gl.glDrawElements(prim, len(idx), gl.GL_UNSIGNED_INT, idx)
+        else:
+            gl.glVertexPointer(3, gl.GL_DOUBLE, 0, np.ascontiguousarray(verts[idx]))
+            gl.glNormalPointer(gl.GL_DOUBLE, 0, np.ascontiguousarray(nrms[idx]))
+            gl.glColorPointer(4, gl.GL_UNSIGNED_BYTE, 0, np.ascontiguousarray(cols[idx]))
+            gl.glDrawArrays(prim, 0, len(idx))
+        out = _buffers()
+        return out, list(seen), tuple(gl.glGetFloatv(gl.GL_CURRENT_COLOR))
+
+    (written, n_written, c_written), (indexed, n_indexed, c_indexed) = frame(False), frame(True)
+    assert written[0].any()
+    np.testing.assert_array_equal(written[0], indexed[0])
+    np.testing.assert_array_equal(written[1], indexed[1])
+    assert n_written == [len(idx)]
+    assert n_indexed == [len(np.unique(idx))] and len(np.unique(idx)) < len(idx)
+    if mode != "list":
+        assert c_written == c_indexed
+        np.testing.assert_allclose(c_indexed, cols[idx[-1]] / 255.0, atol=1e-6)
+
+
+def test_distinct_rows_compares_bits_and_keeps_first_order():
+    """``immediate.distinct_rows``: rows numbered in the order they first occur, each
+    row's number, exact copies merged and nothing else (-0.0 is not 0.0)."""
+    from speculum.gl.immediate import distinct_rows
+    key = np.array([[3.0, 1.0], [1.0, 2.0], [3.0, 1.0], [-0.0, 0.0], [0.0, 0.0],
+                    [1.0, 2.0], [np.nan, 1.0], [np.nan, 1.0]])
+    first, index = distinct_rows(key)
+    assert first.tolist() == [0, 1, 3, 4, 6]
+    assert index.tolist() == [0, 1, 0, 2, 3, 1, 4, 4]
+    assert index.dtype == np.int32
+    np.testing.assert_array_equal(key[first][index].view(np.int64), key.view(np.int64))
+    first, index = distinct_rows(np.zeros((0, 3)))
+    assert len(first) == 0 and len(index) == 0
+
+
 @pytest.fixture
 def draw_calls(monkeypatch):
     """The mode of every draw the GL API hands to the pipeline (``gl.draw.draw``), in

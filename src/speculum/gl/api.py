@@ -16,10 +16,11 @@ import numpy as np
 from . import constants as C
 from ..core.color import to_u8
 from ..raster.fragment_ops import fill_rows
-from .draw import BLEND_FACTORS, PRIMITIVES, draw
+from .draw import BLEND_FACTORS, PRIMITIVES, draw, shared_triangles, shared_triangles_apply
 from .errors import GLError, GLNotSupported
-from .immediate import (LIVE, Batch, Chunk, CompiledBatch, fast_color, fast_normal, fast_texcoord,
-                        fast_vertex, merge_chunks)
+from . import immediate
+from .immediate import (LIVE, Batch, Chunk, CompiledBatch, SharedVertices, fast_color, fast_normal,
+                        fast_texcoord, fast_vertex, merge_chunks)
 from .state import (CAPABILITIES, CLIENT_ARRAYS, MAX_ATTRIB_STACK_DEPTH, MAX_CLIP_PLANES,
                     MAX_LIGHTS, MAX_LIST_NESTING, MAX_MODELVIEW_STACK_DEPTH,
                     MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_SIZE, MAX_TEXTURE_STACK_DEPTH,
@@ -134,6 +135,15 @@ def _flush(ctx):
     # (the modelviews recorded with the primitives: the current one may have changed
     # since, by calls that leave them queued)
     many = len(c.material_states) > 1          # glMaterial in the queue: one per vertex
+    s = c.shared
+    if s is not None and not many and shared_triangles_apply(ctx, c.parts):
+        # one chunk whose vertices are shared between its primitives (a display list's
+        # strips): each vertex transformed and lit once
+        if s.triangles is None:
+            s.triangles = shared_triangles(c.parts, s.index)
+        draw(ctx, c.parts[0][0], s.pos, s.nrm, s.col, s.sec, s.tex, None, c.material_states,
+             parts=c.parts, modelviews=c.modelviews, triangles=s.triangles)
+        return
     draw(ctx, c.parts[0][0], c.pos, c.nrm, c.col, c.sec, c.tex, c.mat if many else None,
          c.material_states, parts=c.parts, edge_flags=c.edge, modelviews=c.modelviews,
          mesa_starts=c.mesa_starts, mesa_indexed=c.mesa_indexed)
@@ -1093,25 +1103,47 @@ def _array_attributes(ctx, idx):
     return pos, nrm, col, sec, tex
 
 
-def _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, indexed):
-    """A vertex-array draw of the whole arrays, queued (``_queue``)."""
-    if len(pos) == 0:
+def _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, indexed, shared=None):
+    """A vertex-array draw of the whole arrays, queued (``_queue``); with shared
+    (``immediate.SharedVertices``) the arrays may be None: they are made from it if the
+    draw needs them."""
+    n = len(pos) if pos is not None else len(shared.index)
+    if n == 0:
         return
-    _queue(ctx, Chunk.of_arrays(_CLASS.get(mode, 2), [(mode, len(pos))], pos, nrm, col, sec,
-                                tex, None, ctx.front, ctx.back, ctx.modelview, indexed))
+    _queue(ctx, Chunk.of_arrays(_CLASS.get(mode, 2), [(mode, n)], pos, nrm, col, sec,
+                                tex, None, ctx.front, ctx.back, ctx.modelview, indexed, shared))
+
+
+def _indexed_attributes(ctx, mode, idx, indexed):
+    """The attributes of array elements idx (N,) for a draw of mode: (pos, nrm, col,
+    sec, tex, shared).  A glDrawElements of triangles whose elements repeat (a mesh's
+    vertex is in about six triangles) fetches each element once, as shared vertices
+    (``immediate.SharedVertices``), and the per-vertex arrays are None; otherwise they
+    are the elements' attributes and shared is None."""
+    if indexed and _CLASS.get(mode, 2) == 2 and mode != C.GL_QUADS and len(idx):
+        seen = np.zeros(int(idx.max()) + 1, np.bool_)
+        seen[idx] = True
+        elements = np.flatnonzero(seen)
+        if len(elements) <= immediate.SHARED_AT_MOST * len(idx):
+            rank = np.cumsum(seen, dtype=np.int32) - np.int32(1)
+            shared = SharedVertices(rank[idx], *_array_attributes(ctx, elements))
+            return None, None, None, None, None, shared
+    return (*_array_attributes(ctx, idx), None)
 
 
 def _draw_indices(ctx, mode, idx, indexed=False):
     if not ctx.client_enabled[C.GL_VERTEX_ARRAY] or C.GL_VERTEX_ARRAY not in ctx.pointers:
         return      # GL: nothing is drawn without a vertex array
     _check_supported(ctx)
-    pos, nrm, col, sec, tex = _array_attributes(ctx, idx)
+    pos, nrm, col, sec, tex, shared = _indexed_attributes(ctx, mode, idx, indexed)
     if ctx.client_enabled[C.GL_COLOR_ARRAY] and len(idx):
-        ctx.current_color = tuple(col[-1])      # GL: the current colour becomes the last one
-    _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, indexed)
+        # GL: the current colour becomes the last one
+        last = col[-1] if shared is None else shared.col[shared.index[-1]]
+        ctx.current_color = tuple(last)
+    _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, indexed, shared)
 
 
-def _compiled_draw(mode, pos, nrm, col, sec, tex, indexed=False):
+def _compiled_draw(mode, pos, nrm, col, sec, tex, shared, indexed=False):
     """Replay of a vertex-array draw recorded into a display list (data dereferenced at
     compile time, as the spec says)."""
     def replay(*_):
@@ -1121,7 +1153,7 @@ def _compiled_draw(mode, pos, nrm, col, sec, tex, indexed=False):
             if ctx.compiling[1] == C.GL_COMPILE:
                 return
         _check_supported(ctx)
-        _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, indexed)
+        _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, indexed, shared)
     return replay
 
 
@@ -1138,13 +1170,13 @@ def _array_draw(name, mode, idx, indexed=False):
     if ctx.compiling is not None:
         if not ctx.client_enabled[C.GL_VERTEX_ARRAY] or C.GL_VERTEX_ARRAY not in ctx.pointers:
             return
-        data = _array_attributes(ctx, idx)
+        data = _indexed_attributes(ctx, mode, idx, indexed)
         replay = _compiled_draw(mode, *data, indexed=indexed)
         ctx.compiling[2].append((replay, ()))
         if ctx.compiling[1] == C.GL_COMPILE:
             return
         _check_supported(ctx)
-        _queue_arrays(ctx, mode, *data, indexed)
+        _queue_arrays(ctx, mode, *data[:5], indexed, data[5])
         return
     _draw_indices(ctx, mode, idx, indexed)
 
@@ -1365,7 +1397,7 @@ def _run_compiled(ctx, cb):
         # queued: a list called per object, between matrix and material changes, joins
         # the objects' one draw
         _queue(ctx, Chunk.of_arrays(cb.klass, cb.parts, pos, nrm, col, sec, tex, edge,
-                                    ctx.front, ctx.back, ctx.modelview, False))
+                                    ctx.front, ctx.back, ctx.modelview, False, cb.shared()))
     for attr, value in cb.finals.items():
         setattr(ctx, attr, value)
     _track_color_material(ctx)

@@ -414,8 +414,27 @@ def _batched_lines(parts):
     return np.concatenate(segs), np.concatenate(resets)
 
 
+def shared_triangles_apply(ctx, parts):
+    """Whether a draw of the primitives parts [(mode, n), ...] can take its vertices
+    shared (``immediate.SharedVertices``, ``draw``'s triangles): filled triangles, and no
+    GL_QUADS, whose split follows Mesa's vertex batches (``_quads_13``)."""
+    return (ctx.polygon_mode[0] == C.GL_FILL and ctx.polygon_mode[1] == C.GL_FILL
+            and all(m in TRIANGLE_MODES and m != C.GL_QUADS for m, _ in parts))
+
+
+def shared_triangles(parts, index):
+    """The triangles and provoking vertices of parts [(mode, n), ...] in the numbering of
+    shared vertices, vertex k of the primitives being shared vertex index[k] (N,) int32
+    -> (faces (T, 3) int32, prov (T,) int64), read-only."""
+    faces, prov = _batched_triangles(parts)
+    faces, prov = index[faces], index[prov].astype(np.int64)
+    faces.flags.writeable = False
+    prov.flags.writeable = False
+    return faces, prov
+
+
 def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, parts=None,
-         edge_flags=None, modelviews=None, mesa_starts=None, mesa_indexed=None):
+         edge_flags=None, modelviews=None, mesa_starts=None, mesa_indexed=None, triangles=None):
     """pos (N, 4), nrm (N, 3), col (N, 4), sec (N, 4), tex (N, 4) float64 object-space
     vertex arrays of one primitive of ``mode`` or, with ``parts`` = [(mode, n), ...], of
     consecutive primitives of one class (triangles, lines or points) drawn with the same
@@ -426,7 +445,12 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     batch's primitives between glPushMatrix, glTranslate, ...); by default the current
     one for all.  mesa_starts: the first vertex of each vertex batch Mesa would have made
     of these (``immediate.Batch``; by default one), and mesa_indexed whether each is a
-    glDrawElements (by default none is)."""
+    glDrawElements (by default none is).
+
+    triangles: (faces, prov) of ``shared_triangles``, for a draw of shared vertices
+    (``immediate.SharedVertices``, where ``shared_triangles_apply``): the arrays are then
+    the U distinct vertices, the primitives' vertices index into them, and the vertex
+    stage runs once per distinct vertex; modelviews must then be one matrix."""
     if parts is None:
         parts = [(mode, len(pos))]
     n = len(pos)
@@ -512,7 +536,11 @@ def draw(ctx, mode, pos, nrm, col, sec, tex, vmat=None, material_states=None, pa
     if (not lighting or not params[P_SEPARATE_SPECULAR]) and ctx.enabled[C.GL_COLOR_SUM]:
         vsec[:] = np.clip(sec[:, None, :3], 0.0, 1.0)     # glSecondaryColor
 
-    if mode in TRIANGLE_MODES:
+    if triangles is not None:
+        faces, prov = triangles
+        _triangles(ctx, faces, prov, clip, p_eye, n_eye, uv, col, vcol, vsec, materials,
+                   lights, params, texture, rect, cull=True, flat_colors=None, fmat=None)
+    elif mode in TRIANGLE_MODES:
         quads_13 = False
         if C.GL_QUADS in {m for m, _ in parts}:
             quads_13 = _quads_13(ctx, parts, pos, clip, modelviews, mesa_starts or [0],

@@ -251,30 +251,87 @@ class Chunk:
     batch Mesa makes of them, and mesa_indexed, per such batch, whether it is a
     glDrawElements (llvmpipe splits its quads along v1-v3); parts [(mode, n)].
     """
-    __slots__ = ("klass", "pos", "nrm", "col", "sec", "tex", "edge", "mat", "material_states",
-                 "modelviews", "mesa_starts", "mesa_indexed", "parts")
+    __slots__ = ("klass", "_pos", "_nrm", "_col", "_sec", "_tex", "edge", "mat",
+                 "material_states", "modelviews", "mesa_starts", "mesa_indexed", "parts",
+                 "shared")
 
     def __init__(self, klass, pos, nrm, col, sec, tex, edge, mat, material_states, modelviews,
-                 mesa_starts, mesa_indexed, parts):
-        self.klass, self.pos, self.nrm, self.col, self.sec, self.tex = klass, pos, nrm, col, sec, tex
+                 mesa_starts, mesa_indexed, parts, shared=None):
+        self.klass, self._pos, self._nrm, self._col, self._sec, self._tex = klass, pos, nrm, col, sec, tex
         self.edge, self.mat, self.material_states = edge, mat, material_states
         self.modelviews, self.mesa_starts, self.mesa_indexed = modelviews, mesa_starts, mesa_indexed
         self.parts = parts
+        self.shared = shared
+
+    def _expanded(name):
+        """The per-vertex array ``name``; given None with shared vertices, made from them
+        when first read (a draw that takes the shared vertices never reads it)."""
+        slot = "_" + name
+
+        def get(self):
+            a = getattr(self, slot)
+            if a is None:
+                a = getattr(self.shared, name)[self.shared.index]
+                setattr(self, slot, a)
+            return a
+        return property(get)
+
+    pos, nrm, col, sec, tex = (_expanded("pos"), _expanded("nrm"), _expanded("col"),
+                               _expanded("sec"), _expanded("tex"))
+    del _expanded
 
     @classmethod
     def of_arrays(cls, klass, parts, pos, nrm, col, sec, tex, edge, front, back, modelview,
-                  indexed):
+                  indexed, shared=None):
         """A draw of whole arrays under the current state: one Mesa vertex batch, with
         the material states (front, back) current now (glMaterial copies them before it
-        writes them while anything is queued) and the modelview (4, 4), copied."""
-        n = len(pos)
+        writes them while anything is queued) and the modelview (4, 4), copied.  shared:
+        the same vertices as ``SharedVertices``, or None."""
+        n = len(pos) if pos is not None else len(shared.index)
         return cls(klass, pos, nrm, col, sec, tex,
                    np.ones(n, bool) if edge is None else edge, np.zeros(n, np.int32),
                    [(front, back)], [(0, np.array(modelview, dtype=np.float64))],
-                   [0], [bool(indexed)], list(parts))
+                   [0], [bool(indexed)], list(parts), shared)
 
     def __len__(self):
-        return len(self.pos)
+        return len(self.mat)
+
+
+class SharedVertices:
+    """A chunk's distinct vertices: what the vertex stage needs to run once per vertex
+    that several primitives share (a triangle strip's vertex is also the next strip's,
+    a closed mesh's is in six triangles), as a GPU's vertex cache or an index buffer
+    does.  Each vertex of the chunk is row index[k] of the (U,) arrays pos (U, 4), nrm
+    (U, 3), col, sec, tex (U, 4): bit for bit the vertex's own attributes, so that its
+    transformed position and lit colour are the bits it gets unshared.  triangles: the
+    chunk's triangles and provoking vertices in the shared numbering, filled in by the
+    draw on first use and kept with the chunk (``api._flush``)."""
+    __slots__ = ("index", "pos", "nrm", "col", "sec", "tex", "triangles")
+
+    def __init__(self, index, pos, nrm, col, sec, tex):
+        self.index, self.pos, self.nrm, self.col, self.sec, self.tex = index, pos, nrm, col, sec, tex
+        self.triangles = None
+
+
+# a chunk's vertices are shared only when that leaves at most this fraction of them: the
+# draw of the shared vertices then gathers the triangles' indices once more per draw
+SHARED_AT_MOST = 0.9
+
+
+def distinct_rows(key):
+    """key (N, m) float64 -> (first (U,) int64, index (N,) int32): the distinct rows of
+    key, bit patterns compared (so -0.0 and 0.0, or two NaNs of other payloads, are
+    distinct, and a row is only merged with its exact copies), numbered in the order of
+    their first occurrence (first: that row), and each row's number."""
+    n, m = key.shape
+    if n == 0:
+        return np.zeros(0, np.int64), np.zeros(0, np.int32)
+    rows = np.ascontiguousarray(key).view(np.dtype((np.void, 8 * m))).reshape(n)
+    _, first, inverse = np.unique(rows, return_index=True, return_inverse=True)
+    order = np.argsort(first, kind="stable")
+    rank = np.empty(len(order), np.int32)
+    rank[order] = np.arange(len(order), dtype=np.int32)
+    return first[order], rank[inverse.reshape(-1)]
 
 
 def merge_chunks(chunks):
@@ -357,7 +414,7 @@ class CompiledBatch(Batch):
     value each vertex takes (0: the one current at the call).  ``finals`` are the current
     values the run leaves behind, as executing its calls would.
     """
-    __slots__ = ("calls", "pos", "tables", "finals", "_last")
+    __slots__ = ("calls", "pos", "tables", "finals", "_last", "first", "index")
 
     def open(self, mode):
         """glBegin(mode) inside the run (no current values recorded)."""
@@ -380,6 +437,19 @@ class CompiledBatch(Batch):
         self.positions = self.normals = self.colors = self.secondaries = None
         self.texcoords = self.edge_flags = None
         self._last = None
+        # the distinct vertices (``SharedVertices``): equal positions and equal values of
+        # every attribute the run sets (one it does not set is the value current at the
+        # call for all of them), the value current at the call kept apart from any
+        # recorded one
+        key = [self.pos]
+        for table in self.tables:
+            if table is not None:
+                which, values = table
+                padded = np.concatenate([np.zeros((1, values.shape[1])), values])
+                key += [(which == 0).astype(np.float64)[:, None], padded[which]]
+        self.first, self.index = distinct_rows(np.concatenate(key, axis=1))
+        if len(self.first) > SHARED_AT_MOST * n:
+            self.first = self.index = None
 
     def arrays(self, initial):
         """(pos, nrm, col, sec, tex, edge) as ``Batch.arrays`` gives them, with initial =
@@ -404,8 +474,17 @@ class CompiledBatch(Batch):
             out.append(a)
         nrm, col, sec, tex, edge = out
         result = (self.pos, nrm, col, sec, tex, edge[:, 0] != 0.0)
-        self._last = (key, result)
+        shared = None
+        if self.first is not None:
+            f = self.first
+            shared = SharedVertices(self.index, self.pos[f], nrm[f], col[f], sec[f], tex[f])
+        self._last = (key, result, shared)
         return result
+
+    def shared(self):
+        """The ``SharedVertices`` of the arrays ``arrays`` gave last (None when the run's
+        vertices are nearly all distinct)."""
+        return self._last[2] if self._last is not None else None
 
     def __len__(self):
         return len(self.positions) // 4 if self.positions is not None else len(self.pos)
