@@ -8,6 +8,7 @@ triangles in submission order, so blending order is GL's and the result does not
 on the thread count.
 """
 import numpy as np
+from numba.cpython.unsafe.numbers import trailing_zeros
 
 from ..core.color import rgba8_word, u8_of_f32
 from ..core.jit import dealt, inline_kernel, kernel, parallel_kernel, prange, spread
@@ -309,7 +310,9 @@ def _pixel32(r, g, b, a):
     return rgba8_word(np.float32(r), np.float32(g), np.float32(b), np.float32(a))
 
 
-_U1, _U8 = np.uint64(1), np.uint64(8)
+_U0, _U1, _U8 = np.uint64(0), np.uint64(1), np.uint64(8)
+# a tile row's runs are found as the bits of one uint64 (``_opaque_row_interpolated``)
+assert TILE <= 64
 
 
 @inline_kernel
@@ -360,8 +363,8 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, faces, binv, fflags, vco
                              params, words):
     """The visible fragments of one tile row whose colours are only interpolated
     (Gouraud) or copied (flat): no per-pixel lighting, texture, fog or colour sum in the
-    draw.  tid: (n,) the row's face ids (-1: not drawn), from column i_first (the tile's
-    first column); crow: the colour buffer's row j as (W,) uint32, a pixel's four bytes
+    draw.  tid: (n,) the row's face ids (-1: not drawn; n <= TILE), from column i_first
+    (the tile's first column); crow: the colour buffer's row j as (W,) uint32, a pixel's four bytes
     per element; words: (>= n + 8,) uint32 scratch.
 
     The arithmetic is raster_gl's for the same draw (``anchored_colour``, or the flat
@@ -375,17 +378,23 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, faces, binv, fflags, vco
     binv, fflags, vcol, fcol, params: those of the shading-input tuple, taken out of it
     once by the caller (taken here, each row counted six references up and down)."""
     dxn, vp0, yn, two_sided, flat, flat_vertex = interpolated_row_state(vp, j, params)
-    n = np.uint64(tid.shape[0])
+    n = tid.shape[0]
     base = np.uint64(i_first)
-    i = np.uint64(0)
+    # the runs' first pixels as the bits of one word (bit q: q = 0, or a face other than
+    # at q - 1), found in a loop of compares without branches and then visited by
+    # their trailing zeros: a scan for each run's end, pixel by pixel, mispredicted a
+    # branch at every end (a dense mesh's runs are a few pixels; measured on the GL
+    # sphere's tiles, the resolve took 0.84x as long at 512x512 and at 1920x1080)
+    starts = _U1
+    for q in range(1, n):
+        starts |= np.uint64(tid[q] != tid[q - 1]) << np.uint64(q)
     drawn = False
-    while i < n:
+    while starts != _U0:
+        i = np.uint64(trailing_zeros(starts))
+        starts &= starts - _U1
+        i_end = np.uint64(trailing_zeros(starts)) if starts != _U0 else np.uint64(n)
         f = tid[i]
-        i_end = i + _U1
-        while i_end < n and tid[i_end] == f:
-            i_end += _U1
         if f < 0:
-            i = i_end
             continue
         fu = np.uint64(f)
         side = np.uint64(0 if ((fflags[fu] & FACE_FRONT) != 0 or not two_sided) else 1)
@@ -394,7 +403,6 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, faces, binv, fflags, vco
             crow[np.int64(base + i):np.int64(base + i_end)] = _pixel32(
                 min(fcol[src, side, 0] + 0.0, 1.0), min(fcol[src, side, 1] + 0.0, 1.0),
                 min(fcol[src, side, 2] + 0.0, 1.0), fcol[src, side, 3])
-            i = i_end
             continue
         drawn = True
         (S0, Sn, r0, RP, RQ, g0, GP, GQ, u0, UP, UQ, a0, AP, AQ) = anchored_run_data(
@@ -409,7 +417,6 @@ def _opaque_row_interpolated(tid, i_first, j, vp, crow, faces, binv, fflags, vco
                                              a0, AP, AQ)
                 words[c + np.uint64(k)] = rgba8_word(r, g, b, a)
             c += _U8
-        i = i_end
     if drawn:
         # the select in bit masks: written ``words[q] if tid[q] >= 0 else out[q]``, it
         # compiled to a load from the selected address, a scalar loop (profiled: a tenth
