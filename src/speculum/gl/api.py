@@ -136,7 +136,7 @@ def _flush(ctx):
     # since, by calls that leave them queued)
     many = len(c.material_states) > 1          # glMaterial in the queue: one per vertex
     s = c.shared
-    if s is not None and not many and shared_triangles_apply(ctx, c.parts):
+    if s is not None and not many and shared_triangles_apply(ctx, c.parts, s):
         # one chunk whose vertices are shared between its primitives (a display list's
         # strips): each vertex transformed and lit once
         if s.triangles is None:
@@ -400,6 +400,16 @@ def glClearStencil(ctx, s):
     ctx.clear_stencil = int(s) & 0xFF
 
 
+@functools.lru_cache(maxsize=16)
+def _clear_bytes(rgba):
+    """The clear colour rgba (4 floats) as the 8-bit pixel, (4,) uint8, read-only (in
+    float32, as every colour write of the GL path: ``fragment_ops.gl_byte``).  Cached: a
+    frame's glClear uses the colour of the last one."""
+    c = to_u8(np.asarray(rgba, dtype=np.float32))
+    c.flags.writeable = False
+    return c
+
+
 @entry
 def glClear(ctx, mask):
     mask = int(mask)
@@ -416,8 +426,7 @@ def glClear(ctx, mask):
     # as it draws (``Context.color``)
     whole = (x0, y0, x1, y1) == (0, 0, ctx.width, ctx.height)
     if mask & C.GL_COLOR_BUFFER_BIT:
-        # (in float32, as every colour write of the GL path: ``fragment_ops.gl_byte``)
-        c = to_u8(np.asarray(ctx.clear_color, dtype=np.float32))
+        c = _clear_bytes(tuple(ctx.clear_color))
         if all(ctx.color_mask) and whole:
             ctx.clear_word = int(c.view(np.uint32)[0])
         elif all(ctx.color_mask):

@@ -414,12 +414,16 @@ def _batched_lines(parts):
     return np.concatenate(segs), np.concatenate(resets)
 
 
-def shared_triangles_apply(ctx, parts):
+def shared_triangles_apply(ctx, parts, shared):
     """Whether a draw of the primitives parts [(mode, n), ...] can take its vertices
-    shared (``immediate.SharedVertices``, ``draw``'s triangles): filled triangles, and no
-    GL_QUADS, whose split follows Mesa's vertex batches (``_quads_13``)."""
-    return (ctx.polygon_mode[0] == C.GL_FILL and ctx.polygon_mode[1] == C.GL_FILL
-            and all(m in TRIANGLE_MODES and m != C.GL_QUADS for m, _ in parts))
+    shared (``immediate.SharedVertices`` shared, ``draw``'s triangles): filled triangles,
+    and no GL_QUADS, whose split follows Mesa's vertex batches (``_quads_13``).  (What
+    the parts allow is kept on shared: a display list's hundred strips are asked every
+    frame.)"""
+    if shared.shareable is None:
+        shared.shareable = all(m in TRIANGLE_MODES and m != C.GL_QUADS for m, _ in parts)
+    return (shared.shareable and ctx.polygon_mode[0] == C.GL_FILL
+            and ctx.polygon_mode[1] == C.GL_FILL)
 
 
 def shared_triangles(parts, index):

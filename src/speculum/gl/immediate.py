@@ -305,12 +305,15 @@ class SharedVertices:
     (U, 3), col, sec, tex (U, 4): bit for bit the vertex's own attributes, so that its
     transformed position and lit colour are the bits it gets unshared.  triangles: the
     chunk's triangles and provoking vertices in the shared numbering, filled in by the
-    draw on first use and kept with the chunk (``api._flush``)."""
-    __slots__ = ("index", "pos", "nrm", "col", "sec", "tex", "triangles")
+    draw on first use and kept with the chunk (``api._flush``), as is shareable, whether
+    the chunk's kinds of primitive allow the shared draw (``draw.shared_triangles_apply``;
+    None: not asked yet)."""
+    __slots__ = ("index", "pos", "nrm", "col", "sec", "tex", "triangles", "shareable")
 
     def __init__(self, index, pos, nrm, col, sec, tex):
         self.index, self.pos, self.nrm, self.col, self.sec, self.tex = index, pos, nrm, col, sec, tex
         self.triangles = None
+        self.shareable = None
 
 
 # a chunk's vertices are shared only when that leaves at most this fraction of them: the
