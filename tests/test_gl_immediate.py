@@ -772,12 +772,13 @@ def test_shared_vertices_draw_the_same_bits(state, monkeypatch):
         assert drawn == [(8 * 8 + 5 + 6 + 5, True)]
 
 
-@pytest.mark.parametrize("mode", ["triangles", "strip", "list"])
+@pytest.mark.parametrize("mode", ["triangles", "strip", "list", "two_draws", "lines"])
 def test_draw_elements_fetch_each_element_once(mode, monkeypatch):
     """glDrawElements of a mesh whose elements repeat runs the vertex stage once per
     element used (``api._indexed_attributes``): the image is, bit for bit, glDrawArrays
     of the same vertices written out, and the current colour is the last element's.
-    Also compiled into a display list."""
+    Also compiled into a display list; and the draws that take the written-out vertices
+    after all: two glDrawElements queued into one draw, and GL_LINE polygon mode."""
     import speculum.gl.api as api
     seen = []
     real = api.draw
@@ -816,8 +817,17 @@ def test_draw_elements_fetch_each_element_once(mode, monkeypatch):
         for array in (gl.GL_VERTEX_ARRAY, gl.GL_NORMAL_ARRAY, gl.GL_COLOR_ARRAY):
             gl.glEnableClientState(array)
         gl.glColor4f(0.1, 0.2, 0.3, 0.4)
+        if mode == "lines":
+            gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
         del seen[:]
-        if indexed:
+        if indexed and mode == "two_draws":
+            gl.glVertexPointer(3, gl.GL_DOUBLE, 0, verts)
+            gl.glNormalPointer(gl.GL_DOUBLE, 0, nrms)
+            gl.glColorPointer(4, gl.GL_UNSIGNED_BYTE, 0, cols)
+            half = len(idx) // 6 * 3
+            gl.glDrawElements(prim, half, gl.GL_UNSIGNED_INT, idx[:half])
+            gl.glDrawElements(prim, len(idx) - half, gl.GL_UNSIGNED_INT, idx[half:])
+        elif indexed:
             gl.glVertexPointer(3, gl.GL_DOUBLE, 0, verts)
             gl.glNormalPointer(gl.GL_DOUBLE, 0, nrms)
             gl.glColorPointer(4, gl.GL_UNSIGNED_BYTE, 0, cols)
@@ -842,7 +852,10 @@ def test_draw_elements_fetch_each_element_once(mode, monkeypatch):
     np.testing.assert_array_equal(written[0], indexed[0])
     np.testing.assert_array_equal(written[1], indexed[1])
     assert n_written == [len(idx)]
-    assert n_indexed == [len(np.unique(idx))] and len(np.unique(idx)) < len(idx)
+    if mode in ("two_draws", "lines"):
+        assert n_indexed == [len(idx)]
+    else:
+        assert n_indexed == [len(np.unique(idx))] and len(np.unique(idx)) < len(idx)
     if mode != "list":
         assert c_written == c_indexed
         np.testing.assert_allclose(c_indexed, cols[idx[-1]] / 255.0, atol=1e-6)
