@@ -430,8 +430,15 @@ def shared_triangles(parts, index):
     """The triangles and provoking vertices of parts [(mode, n), ...] in the numbering of
     shared vertices, vertex k of the primitives being shared vertex index[k] (N,) int32
     -> (faces (T, 3) int32, prov (T,) int64), read-only."""
-    faces, prov = _batched_triangles(parts)
-    faces, prov = index[faces], index[prov].astype(np.int64)
+    if len(parts) == 1 and parts[0][0] == C.GL_TRIANGLES:
+        # (a glDrawElements of a mesh, per draw: the triangles are the indices, three at
+        # a time, each provoked by its last: ``assemble_triangles``)
+        n = parts[0][1]
+        faces = index[:n - n % 3].reshape(-1, 3)
+        prov = faces[:, 2].astype(np.int64)
+    else:
+        faces, prov = _batched_triangles(parts)
+        faces, prov = index[faces], index[prov].astype(np.int64)
     faces.flags.writeable = False
     prov.flags.writeable = False
     return faces, prov
