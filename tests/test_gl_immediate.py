@@ -861,6 +861,37 @@ def test_draw_elements_fetch_each_element_once(mode, monkeypatch):
         np.testing.assert_allclose(c_indexed, cols[idx[-1]] / 255.0, atol=1e-6)
 
 
+def test_draw_elements_sparse_and_out_of_range_indices():
+    """glDrawElements with a few indices near the end of a long vertex array takes the
+    elements it uses (sorted, no table as long as the array) and draws what glDrawArrays
+    of them written out draws; an index past the array's end is the same clear error as
+    without sharing, raised before anything is drawn or allocated for it."""
+    rng = np.random.default_rng(5)
+    verts = rng.uniform(-0.9, 0.9, (20000, 3))
+    idx = np.array([19990, 19991, 19992, 19990, 19992, 19993, 19991, 19993, 19992],
+                   np.uint32)
+    images = []
+    for indexed in (True, False):
+        gl.create_context(SIZE, SIZE)
+        _lit_scene()
+        gl.glDisable(gl.GL_LIGHTING)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        if indexed:
+            gl.glVertexPointer(3, gl.GL_DOUBLE, 0, verts)
+            gl.glDrawElements(gl.GL_TRIANGLES, len(idx), gl.GL_UNSIGNED_INT, idx)
+        else:
+            gl.glVertexPointer(3, gl.GL_DOUBLE, 0, np.ascontiguousarray(verts[idx]))
+            gl.glDrawArrays(gl.GL_TRIANGLES, 0, len(idx))
+        images.append(_buffers())
+    assert images[0][0].any()
+    np.testing.assert_array_equal(images[0][0], images[1][0])
+    np.testing.assert_array_equal(images[0][1], images[1][1])
+    gl.glVertexPointer(3, gl.GL_DOUBLE, 0, verts[:3].copy())
+    bad = np.array([0, 1, 2, 0, 2, 2 ** 31], np.uint32)
+    with pytest.raises(IndexError, match="past its end"):
+        gl.glDrawElements(gl.GL_TRIANGLES, len(bad), gl.GL_UNSIGNED_INT, bad)
+
+
 def test_distinct_rows_compares_bits_and_keeps_first_order():
     """``immediate.distinct_rows``: rows numbered in the order they first occur, each
     row's number, exact copies merged and nothing else (-0.0 is not 0.0)."""

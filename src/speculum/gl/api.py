@@ -1130,13 +1130,24 @@ def _indexed_attributes(ctx, mode, idx, indexed):
     (``immediate.SharedVertices``), and the per-vertex arrays are None; otherwise they
     are the elements' attributes and shared is None."""
     if indexed and _CLASS.get(mode, 2) == 2 and mode != C.GL_QUADS and len(idx):
-        seen = np.zeros(int(idx.max()) + 1, np.bool_)
-        seen[idx] = True
-        elements = np.flatnonzero(seen)
-        if len(elements) <= immediate.SHARED_AT_MOST * len(idx):
-            rank = np.cumsum(seen, dtype=np.int32) - np.int32(1)
-            shared = SharedVertices(rank[idx], *_array_attributes(ctx, elements))
-            return None, None, None, None, None, shared
+        top = int(idx.max())
+        size, dt, stride, raw = ctx.pointers[C.GL_VERTEX_ARRAY]
+        # (an index past the vertex array's end: the error of the plain fetch below)
+        if top * stride + size * dt.itemsize <= raw.size:
+            if top < 8 * len(idx) + 4096:
+                # the elements used, marked in a table as long as the array's used part
+                seen = np.zeros(top + 1, np.bool_)
+                seen[idx] = True
+                elements = np.flatnonzero(seen)
+                rank = np.cumsum(seen, dtype=np.int32) - np.int32(1)
+                index = rank[idx]
+            else:
+                # a few indices into a long array: sorted instead
+                elements, index = np.unique(idx, return_inverse=True)
+                index = index.reshape(-1).astype(np.int32)
+            if len(elements) <= immediate.SHARED_AT_MOST * len(idx):
+                shared = SharedVertices(index, *_array_attributes(ctx, elements))
+                return None, None, None, None, None, shared
     return (*_array_attributes(ctx, idx), None)
 
 
