@@ -1057,13 +1057,19 @@ _alias("glNormalPointerf", lambda array: glNormalPointer(C.GL_FLOAT, 0, np.asarr
 _alias("glNormalPointerd", lambda array: glNormalPointer(C.GL_DOUBLE, 0, np.asarray(array, np.float64)))
 
 
+def _past_end(ctx, array, top):
+    """Whether element top of an enabled client array lies past the array's end."""
+    size, dt, stride, raw = ctx.pointers[array]
+    return top * stride + size * dt.itemsize > raw.size
+
+
 def _fetch(ctx, array, idx):
     """Elements idx (N,) of an enabled client array: (N, size) float64."""
     size, dt, stride, raw = ctx.pointers[array]
-    need = (int(idx.max()) * stride + size * dt.itemsize) if len(idx) else 0
-    if need > raw.size:
+    if len(idx) and _past_end(ctx, array, int(idx.max())):
         raise IndexError(f"vertex array read past its end: element {int(idx.max())} needs "
-                         f"{need} bytes, the array has {raw.size}")
+                         f"{int(idx.max()) * stride + size * dt.itemsize} bytes, the array "
+                         f"has {raw.size}")
     if len(idx) == 0:
         return np.zeros((0, size))
     # the elements as a strided view of the bytes (numpy reads unaligned elements too),
@@ -1112,7 +1118,7 @@ def _array_attributes(ctx, idx):
     return pos, nrm, col, sec, tex
 
 
-def _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, indexed, shared=None):
+def _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, shared, indexed):
     """A vertex-array draw of the whole arrays, queued (``_queue``); with shared
     (``immediate.SharedVertices``) the arrays may be None: they are made from it if the
     draw needs them."""
@@ -1131,9 +1137,8 @@ def _indexed_attributes(ctx, mode, idx, indexed):
     are the elements' attributes and shared is None."""
     if indexed and _CLASS.get(mode, 2) == 2 and mode != C.GL_QUADS and len(idx):
         top = int(idx.max())
-        size, dt, stride, raw = ctx.pointers[C.GL_VERTEX_ARRAY]
         # (an index past the vertex array's end: the error of the plain fetch below)
-        if top * stride + size * dt.itemsize <= raw.size:
+        if not _past_end(ctx, C.GL_VERTEX_ARRAY, top):
             if top < 8 * len(idx) + 4096:
                 # the elements used, marked in a table as long as the array's used part
                 seen = np.zeros(top + 1, np.bool_)
@@ -1160,7 +1165,7 @@ def _draw_indices(ctx, mode, idx, indexed=False):
         # GL: the current colour becomes the last one
         last = col[-1] if shared is None else shared.col[shared.index[-1]]
         ctx.current_color = tuple(last)
-    _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, indexed, shared)
+    _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, shared, indexed)
 
 
 def _compiled_draw(mode, pos, nrm, col, sec, tex, shared, indexed=False):
@@ -1173,7 +1178,7 @@ def _compiled_draw(mode, pos, nrm, col, sec, tex, shared, indexed=False):
             if ctx.compiling[1] == C.GL_COMPILE:
                 return
         _check_supported(ctx)
-        _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, indexed, shared)
+        _queue_arrays(ctx, mode, pos, nrm, col, sec, tex, shared, indexed)
     return replay
 
 
@@ -1196,7 +1201,7 @@ def _array_draw(name, mode, idx, indexed=False):
         if ctx.compiling[1] == C.GL_COMPILE:
             return
         _check_supported(ctx)
-        _queue_arrays(ctx, mode, *data[:5], indexed, data[5])
+        _queue_arrays(ctx, mode, *data, indexed)
         return
     _draw_indices(ctx, mode, idx, indexed)
 

@@ -440,10 +440,14 @@ class CompiledBatch(Batch):
         self.positions = self.normals = self.colors = self.secondaries = None
         self.texcoords = self.edge_flags = None
         self._last = None
-        # the distinct vertices (``SharedVertices``): equal positions and equal values of
+        # the distinct vertices (``SharedVertices``) of triangles (the draws of points
+        # and lines take their vertices as they are): equal positions and equal values of
         # every attribute the run sets (one it does not set is the value current at the
         # call for all of them), the value current at the call kept apart from any
         # recorded one
+        self.first = self.index = None
+        if self.klass != 2:
+            return
         key = [self.pos]
         for table in self.tables:
             if table is not None:
